@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: MIT
+# Writes OUT, a C++ file holding each schemas/NAME.schema.json as a string keyed by its kind.
+set(body "// Generated from schemas/ by embed_schemas.cmake. Do not edit.\n#include <string>\n#include <utility>\n#include <vector>\nnamespace ocast {\nconst std::vector<std::pair<std::string, std::string>>& embedded_schemas() {\n  static const std::vector<std::pair<std::string, std::string>> s = {\n")
+string(REPLACE "," ";" NAMES "${NAMES}")
+foreach(name IN LISTS NAMES)
+  file(READ ${DIR}/${name}.schema.json text)
+  if(name STREQUAL "common")
+    set(kind "common")
+  else()
+    set(kind "ocast-${name}")
+  endif()
+  string(APPEND body "    {\"${kind}\", R\"ocastschema(${text})ocastschema\"},\n")
+endforeach()
+string(APPEND body "  };\n  return s;\n}\n}  // namespace ocast\n")
+file(WRITE ${OUT}.new "${body}")
+file(COPY_FILE ${OUT}.new ${OUT} ONLY_IF_DIFFERENT)

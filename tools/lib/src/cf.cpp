@@ -1,0 +1,488 @@
+// SPDX-License-Identifier: MIT
+#include "ocast/cf.hpp"
+
+#include <netcdf.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "ocast/error.hpp"
+
+namespace ocast {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// RAII netCDF handle; errors name the file.
+class NcFile {
+ public:
+  explicit NcFile(const std::string& path) : path_(path) {
+    if (::access(path.c_str(), R_OK) != 0) throw Error(Exit::input, path + ": cannot open file (does it exist?)");
+    int rc = nc_open(path.c_str(), NC_NOWRITE, &id_);
+    if (rc != NC_NOERR)
+      throw Error(Exit::input, path + ": not a readable NetCDF file (" + nc_strerror(rc) + ")");
+  }
+  ~NcFile() { nc_close(id_); }
+  NcFile(const NcFile&) = delete;
+  NcFile& operator=(const NcFile&) = delete;
+  int id() const { return id_; }
+  const std::string& path() const { return path_; }
+  void check(int rc, const std::string& what) const {
+    if (rc != NC_NOERR) throw Error(Exit::input, path_ + ": " + what + ": " + nc_strerror(rc));
+  }
+
+ private:
+  std::string path_;
+  int id_ = -1;
+};
+
+std::optional<std::string> text_att(int ncid, int varid, const char* name) {
+  nc_type t;
+  size_t len;
+  if (nc_inq_att(ncid, varid, name, &t, &len) != NC_NOERR || t != NC_CHAR) return std::nullopt;
+  std::string s(len, '\0');
+  if (nc_get_att_text(ncid, varid, name, s.data()) != NC_NOERR) return std::nullopt;
+  while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back())))) s.pop_back();
+  return s;
+}
+
+std::optional<std::vector<double>> num_att(int ncid, int varid, const char* name, nc_type* type = nullptr) {
+  nc_type t;
+  size_t len;
+  if (nc_inq_att(ncid, varid, name, &t, &len) != NC_NOERR || t == NC_CHAR || t == NC_STRING || len == 0)
+    return std::nullopt;
+  std::vector<double> v(len);
+  if (nc_get_att_double(ncid, varid, name, v.data()) != NC_NOERR) return std::nullopt;
+  if (type) *type = t;
+  return v;
+}
+
+bool is_numeric(nc_type t) {
+  switch (t) {
+    case NC_BYTE: case NC_UBYTE: case NC_SHORT: case NC_USHORT: case NC_INT: case NC_UINT:
+    case NC_INT64: case NC_UINT64: case NC_FLOAT: case NC_DOUBLE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::optional<double> default_fill(nc_type t) {
+  switch (t) {
+    case NC_SHORT: return NC_FILL_SHORT;
+    case NC_USHORT: return NC_FILL_USHORT;
+    case NC_INT: return NC_FILL_INT;
+    case NC_UINT: return NC_FILL_UINT;
+    case NC_FLOAT: return static_cast<double>(NC_FILL_FLOAT);
+    case NC_DOUBLE: return NC_FILL_DOUBLE;
+    default: return std::nullopt;  // NUG: no default fill for bytes; 64-bit ints not exact in double
+  }
+}
+
+enum class AxisKind { none, x, y, z, t };
+
+struct Axis {
+  AxisKind kind = AxisKind::none;
+  int dimid = -1;
+  int varid = -1;  // coordinate variable, -1 if none
+  std::string name;
+  std::size_t size = 0;
+  std::vector<double> values;
+  bool down = true;  // for Z: depth positive down
+};
+
+bool one_of(const std::string& s, std::initializer_list<const char*> list) {
+  for (const char* x : list)
+    if (s == x) return true;
+  return false;
+}
+
+AxisKind classify(int ncid, int varid, const std::string& name) {
+  if (varid < 0) return AxisKind::none;
+  std::string axis = lower(text_att(ncid, varid, "axis").value_or(""));
+  std::string units = lower(text_att(ncid, varid, "units").value_or(""));
+  std::string sn = lower(text_att(ncid, varid, "standard_name").value_or(""));
+  std::string n = lower(name);
+  if (axis == "x" || one_of(units, {"degrees_east", "degree_east", "degree_e", "degrees_e", "degreee", "degreese"}) ||
+      sn == "longitude")
+    return AxisKind::x;
+  if (axis == "y" || one_of(units, {"degrees_north", "degree_north", "degree_n", "degrees_n", "degreen", "degreesn"}) ||
+      sn == "latitude")
+    return AxisKind::y;
+  if (axis == "t" || units.find(" since ") != std::string::npos || sn == "time") return AxisKind::t;
+  if (axis == "z" || text_att(ncid, varid, "positive") || one_of(sn, {"depth", "height", "altitude"}))
+    return AxisKind::z;
+  if (units.empty()) {
+    if (one_of(n, {"lon", "longitude"})) return AxisKind::x;
+    if (one_of(n, {"lat", "latitude"})) return AxisKind::y;
+    if (one_of(n, {"depth", "z", "lev", "level"})) return AxisKind::z;
+    if (n == "time") return AxisKind::t;
+  }
+  return AxisKind::none;
+}
+
+std::vector<double> read_coord(const NcFile& f, int varid, std::size_t size, const std::string& what,
+                               std::size_t limit) {
+  check_memory(static_cast<double>(size) * sizeof(double), limit, what + " coordinates");
+  std::vector<double> v(size);
+  f.check(nc_get_var_double(f.id(), varid, v.data()), "reading " + what);
+  return v;
+}
+
+// Converts vertical coordinates to depths in metres, positive down.
+void to_depths(int ncid, Axis& a, const std::string& what) {
+  std::string units = lower(text_att(ncid, a.varid, "units").value_or("m"));
+  double scale = 1.0;
+  if (one_of(units, {"m", "meter", "meters", "metre", "metres"})) scale = 1.0;
+  else if (one_of(units, {"km", "kilometer", "kilometers", "kilometre", "kilometres"})) scale = 1000.0;
+  else if (one_of(units, {"cm", "centimeter", "centimeters"})) scale = 0.01;
+  else
+    throw Error(Exit::variable, what + ": vertical units '" + units +
+                                    "' are not a length; depth levels in metres are required");
+  auto pos = text_att(ncid, a.varid, "positive");
+  std::string sn = lower(text_att(ncid, a.varid, "standard_name").value_or(""));
+  if (pos) a.down = lower(*pos) != "up";
+  else if (sn == "height" || sn == "altitude") a.down = false;
+  else if (sn == "depth" || lower(a.name).find("depth") != std::string::npos) a.down = true;
+  else a.down = !std::all_of(a.values.begin(), a.values.end(), [](double v) { return v <= 0; });
+  for (double& v : a.values) v = (a.down ? v : -v) * scale;
+}
+
+struct Layout {
+  int varid = -1;
+  std::string name;
+  nc_type type = NC_NAT;
+  std::vector<Axis> dims;  // in the variable's dimension order
+  int x = -1, y = -1, z = -1, t = -1;  // positions in dims
+};
+
+Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
+  Layout L;
+  int ncid = f.id();
+  if (nc_inq_varid(ncid, wanted.c_str(), &L.varid) != NC_NOERR) {
+    int nvars = 0;
+    nc_inq_nvars(ncid, &nvars);
+    std::vector<std::string> names;
+    for (int v = 0; v < nvars; ++v) {
+      char nm[NC_MAX_NAME + 1];
+      nc_inq_varname(ncid, v, nm);
+      int ndims = 0;
+      nc_inq_varndims(ncid, v, &ndims);
+      if (ndims >= 2) names.push_back(nm);
+      if (L.varid < 0 && text_att(ncid, v, "standard_name").value_or("") == wanted) L.varid = v;
+    }
+    if (L.varid < 0) {
+      std::string list;
+      for (std::size_t i = 0; i < names.size() && i < 12; ++i) list += (i ? ", " : "") + names[i];
+      throw Error(Exit::variable, f.path() + ": no variable named '" + wanted + "' or with that standard_name" +
+                                      (list.empty() ? "" : " (gridded variables: " + list + ")"));
+    }
+  }
+  char nm[NC_MAX_NAME + 1];
+  nc_inq_varname(ncid, L.varid, nm);
+  L.name = nm;
+  const std::string what = f.path() + ": variable '" + L.name + "'";
+  f.check(nc_inq_vartype(ncid, L.varid, &L.type), "variable '" + L.name + "'");
+  if (!is_numeric(L.type)) throw Error(Exit::variable, what + ": not numeric (type " + std::to_string(L.type) + ")");
+  int ndims = 0;
+  nc_inq_varndims(ncid, L.varid, &ndims);
+  std::vector<int> dimids(static_cast<std::size_t>(ndims));
+  nc_inq_vardimid(ncid, L.varid, dimids.data());
+  for (int d = 0; d < ndims; ++d) {
+    Axis a;
+    a.dimid = dimids[static_cast<std::size_t>(d)];
+    char dn[NC_MAX_NAME + 1];
+    nc_inq_dim(ncid, a.dimid, dn, &a.size);
+    a.name = dn;
+    int cv = -1;
+    if (nc_inq_varid(ncid, dn, &cv) == NC_NOERR) {
+      int cnd = 0;
+      nc_inq_varndims(ncid, cv, &cnd);
+      if (cnd == 1) a.varid = cv;
+    }
+    a.kind = classify(ncid, a.varid, a.name);
+    auto pos = static_cast<int>(L.dims.size());
+    auto claim = [&](int& slot, const char* axis) {
+      if (slot >= 0)
+        throw Error(Exit::variable, what + ": two " + axis + " axes ('" + L.dims[slot].name + "' and '" + a.name + "')");
+      slot = pos;
+    };
+    switch (a.kind) {
+      case AxisKind::x: claim(L.x, "longitude"); break;
+      case AxisKind::y: claim(L.y, "latitude"); break;
+      case AxisKind::z: claim(L.z, "vertical"); break;
+      case AxisKind::t: claim(L.t, "time"); break;
+      case AxisKind::none:
+        if (a.size != 1)
+          throw Error(Exit::variable, what + ": dimension '" + a.name + "' (size " + std::to_string(a.size) +
+                                          ") is not a recognised longitude, latitude, vertical or time axis");
+    }
+    if (a.size == 0) throw Error(Exit::variable, what + ": dimension '" + a.name + "' has length 0");
+    if (a.kind != AxisKind::none && a.kind != AxisKind::t)
+      a.values = read_coord(f, a.varid, a.size, f.path() + ": axis '" + a.name + "'", limit);
+    L.dims.push_back(std::move(a));
+  }
+  if (L.x < 0 || L.y < 0)
+    throw Error(Exit::variable, what + ": needs a longitude and a latitude axis (CF units degrees_east / degrees_north)");
+  for (int p : {L.x, L.y, L.z})
+    if (p >= 0) require_monotonic(L.dims[p].values, f.path() + ": axis '" + L.dims[p].name + "'");
+  if (L.z >= 0) to_depths(ncid, L.dims[L.z], f.path() + ": axis '" + L.dims[L.z].name + "'");
+  return L;
+}
+
+}  // namespace
+
+double Unpacker::unpack(double raw) const {
+  if (std::isnan(raw)) return kNaN;
+  if (fill && raw == *fill) return kNaN;
+  for (double m : missing)
+    if (raw == m) return kNaN;
+  if (!valid_unpacked) {
+    if (valid_min && raw < *valid_min) return kNaN;
+    if (valid_max && raw > *valid_max) return kNaN;
+  }
+  double v = raw * scale + offset;
+  if (!std::isfinite(v)) return kNaN;
+  if (valid_unpacked) {
+    if (valid_min && v < *valid_min) return kNaN;
+    if (valid_max && v > *valid_max) return kNaN;
+  }
+  return v;
+}
+
+Unpacker read_unpacker(int ncid, int varid, const std::string& what) {
+  Unpacker u;
+  nc_type vt;
+  nc_inq_vartype(ncid, varid, &vt);
+  nc_type st = vt, t;
+  if (auto s = num_att(ncid, varid, "scale_factor", &t)) { u.scale = (*s)[0]; st = t; }
+  if (auto o = num_att(ncid, varid, "add_offset", &t)) { u.offset = (*o)[0]; st = t; }
+  if (!std::isfinite(u.scale) || !std::isfinite(u.offset) || u.scale == 0.0)
+    throw Error(Exit::variable, what + ": scale_factor/add_offset are not finite non-zero numbers");
+  if (auto f = num_att(ncid, varid, "_FillValue")) u.fill = (*f)[0];
+  if (auto m = num_att(ncid, varid, "missing_value")) u.missing = *m;
+  nc_type valid_type = vt;
+  if (auto r = num_att(ncid, varid, "valid_range", &t)) {
+    if (r->size() != 2) throw Error(Exit::variable, what + ": valid_range must have 2 values");
+    u.valid_min = (*r)[0];
+    u.valid_max = (*r)[1];
+    valid_type = t;
+  } else {
+    if (auto a = num_att(ncid, varid, "valid_min", &t)) { u.valid_min = (*a)[0]; valid_type = t; }
+    if (auto b = num_att(ncid, varid, "valid_max", &t)) { u.valid_max = (*b)[0]; valid_type = t; }
+  }
+  u.valid_unpacked = valid_type != vt && valid_type == st && st != vt;
+  if (!u.fill && !u.valid_min && !u.valid_max) u.fill = default_fill(vt);
+  return u;
+}
+
+Field read_field(const std::string& file, const ReadRequest& req) {
+  const std::size_t limit = req.memory_limit ? req.memory_limit : default_memory_limit();
+  NcFile f(file);
+  Layout L = inspect(f, req.variable, limit);
+  const std::string what = file + ": variable '" + L.name + "'";
+  Field out;
+  out.file = file;
+  out.variable = L.name;
+  out.units = text_att(f.id(), L.varid, "units").value_or("");
+  out.long_name = text_att(f.id(), L.varid, "long_name").value_or(L.name);
+  out.standard_name = text_att(f.id(), L.varid, "standard_name").value_or("");
+
+  const Axis& ax = L.dims[L.x];
+  const Axis& ay = L.dims[L.y];
+  Region region;
+  if (req.region) {
+    region = *req.region;
+  } else {
+    auto [lo, hi] = std::minmax_element(ax.values.begin(), ax.values.end());
+    auto [la, lb] = std::minmax_element(ay.values.begin(), ay.values.end());
+    region = Region{*lo, *la, *hi, *lb};
+    if (*hi - *lo >= 360.0) region.east = region.west + 359.999999999;
+  }
+  out.region = region;
+  AxisPick px = pick_longitudes(ax.values, region, file + ": axis '" + ax.name + "'");
+  AxisPick py = pick_latitudes(ay.values, region, file + ": axis '" + ay.name + "'");
+  out.lon = px.axis;
+  out.lat = py.axis;
+
+  // Vertical selection, shallowest first.
+  std::vector<std::size_t> zsrc;
+  if (L.z >= 0) {
+    const Axis& az = L.dims[L.z];
+    std::vector<std::size_t> order(az.size);
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return az.values[a] < az.values[b]; });
+    for (std::size_t k : order)
+      if (!req.depth_max || az.values[k] <= *req.depth_max + 1e-9) {
+        zsrc.push_back(k);
+        out.depths.push_back(az.values[k]);
+      }
+    if (zsrc.empty())
+      throw Error(Exit::selection, what + ": no layer at or above --depth-max " + std::to_string(*req.depth_max) +
+                                       " m (shallowest layer at " + std::to_string(az.values[order[0]]) + " m)");
+  } else {
+    zsrc.push_back(0);
+    out.depths.push_back(0.0);
+  }
+  if (L.t >= 0) {
+    if (req.time >= L.dims[L.t].size)
+      throw Error(Exit::selection, what + ": --time " + std::to_string(req.time) + " is out of range (axis '" +
+                                       L.dims[L.t].name + "' has " + std::to_string(L.dims[L.t].size) + " steps)");
+  } else if (req.time != 0) {
+    throw Error(Exit::selection, what + ": --time " + std::to_string(req.time) + " given but the variable has no time axis");
+  }
+  out.time = req.time;
+
+  // Contiguous runs of source longitudes (a region across the source's seam gives two).
+  struct Run { std::size_t src0, len, out0; };
+  std::vector<Run> runs;
+  for (std::size_t i = 0; i < px.source.size(); ++i) {
+    if (!runs.empty() && px.source[i] == runs.back().src0 + runs.back().len && runs.back().out0 + runs.back().len == i)
+      ++runs.back().len;
+    else
+      runs.push_back({px.source[i], 1, i});
+  }
+  auto [jlo, jhi] = std::minmax_element(py.source.begin(), py.source.end());
+  const std::size_t j0 = *jlo, nj = *jhi - *jlo + 1;
+  std::size_t max_run = 0;
+  for (const Run& r : runs) max_run = std::max(max_run, r.len);
+  const double cells = static_cast<double>(out.nx()) * static_cast<double>(out.ny()) * static_cast<double>(zsrc.size());
+  check_memory(cells * sizeof(double) + static_cast<double>(nj) * static_cast<double>(max_run) * sizeof(double),
+               limit, what + " (" + std::to_string(out.nx()) + " x " + std::to_string(out.ny()) + " x " +
+                          std::to_string(zsrc.size()) + " cells)");
+  out.values.assign(static_cast<std::size_t>(cells), kNaN);
+
+  Unpacker u = read_unpacker(f.id(), L.varid, what);
+  // Row j of the output reads source row py.source[j]; build the inverse map.
+  std::vector<std::ptrdiff_t> out_row(nj, -1);
+  for (std::size_t j = 0; j < py.source.size(); ++j) out_row[py.source[j] - j0] = static_cast<std::ptrdiff_t>(j);
+
+  const std::size_t nd = L.dims.size();
+  std::vector<size_t> start(nd, 0), count(nd, 1);
+  std::vector<double> buf;
+  for (std::size_t k = 0; k < zsrc.size(); ++k) {
+    for (const Run& r : runs) {
+      for (std::size_t d = 0; d < nd; ++d) {
+        start[d] = 0;
+        count[d] = 1;
+      }
+      if (L.t >= 0) start[L.t] = req.time;
+      if (L.z >= 0) start[L.z] = zsrc[k];
+      start[L.y] = j0;
+      count[L.y] = nj;
+      start[L.x] = r.src0;
+      count[L.x] = r.len;
+      buf.resize(nj * r.len);
+      int rc = nc_get_vara_double(f.id(), L.varid, start.data(), count.data(), buf.data());
+      if (rc != NC_NOERR && rc != NC_ERANGE)
+        throw Error(Exit::input, what + ": reading layer " + std::to_string(k) + " failed: " + nc_strerror(rc) +
+                                     " (truncated or corrupt file?)");
+      const bool x_fastest = L.x > L.y;  // C order: the later dimension varies fastest
+      for (std::size_t jj = 0; jj < nj; ++jj) {
+        std::ptrdiff_t j = out_row[jj];
+        if (j < 0) continue;
+        double* dst = &out.values[(k * out.ny() + static_cast<std::size_t>(j)) * out.nx() + r.out0];
+        for (std::size_t ii = 0; ii < r.len; ++ii)
+          dst[ii] = u.unpack(x_fastest ? buf[jj * r.len + ii] : buf[ii * nj + jj]);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<double> read_layer_depths(const std::string& file, const std::string& variable) {
+  NcFile f(file);
+  const std::size_t limit = default_memory_limit();
+  if (!variable.empty()) {
+    Layout L = inspect(f, variable, limit);
+    if (L.z < 0) throw Error(Exit::variable, file + ": variable '" + L.name + "' has no vertical axis");
+    auto v = L.dims[L.z].values;
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+  int ndims = 0;
+  nc_inq_ndims(f.id(), &ndims);
+  std::vector<Axis> found;
+  for (int d = 0; d < ndims; ++d) {
+    char dn[NC_MAX_NAME + 1];
+    size_t len;
+    nc_inq_dim(f.id(), d, dn, &len);
+    int cv;
+    if (nc_inq_varid(f.id(), dn, &cv) != NC_NOERR) continue;
+    int cnd = 0;
+    nc_inq_varndims(f.id(), cv, &cnd);
+    if (cnd != 1 || classify(f.id(), cv, dn) != AxisKind::z) continue;
+    Axis a;
+    a.varid = cv;
+    a.name = dn;
+    a.size = len;
+    a.values = read_coord(f, cv, len, file + ": axis '" + a.name + "'", limit);
+    found.push_back(std::move(a));
+  }
+  if (found.empty()) throw Error(Exit::variable, file + ": no vertical axis (CF 'positive' or axis=\"Z\") found");
+  if (found.size() > 1)
+    throw Error(Exit::variable, file + ": several vertical axes ('" + found[0].name + "', '" + found[1].name +
+                                    "'); choose one with --var");
+  Axis& a = found[0];
+  require_monotonic(a.values, file + ": axis '" + a.name + "'");
+  to_depths(f.id(), a, file + ": axis '" + a.name + "'");
+  std::sort(a.values.begin(), a.values.end());
+  return a.values;
+}
+
+std::size_t default_memory_limit() {
+  long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || size <= 0) return std::size_t{4} << 30;
+  return static_cast<std::size_t>(pages) * static_cast<std::size_t>(size) / 2;
+}
+
+std::size_t parse_bytes(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw Error(Exit::usage, "--memory-limit '" + text + "': expected a size such as 512M or 2G");
+  }
+  std::string unit = lower(text.substr(used));
+  double mul = 1;
+  if (unit.empty() || unit == "b") mul = 1;
+  else if (unit == "k" || unit == "kib" || unit == "kb") mul = 1024.0;
+  else if (unit == "m" || unit == "mib" || unit == "mb") mul = 1024.0 * 1024;
+  else if (unit == "g" || unit == "gib" || unit == "gb") mul = 1024.0 * 1024 * 1024;
+  else if (unit == "t" || unit == "tib" || unit == "tb") mul = 1024.0 * 1024 * 1024 * 1024;
+  else throw Error(Exit::usage, "--memory-limit '" + text + "': unknown unit '" + unit + "'");
+  if (!(v > 0)) throw Error(Exit::usage, "--memory-limit '" + text + "': must be positive");
+  return static_cast<std::size_t>(v * mul);
+}
+
+std::string human_bytes(double b) {
+  const char* units[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB"};
+  int u = 0;
+  while (b >= 1024.0 && u < 5) {
+    b /= 1024.0;
+    ++u;
+  }
+  std::ostringstream s;
+  s.precision(u ? 3 : 0);
+  s << std::fixed << b << " " << units[u];
+  return s.str();
+}
+
+void check_memory(double bytes, std::size_t limit, const std::string& what) {
+  if (bytes > static_cast<double>(limit))
+    throw Error(Exit::memory, what + ": needs " + human_bytes(bytes) + ", more than the memory limit of " +
+                                  human_bytes(static_cast<double>(limit)) + " (raise it with --memory-limit)");
+}
+
+}  // namespace ocast

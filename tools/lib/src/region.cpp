@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+#include "ocast/region.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "ocast/error.hpp"
+
+namespace ocast {
+namespace {
+constexpr double kEps = 1e-9;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+double normalize180(double lon) {
+  double x = std::fmod(lon + 180.0, 360.0);
+  if (x < 0) x += 360.0;
+  return x - 180.0;
+}
+
+// Builds the regular axis formed by values (already in output order); throws if uneven.
+RegularAxis regular(const std::vector<double>& values, double fallback_step, const std::string& what) {
+  RegularAxis a;
+  a.count = values.size();
+  a.first = values.front();
+  a.step = values.size() > 1 ? (values.back() - values.front()) / static_cast<double>(values.size() - 1)
+                             : fallback_step;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    double err = std::fabs(values[i] - a.value(i));
+    if (err > 1e-6 * std::fabs(a.step) + kEps)
+      throw Error(Exit::variable, what + ": cell centres are not evenly spaced (value " + fmt(values[i]) +
+                                      " at index " + std::to_string(i) + ", expected " + fmt(a.value(i)) +
+                                      "); a regular grid is required");
+  }
+  return a;
+}
+
+double mean_spacing(const std::vector<double>& c) {
+  return c.size() > 1 ? std::fabs(c.back() - c.front()) / static_cast<double>(c.size() - 1) : 0.0;
+}
+}  // namespace
+
+Region Region::parse(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      double x = std::stod(item, &used);
+      while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+      if (used != item.size() || !std::isfinite(x)) throw std::invalid_argument(item);
+      v.push_back(x);
+    } catch (const std::exception&) {
+      throw Error(Exit::usage, "--region '" + text + "': '" + item + "' is not a number (expected W,S,E,N in degrees)");
+    }
+  }
+  if (v.size() != 4) throw Error(Exit::usage, "--region '" + text + "': expected 4 numbers W,S,E,N");
+  Region r{v[0], v[1], v[2], v[3]};
+  if (r.south < -90 || r.north > 90 || r.south > r.north)
+    throw Error(Exit::usage, "--region '" + text + "': need -90 <= S <= N <= 90");
+  if (r.west < -360 || r.west > 360 || r.east < -360 || r.east > 360)
+    throw Error(Exit::usage, "--region '" + text + "': longitudes must lie in [-360, 360]");
+  return r;
+}
+
+double Region::width() const {
+  double w = east - west;
+  if (w >= 360.0 - kEps) return 360.0;
+  if (w < 0) w += 360.0;  // crosses the antimeridian
+  return w;
+}
+
+double Region::offset(double lon) const {
+  double d = std::fmod(lon - west, 360.0);
+  if (d < 0) d += 360.0;
+  if (d >= 360.0 - kEps) d = 0.0;  // lon == west modulo 360, up to rounding
+  return d;
+}
+
+bool Region::contains_lon(double lon) const {
+  return width() >= 360.0 || offset(lon) <= width() + kEps;
+}
+
+bool Region::contains_lat(double lat) const { return lat >= south - kEps && lat <= north + kEps; }
+
+std::string Region::str() const { return fmt(west) + "," + fmt(south) + "," + fmt(east) + "," + fmt(north); }
+
+void require_monotonic(const std::vector<double>& v, const std::string& what) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw Error(Exit::variable, what + ": value at index " + std::to_string(i) + " is not finite");
+  if (v.size() < 2) return;
+  bool up = v[1] > v[0];
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    bool ok = up ? v[i] > v[i - 1] : v[i] < v[i - 1];
+    if (!ok)
+      throw Error(Exit::variable, what + ": axis is not strictly monotonic (value " + fmt(v[i]) + " at index " +
+                                      std::to_string(i) + " after " + fmt(v[i - 1]) + ")");
+  }
+}
+
+AxisPick pick_longitudes(const std::vector<double>& c, const Region& region, const std::string& what) {
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (region.contains_lon(c[i])) idx.push_back(i);
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](std::size_t a, std::size_t b) { return region.offset(c[a]) < region.offset(c[b]); });
+  AxisPick p;
+  std::vector<double> out;
+  for (std::size_t i : idx) {
+    double d = region.offset(c[i]);
+    if (!out.empty() && std::fabs(region.west + d - out.back()) < 1e-7) continue;  // same meridian twice
+    p.source.push_back(i);
+    out.push_back(region.west + d);
+  }
+  if (out.empty())
+    throw Error(Exit::selection, what + ": region " + region.str() + " contains no longitude cell centre (axis " +
+                                     fmt(c.front()) + " .. " + fmt(c.back()) + ")");
+  double shift = normalize180(out.front()) - out.front();
+  for (double& x : out) x += shift;
+  p.axis = regular(out, mean_spacing(c), what);
+  return p;
+}
+
+AxisPick pick_latitudes(const std::vector<double>& c, const Region& region, const std::string& what) {
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (region.contains_lat(c[i])) idx.push_back(i);
+  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return c[a] > c[b]; });
+  if (idx.empty())
+    throw Error(Exit::selection, what + ": region " + region.str() + " contains no latitude cell centre (axis " +
+                                     fmt(c.front()) + " .. " + fmt(c.back()) + ")");
+  AxisPick p;
+  p.source = idx;
+  std::vector<double> out;
+  for (std::size_t i : idx) out.push_back(c[i]);
+  p.axis = regular(out, -mean_spacing(c), what);
+  return p;
+}
+
+}  // namespace ocast
