@@ -21,7 +21,7 @@ target_link_libraries(ocast_format PUBLIC nlohmann_json::nlohmann_json valijson)
 
 # ocast_core: the preprocessing work (netCDF, GDAL, OpenImageIO).
 add_library(ocast_core STATIC
-  lib/src/cf.cpp lib/src/io.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
+  lib/src/cf.cpp lib/src/nc3_size.cpp lib/src/io.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
   lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp)
 target_link_libraries(ocast_core PUBLIC ocast_format CLI11::CLI11 netCDF::netcdf GDAL::GDAL
                       PkgConfig::OIIO OpenSSL::Crypto)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -14,6 +15,9 @@
 #include "ocast/error.hpp"
 
 namespace ocast {
+
+std::optional<std::uint64_t> classic_expected_size(const std::string& file);  // nc3_size.cpp
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -31,6 +35,15 @@ class NcFile {
     int rc = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (rc != NC_NOERR)
       throw Error(Exit::input, path + ": not a readable NetCDF file (" + nc_strerror(rc) + ")");
+    if (auto expected = classic_expected_size(path)) {
+      std::error_code ec;
+      auto actual = std::filesystem::file_size(path, ec);
+      if (!ec && actual < *expected) {
+        nc_close(id_);
+        throw Error(Exit::input, path + ": truncated: its header describes " + std::to_string(*expected) +
+                                     " bytes but the file has " + std::to_string(actual));
+      }
+    }
   }
   ~NcFile() { nc_close(id_); }
   NcFile(const NcFile&) = delete;
@@ -328,8 +341,8 @@ Field read_field(const std::string& file, const ReadRequest& req) {
         out.depths.push_back(az.values[k]);
       }
     if (zsrc.empty())
-      throw Error(Exit::selection, what + ": no layer at or above --depth-max " + std::to_string(*req.depth_max) +
-                                       " m (shallowest layer at " + std::to_string(az.values[order[0]]) + " m)");
+      throw Error(Exit::selection, what + ": no layer at or above --depth-max " + num(*req.depth_max) +
+                                       " m (shallowest layer at " + num(az.values[order[0]]) + " m)");
   } else {
     zsrc.push_back(0);
     out.depths.push_back(0.0);
@@ -474,7 +487,7 @@ std::string human_bytes(double b) {
     ++u;
   }
   std::ostringstream s;
-  s.precision(u ? 3 : 0);
+  s.precision(u ? 1 : 0);
   s << std::fixed << b << " " << units[u];
   return s.str();
 }

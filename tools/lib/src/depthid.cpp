@@ -37,13 +37,13 @@ json run_depthid(const DepthIdOptions& o) {
   for (double d : all)
     if (!o.depth_max || d <= *o.depth_max + 1e-9) depths.push_back(d);
   if (depths.empty())
-    throw Error(Exit::selection, o.input + ": no layer at or above --depth-max " + std::to_string(*o.depth_max) + " m");
+    throw Error(Exit::selection, o.input + ": no layer at or above --depth-max " + num(*o.depth_max) + " m");
   if (depths.size() > 256)
     throw Error(Exit::selection, o.input + ": " + std::to_string(depths.size()) +
                                      " layers; the R channel holds at most 256 (use --depth-max)");
   if (depths.front() < 0)
     throw Error(Exit::variable, o.input + ": the shallowest layer lies above the sea surface (" +
-                                    std::to_string(depths.front()) + " m)");
+                                    num(depths.front()) + " m)");
   if (!(o.resolution > 0)) throw Error(Exit::usage, "--resolution must be positive");
   const double depth_max = o.depth_max.value_or(depths.back());
   double max_interval = 0;
@@ -51,8 +51,8 @@ json run_depthid(const DepthIdOptions& o) {
   const double unit = max_interval * 10.0 <= 65535.0 ? 0.1 : 1.0;  // decimetres unless an interval exceeds 6553.5 m
   std::size_t width = 0;
   if (depth_max / o.resolution + 1 > 16384)
-    throw Error(Exit::selection, o.input + ": depth range " + std::to_string(depth_max) + " m at --resolution " +
-                                     std::to_string(o.resolution) + " m needs more than 16384 texels; raise --resolution");
+    throw Error(Exit::selection, o.input + ": depth range " + num(depth_max) + " m at --resolution " +
+                                     num(o.resolution) + " m needs more than 16384 texels; raise --resolution");
   std::vector<std::uint8_t> px = depthid_texels(depths, depth_max, o.resolution, unit, &width);
   std::filesystem::path out(o.out);
   AtomicFile png(out);

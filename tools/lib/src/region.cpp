@@ -12,13 +12,6 @@ namespace ocast {
 namespace {
 constexpr double kEps = 1e-9;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 double normalize180(double lon) {
   double x = std::fmod(lon + 180.0, 360.0);
   if (x < 0) x += 360.0;
@@ -35,8 +28,8 @@ RegularAxis regular(const std::vector<double>& values, double fallback_step, con
   for (std::size_t i = 0; i < values.size(); ++i) {
     double err = std::fabs(values[i] - a.value(i));
     if (err > 1e-6 * std::fabs(a.step) + kEps)
-      throw Error(Exit::variable, what + ": cell centres are not evenly spaced (value " + fmt(values[i]) +
-                                      " at index " + std::to_string(i) + ", expected " + fmt(a.value(i)) +
+      throw Error(Exit::variable, what + ": cell centres are not evenly spaced (value " + num(values[i]) +
+                                      " at index " + std::to_string(i) + ", expected " + num(a.value(i)) +
                                       "); a regular grid is required");
   }
   return a;
@@ -91,7 +84,7 @@ bool Region::contains_lon(double lon) const {
 
 bool Region::contains_lat(double lat) const { return lat >= south - kEps && lat <= north + kEps; }
 
-std::string Region::str() const { return fmt(west) + "," + fmt(south) + "," + fmt(east) + "," + fmt(north); }
+std::string Region::str() const { return num(west) + "," + num(south) + "," + num(east) + "," + num(north); }
 
 void require_monotonic(const std::vector<double>& v, const std::string& what) {
   for (std::size_t i = 0; i < v.size(); ++i)
@@ -102,8 +95,8 @@ void require_monotonic(const std::vector<double>& v, const std::string& what) {
   for (std::size_t i = 1; i < v.size(); ++i) {
     bool ok = up ? v[i] > v[i - 1] : v[i] < v[i - 1];
     if (!ok)
-      throw Error(Exit::variable, what + ": axis is not strictly monotonic (value " + fmt(v[i]) + " at index " +
-                                      std::to_string(i) + " after " + fmt(v[i - 1]) + ")");
+      throw Error(Exit::variable, what + ": axis is not strictly monotonic (value " + num(v[i]) + " at index " +
+                                      std::to_string(i) + " after " + num(v[i - 1]) + ")");
   }
 }
 
@@ -123,7 +116,7 @@ AxisPick pick_longitudes(const std::vector<double>& c, const Region& region, con
   }
   if (out.empty())
     throw Error(Exit::selection, what + ": region " + region.str() + " contains no longitude cell centre (axis " +
-                                     fmt(c.front()) + " .. " + fmt(c.back()) + ")");
+                                     num(c.front()) + " .. " + num(c.back()) + ")");
   double shift = normalize180(out.front()) - out.front();
   for (double& x : out) x += shift;
   p.axis = regular(out, mean_spacing(c), what);
@@ -137,7 +130,7 @@ AxisPick pick_latitudes(const std::vector<double>& c, const Region& region, cons
   std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return c[a] > c[b]; });
   if (idx.empty())
     throw Error(Exit::selection, what + ": region " + region.str() + " contains no latitude cell centre (axis " +
-                                     fmt(c.front()) + " .. " + fmt(c.back()) + ")");
+                                     num(c.front()) + " .. " + num(c.back()) + ")");
   AxisPick p;
   p.source = idx;
   std::vector<double> out;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Error type and the documented exit codes shared by every OceanCast tool.
 #pragma once
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,14 @@ enum class Exit : int {
   output = 7,     // an output file cannot be written
   descriptor = 8, // a descriptor or manifest is invalid, of an unknown version or inconsistent
 };
+
+// A number as people write it in messages: up to 10 significant digits, no trailing zeros.
+inline std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
 
 class Error : public std::runtime_error {
  public:

@@ -1,0 +1,31 @@
+# SPDX-License-Identifier: MIT
+# Shared helpers for the integration tests; sourced by tests/cli/*.sh.
+set -euo pipefail
+: "${OCAST_BIN:?}" "${OCAST_WORK:?}"
+export PATH="$OCAST_BIN:$OCAST_TEST_BIN:$PATH"
+SYNTH="$OCAST_WORK/synth"
+T="$OCAST_WORK/$(basename "$0" .sh)"
+rm -rf "$T"
+mkdir -p "$T"
+cd "$T"
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# expect_fail CODE FRAGMENT OUTPUT -- COMMAND...: the command exits CODE, prints exactly one
+# line on stderr containing FRAGMENT, and leaves neither OUTPUT, OUTPUT.json nor a temporary file.
+expect_fail() {
+  local code=$1 fragment=$2 out=$3
+  shift 4
+  local rc=0
+  "$@" 2>"$T/stderr" >/dev/null || rc=$?
+  [ "$rc" -eq "$code" ] || fail "$* exited $rc, expected $code; stderr: $(cat "$T/stderr")"
+  grep -qF -- "$fragment" "$T/stderr" || fail "$*: stderr lacks '$fragment': $(cat "$T/stderr")"
+  [ "$(wc -l <"$T/stderr")" -eq 1 ] || fail "$*: expected one line on stderr, got: $(cat "$T/stderr")"
+  [ ! -e "$out" ] || fail "$*: left $out behind"
+  [ ! -e "$out.json" ] || fail "$*: left $out.json behind"
+  if ls -a "$(dirname "$out")" | grep -q '\.tmp[0-9]'; then fail "$*: left a temporary file"; fi
+  echo "ok: exit $code, '$(cat "$T/stderr")'"
+}
+
+# json_get FILE EXPR: evaluates a Python expression over the parsed document d.
+json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(($2))" "$1"; }

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "ocast/tools.hpp"
+
+using namespace ocast;
+
+namespace {
+// 10^6 salinity-like values: mean 34.5, std 0.3, negatively skewed (a reflected gamma).
+std::vector<double> salinity_like() {
+  std::mt19937_64 rng(42);
+  std::gamma_distribution<double> g(2.0, 1.0);  // skewness 2/sqrt(2) = 1.414
+  std::vector<double> v(1000000);
+  for (double& x : v) x = 34.5 - 0.3 * (g(rng) - 2.0) / std::sqrt(2.0);
+  return v;
+}
+
+struct Reference {
+  long double mean, std, skew;
+};
+// Independent check: plain two-pass central moments in long double.
+Reference two_pass(const std::vector<double>& v) {
+  long double s = 0;
+  for (double x : v) s += x;
+  const long double n = static_cast<long double>(v.size()), mean = s / n;
+  long double m2 = 0, m3 = 0;
+  for (double x : v) {
+    long double d = x - mean;
+    m2 += d * d;
+    m3 += d * d * d;
+  }
+  m2 /= n;
+  m3 /= n;
+  return {mean, std::sqrt(m2), m3 / std::pow(m2, 1.5L)};
+}
+}  // namespace
+
+TEST(Stats, MatchesIndependentTwoPassTo1e9) {
+  auto v = salinity_like();
+  Summary s = summarize(v);
+  Reference r = two_pass(v);
+  EXPECT_NEAR(s.mean, static_cast<double>(r.mean), 1e-9 * std::fabs(static_cast<double>(r.mean)));
+  EXPECT_NEAR(s.std, static_cast<double>(r.std), 1e-9 * static_cast<double>(r.std));
+  EXPECT_NEAR(s.skewness, static_cast<double>(r.skew), 1e-9 * std::fabs(static_cast<double>(r.skew)));
+  EXPECT_NEAR(s.mean, 34.5, 0.01);
+  EXPECT_NEAR(s.std, 0.3, 0.01);
+  EXPECT_LT(s.skewness, -1.3);
+  std::printf("ocast summarize: mean %.12f std %.12f skewness %.12f (two-pass long double: %.12Lf %.12Lf %.12Lf)\n",
+              s.mean, s.std, s.skewness, r.mean, r.std, r.skew);
+}
+
+TEST(Stats, Float32RawMomentsAreFarOff) {
+  // What the paper's formula (4) computes when done naively in float: E[X^3] - 3 mu E[X^2] + 2 mu^3.
+  auto v = salinity_like();
+  float s1 = 0, s2 = 0, s3 = 0;
+  for (double xd : v) {
+    float x = static_cast<float>(xd);
+    s1 += x;
+    s2 += x * x;
+    s3 += x * x * x;
+  }
+  const float n = static_cast<float>(v.size());
+  float mu = s1 / n, e2 = s2 / n, e3 = s3 / n;
+  float var = e2 - mu * mu;
+  float skew_f32 = (e3 - 3 * mu * e2 + 2 * mu * mu * mu) / std::pow(var, 1.5f);
+  Reference r = two_pass(v);
+  double rel = std::fabs((skew_f32 - static_cast<double>(r.skew)) / static_cast<double>(r.skew));
+  std::printf("float32 raw moments: skewness %g (true %.6Lf), variance %g (true %.6Lf): relative skewness error %g\n",
+              static_cast<double>(skew_f32), r.skew, static_cast<double>(var), r.std * r.std, rel);
+  EXPECT_TRUE(!(rel < 0.5)) << "float32 raw moments should be badly off (or NaN)";
+  // Raw moments in double with the misprinted last term (2 mu^2 instead of 2 mu^3) are off too.
+  double d1 = 0, d2 = 0, d3 = 0;
+  for (double x : v) {
+    d1 += x;
+    d2 += x * x;
+    d3 += x * x * x;
+  }
+  double m = d1 / 1e6, E2 = d2 / 1e6, E3 = d3 / 1e6, sd = std::sqrt(E2 - m * m);
+  double misprint = (E3 - 3 * m * E2 + 2 * m * m) / (sd * sd * sd);
+  EXPECT_GT(std::fabs(misprint - static_cast<double>(r.skew)), 1e3);
+}
+
+TEST(Stats, PercentilesInterpolate) {
+  std::vector<double> v = {1, 2, 3, 4};
+  EXPECT_DOUBLE_EQ(percentile_sorted(v, 50), 2.5);
+  EXPECT_DOUBLE_EQ(percentile_sorted(v, 0), 1);
+  EXPECT_DOUBLE_EQ(percentile_sorted(v, 100), 4);
+  EXPECT_DOUBLE_EQ(percentile_sorted(v, 25), 1.75);
+}
+
+TEST(Nonlinear, FactorFollowsThePapersSignRule) {
+  EXPECT_EQ(choose_nonlinear_factor(0.0), 1.0);
+  EXPECT_GT(choose_nonlinear_factor(-0.5), 1.0);
+  EXPECT_LT(choose_nonlinear_factor(0.5), 1.0);
+  EXPECT_GT(choose_nonlinear_factor(0.5), 0.0);
+  EXPECT_NEAR(choose_nonlinear_factor(-1.64), 4.0, 0.25);  // the paper's temperature
+  EXPECT_NEAR(choose_nonlinear_factor(-3.0), 6.0, 0.2);    // the paper's salinity
+  EXPECT_LE(choose_nonlinear_factor(-100), 32.0);
+  EXPECT_NEAR(choose_nonlinear_factor(-1e-6), 1.0, 1e-5);  // continuous at 0
+}
+
+TEST(Nonlinear, MapIsExactAtOneAndStableNearIt) {
+  for (double v : {0.0, 0.25, 0.5, 1.0}) {
+    EXPECT_EQ(nonlinear_map(v, 1.0), v);
+    EXPECT_NEAR(nonlinear_map(v, 1.0 + 1e-10), v, 1e-9);  // no 0/0 blow-up
+  }
+  EXPECT_NEAR(nonlinear_map(0.5, 4.0), (2.0 - 1) / 3.0, 1e-15);
+  EXPECT_DOUBLE_EQ(nonlinear_map(1.0, 6.0), 1.0);
+  EXPECT_DOUBLE_EQ(nonlinear_map(0.0, 0.2), 0.0);
+  EXPECT_GT(nonlinear_map(0.5, 0.2), 0.5);  // L < 1 is concave
+}
+
+TEST(DepthId, TexelsOfHycomLevels) {
+  std::vector<double> levels = {0, 2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 35, 40, 45, 50, 60, 70, 80, 90, 100,
+                                125, 150, 200, 250, 300, 350, 400, 500, 600, 700, 800, 900, 1000, 1250, 1500,
+                                2000, 2500, 3000, 4000, 5000};
+  std::size_t w = 0;
+  auto px = depthid_texels(levels, 5000, 1.0, 0.1, &w);
+  ASSERT_EQ(w, 5001u);
+  auto R = [&](std::size_t t) { return px[t * 3]; };
+  auto I = [&](std::size_t t) { return (px[t * 3 + 1] << 8 | px[t * 3 + 2]) * 0.1; };
+  EXPECT_EQ(R(0), 0);
+  EXPECT_DOUBLE_EQ(I(0), 2.0);
+  EXPECT_EQ(R(1), 0);
+  EXPECT_EQ(R(2), 1);  // at 2 m the layer at or above is layer 1
+  EXPECT_EQ(R(14), 6);
+  EXPECT_DOUBLE_EQ(I(14), 3.0);  // 12 -> 15
+  EXPECT_EQ(R(15), 7);
+  EXPECT_DOUBLE_EQ(I(15), 5.0);  // 15 -> 20
+  EXPECT_EQ(R(4999), 38);
+  EXPECT_DOUBLE_EQ(I(4999), 1000.0);
+  EXPECT_EQ(R(5000), 39);
+  EXPECT_DOUBLE_EQ(I(5000), 1000.0);  // below the deepest layer the last interval repeats
+  auto coarse = depthid_texels(levels, 300, 10.0, 0.1, &w);
+  EXPECT_EQ(w, 31u);
+  EXPECT_EQ(coarse[30 * 3], 24);  // 300 m is layer 24
+}

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// Expected size of a classic-format NetCDF file (CDF-1, CDF-2, CDF-5), read from its header.
+// netCDF-C reads past the end of a truncated classic file without an error (it returns
+// zeros), so the reader compares this size with the file's before trusting any data.
+#include <cstdint>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ocast {
+namespace {
+
+class Header {
+ public:
+  explicit Header(std::ifstream& in) : in_(in) {}
+  bool ok() const { return ok_; }
+  std::uint64_t u32() { return be(4); }
+  std::uint64_t non_neg() { return be(cdf5_ ? 8 : 4); }
+  std::uint64_t offset() { return be(version_ == 1 ? 4 : 8); }
+  void skip(std::uint64_t n) {
+    in_.seekg(static_cast<std::streamoff>(n), std::ios::cur);
+    ok_ = ok_ && in_.good();
+  }
+  void name() { skip(pad4(non_neg())); }
+  void set_version(int v) {
+    version_ = v;
+    cdf5_ = v == 5;
+  }
+  void attributes() {
+    std::uint64_t tag = u32(), n = non_neg();
+    if (tag == 0 && n == 0) return;
+    for (std::uint64_t i = 0; i < n && ok_; ++i) {
+      name();
+      std::uint64_t type = u32(), count = non_neg();
+      skip(pad4(count * type_size(type)));
+    }
+  }
+  static std::uint64_t pad4(std::uint64_t n) { return (n + 3) / 4 * 4; }
+  static std::uint64_t type_size(std::uint64_t t) {
+    switch (t) {
+      case 1: case 2: case 7: return 1;   // byte, char, ubyte
+      case 3: case 8: return 2;           // short, ushort
+      case 4: case 5: case 9: return 4;   // int, float, uint
+      case 6: case 10: case 11: return 8; // double, int64, uint64
+      default: return 0;
+    }
+  }
+
+ private:
+  std::uint64_t be(int bytes) {
+    unsigned char b[8] = {0};
+    in_.read(reinterpret_cast<char*>(b), bytes);
+    ok_ = ok_ && in_.good();
+    std::uint64_t v = 0;
+    for (int i = 0; i < bytes; ++i) v = v << 8 | b[i];
+    return v;
+  }
+  std::ifstream& in_;
+  bool ok_ = true, cdf5_ = false;
+  int version_ = 1;
+};
+
+}  // namespace
+
+// Returns the byte size the header implies, or nullopt when the file is not classic
+// format or its header cannot be parsed (netCDF-C will then report the problem itself).
+std::optional<std::uint64_t> classic_expected_size(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  char magic[4];
+  if (!in.read(magic, 4) || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return std::nullopt;
+  if (magic[3] != 1 && magic[3] != 2 && magic[3] != 5) return std::nullopt;
+  Header h(in);
+  h.set_version(magic[3]);
+  std::uint64_t numrecs = h.non_neg();
+  if (numrecs == (magic[3] == 5 ? UINT64_MAX : 0xFFFFFFFFull)) return std::nullopt;  // streaming
+  std::vector<std::uint64_t> dims;
+  std::uint64_t tag = h.u32(), n = h.non_neg();
+  if (tag != 0 || n != 0)
+    for (std::uint64_t i = 0; i < n && h.ok(); ++i) {
+      h.name();
+      dims.push_back(h.non_neg());
+    }
+  h.attributes();
+  struct Var {
+    bool record;
+    std::uint64_t size, begin;  // size: whole variable, or one record of it
+  };
+  std::vector<Var> vars;
+  tag = h.u32();
+  n = h.non_neg();
+  if (tag != 0 || n != 0)
+    for (std::uint64_t i = 0; i < n && h.ok(); ++i) {
+      h.name();
+      std::uint64_t ndims = h.non_neg();
+      Var v{false, 1, 0};
+      for (std::uint64_t d = 0; d < ndims && h.ok(); ++d) {
+        std::uint64_t id = h.non_neg();
+        if (id >= dims.size()) return std::nullopt;
+        if (d == 0 && dims[id] == 0) v.record = true;
+        else v.size *= dims[id];
+      }
+      h.attributes();
+      v.size *= Header::type_size(h.u32());
+      h.non_neg();  // vsize: capped for large variables, so recomputed above
+      v.begin = h.offset();
+      vars.push_back(v);
+    }
+  if (!h.ok()) return std::nullopt;
+  std::uint64_t recsize = 0, nrecvars = 0;
+  for (const Var& v : vars)
+    if (v.record) {
+      recsize += Header::pad4(v.size);
+      ++nrecvars;
+    }
+  if (nrecvars == 1)
+    for (const Var& v : vars)
+      if (v.record) recsize = v.size;  // a single record variable is not padded
+  std::uint64_t end = static_cast<std::uint64_t>(in.tellg());
+  for (const Var& v : vars) {
+    std::uint64_t e = v.record ? (numrecs ? v.begin + (numrecs - 1) * recsize + v.size : v.begin) : v.begin + v.size;
+    end = std::max(end, e);
+  }
+  return end;
+}
+
+}  // namespace ocast
