@@ -19,6 +19,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(OpenSSL REQUIRED)
 find_package(valijson REQUIRED)
+find_package(CGAL REQUIRED)
 
 enable_testing()
 add_subdirectory(tools)

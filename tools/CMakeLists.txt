@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Schemas compiled into the binaries, so validation needs no files at run time.
-set(OCAST_SCHEMAS common pack depthid dem stats scene)
+set(OCAST_SCHEMAS common pack depthid dem stats proxy scene)
 set(schema_files)
 foreach(s IN LISTS OCAST_SCHEMAS)
   list(APPEND schema_files ${CMAKE_SOURCE_DIR}/schemas/${s}.schema.json)
@@ -22,13 +22,13 @@ target_link_libraries(ocast_format PUBLIC nlohmann_json::nlohmann_json valijson)
 # ocast_core: the preprocessing work (netCDF, GDAL, OpenImageIO).
 add_library(ocast_core STATIC
   lib/src/cf.cpp lib/src/nc3_size.cpp lib/src/io.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
-  lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp)
+  lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp lib/src/proxy.cpp)
 target_link_libraries(ocast_core PUBLIC ocast_format CLI11::CLI11 netCDF::netcdf GDAL::GDAL
-                      PkgConfig::OIIO OpenSSL::Crypto)
+                      PkgConfig::OIIO OpenSSL::Crypto CGAL::CGAL)
 target_compile_definitions(ocast_core PRIVATE OCAST_VERSION="${PROJECT_VERSION}")
 
-foreach(tool pack depthid dem stats manifest synth)
+foreach(tool pack depthid dem stats manifest synth proxy)
   add_executable(ocast-${tool} ocast-${tool}/main.cpp)
   target_link_libraries(ocast-${tool} PRIVATE ocast_core)
 endforeach()
-install(TARGETS ocast-pack ocast-depthid ocast-dem ocast-stats ocast-manifest ocast-synth)
+install(TARGETS ocast-pack ocast-depthid ocast-dem ocast-stats ocast-manifest ocast-synth ocast-proxy)

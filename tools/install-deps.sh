@@ -20,17 +20,35 @@ PKGS=(
   python3
 )
 
+# Natural Earth land polygons (TopoJSON) from the npm package world-atlas, for the proxy tests
+# and the examples: installed under /usr/local/share/oceancast/world-atlas.
+WORLD_ATLAS_VERSION=2.0.2
+WORLD_ATLAS_DIR=/usr/local/share/oceancast/world-atlas
+install_world_atlas() {
+  [ -f "$WORLD_ATLAS_DIR/land-10m.json" ] && return 0
+  command -v npm >/dev/null || { echo "install-deps: npm is needed for world-atlas" >&2; return 1; }
+  local tmp
+  tmp=$(mktemp -d)
+  (cd "$tmp" && npm pack --silent "world-atlas@$WORLD_ATLAS_VERSION" >/dev/null && tar xzf "world-atlas-$WORLD_ATLAS_VERSION.tgz")
+  $SUDO mkdir -p "$WORLD_ATLAS_DIR"
+  $SUDO cp "$tmp/package/land-10m.json" "$tmp/package/land-50m.json" "$tmp/package/LICENSE" "$WORLD_ATLAS_DIR/"
+  rm -rf "$tmp"
+  echo "install-deps: world-atlas $WORLD_ATLAS_VERSION in $WORLD_ATLAS_DIR"
+}
+
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#PKGS[@]} packages present"
-  exit 0
-fi
-echo "install-deps: installing ${missing[*]}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO=sudo
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+command -v npm >/dev/null || missing+=(npm)
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PKGS[@]} packages present"
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+install_world_atlas

@@ -7,8 +7,12 @@ ocast-pack "$H" --var salinity --depth-max 300 --out tex/s.png
 ocast-depthid "$H" --depth-max 300 --out tex/d.png
 ocast-dem "$SYNTH/gebco.nc" --region 98.8,-9,130,28 --max-size 1024 --out tex/dem.png
 ocast-stats "$H" --var water_temp --depth-max 300 --out tex/t.stats.json
-ocast-manifest tex/t.png.json tex/s.png.json tex/d.png.json tex/dem.png.json tex/t.stats.json --out scene.json
+ocast-proxy --land "$SYNTH/land.geojson" --region 98.8,-9,130,28 --pack tex/t.png.json --dem tex/dem.png.json --out tex/proxy.ply
+ocast-manifest tex/t.png.json tex/s.png.json tex/d.png.json tex/dem.png.json tex/t.stats.json tex/proxy.ply.json --out scene.json
 ocast-test-validate scene.json
+[ "$(json_get scene.json 'd["proxy"]["mesh"]["path"]')" = tex/proxy.ply ] || fail "proxy mesh path"
+ocast-proxy --land "$SYNTH/land.geojson" --region 100,0,120,20 --depth-max 300 --out tex/proxy_other.ply
+expect_fail 8 "tex/proxy_other.ply.json: region: the proxy's region 100,0,120,20 does not hold the data cells of tex/t.png.json" scene9.json -- ocast-manifest tex/t.png.json tex/d.png.json tex/proxy_other.ply.json --out scene9.json
 [ "$(json_get scene.json 'd["variables"][0]["pack"]["texture"]["path"], d["dem"]["texture"]["path"]')" = "('tex/t.png', 'tex/dem.png')" ] || fail "paths relative to the manifest"
 [ "$(json_get scene.json '"stats" in d["variables"][0], "stats" in d["variables"][1]')" = "(True, False)" ] || fail "stats attached"
 # Disagreeing layers: depthid over 0-5000 m against packs over 0-300 m.

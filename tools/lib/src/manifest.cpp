@@ -42,14 +42,15 @@ std::string depth_str(const json& d) {
          std::to_string(d.back().get<double>()) + " m)";
 }
 
-// Checks the data file a descriptor names exists and matches its hash, and rewrites its
-// path relative to the manifest's folder.
+// Checks the data file a descriptor names (texture or mesh) exists and matches its hash, and
+// rewrites its path relative to the manifest's folder.
 void relink(json& texture, const std::string& desc_file, const fs::path& manifest_dir) {
   fs::path data = fs::path(desc_file).parent_path() / texture["path"].get<std::string>();
-  if (!fs::exists(data)) throw Error(Exit::input, desc_file + ": texture.path: " + data.string() + " does not exist");
+  const std::string key = texture.contains("format") ? "mesh" : "texture";
+  if (!fs::exists(data)) throw Error(Exit::input, desc_file + ": " + key + ".path: " + data.string() + " does not exist");
   std::string hash = sha256_file(data.string());
   if (hash != texture["sha256"])
-    throw Error(Exit::descriptor, desc_file + ": texture.sha256: " + data.string() +
+    throw Error(Exit::descriptor, desc_file + ": " + key + ".sha256: " + data.string() +
                                       " does not match its descriptor (file changed since it was written?)");
   texture["path"] = relative_path(data, manifest_dir);
 }
@@ -57,7 +58,7 @@ void relink(json& texture, const std::string& desc_file, const fs::path& manifes
 }  // namespace
 
 json run_manifest(const ManifestOptions& o) {
-  std::vector<Doc> packs, stats, depthids, dems;
+  std::vector<Doc> packs, stats, depthids, dems, proxies;
   for (const std::string& f : o.descriptors) {
     json d = read_json_file(f);
     validate_document(d, f);
@@ -66,6 +67,7 @@ json run_manifest(const ManifestOptions& o) {
     else if (kind == "ocast-stats") stats.push_back({f, d});
     else if (kind == "ocast-depthid") depthids.push_back({f, d});
     else if (kind == "ocast-dem") dems.push_back({f, d});
+    else if (kind == "ocast-proxy") proxies.push_back({f, d});
     else throw Error(Exit::descriptor, f + ": kind: '" + kind + "' cannot be part of a scene");
   }
   if (packs.empty()) throw Error(Exit::descriptor, "no ocast-pack descriptor given: a scene needs at least one variable");
@@ -73,6 +75,8 @@ json run_manifest(const ManifestOptions& o) {
     throw Error(Exit::descriptor, "a scene needs exactly one ocast-depthid descriptor (" +
                                       std::to_string(depthids.size()) + " given)");
   if (dems.size() > 1) throw Error(Exit::descriptor, "at most one ocast-dem descriptor (" + std::to_string(dems.size()) + " given)");
+  if (proxies.size() > 1)
+    throw Error(Exit::descriptor, "at most one ocast-proxy descriptor (" + std::to_string(proxies.size()) + " given)");
 
   const Doc& ref = packs.front();
   const json& grid = ref.doc["grid"];
@@ -154,12 +158,27 @@ json run_manifest(const ManifestOptions& o) {
     relink(dem["texture"], dems.front().file, mdir);
     scene["dem"] = dem;
   }
+  if (!proxies.empty()) {
+    json proxy = proxies.front().doc;
+    // The proxy's region must hold every data cell centre (the first and last of each axis).
+    const json& pr = proxy["region"];
+    Region region{pr["west"], pr["south"], pr["east"], pr["north"]};
+    auto last = [](const json& a) { return a["first"].get<double>() + a["step"].get<double>() * (a["count"].get<double>() - 1); };
+    const json &lon = grid["lon"], &lat = grid["lat"];
+    const bool lon_ok = region.width() >= 360 || (region.contains_lon(lon["first"]) && region.contains_lon(last(lon)) &&
+                                                 region.offset(lon["first"]) <= region.offset(last(lon)));
+    if (!lon_ok || !region.contains_lat(lat["first"]) || !region.contains_lat(last(lat)))
+      throw Error(Exit::descriptor, proxies.front().file + ": region: the proxy's region " + region.str() +
+                                        " does not hold the data cells of " + ref.file);
+    relink(proxy["mesh"], proxies.front().file, mdir);
+    scene["proxy"] = proxy;
+  }
   validate_document(scene, o.out, "ocast-scene");
   AtomicFile out(o.out);
   out.write(dump_json(scene));
   out.commit();
   std::cerr << "ocast-manifest: wrote " << o.out << " (" << variables.size() << " variable(s)"
-            << (dems.empty() ? ", no DEM" : ", DEM") << ")\n";
+            << (dems.empty() ? ", no DEM" : ", DEM") << (proxies.empty() ? ", no proxy" : ", proxy") << ")\n";
   return scene;
 }
 

@@ -19,6 +19,7 @@ enum class Exit : int {
   memory = 6,     // the request needs more memory than the limit allows
   output = 7,     // an output file cannot be written
   descriptor = 8, // a descriptor or manifest is invalid, of an unknown version or inconsistent
+  geometry = 9,   // a land polygon is unusable: unclosed or zero-area ring, unrepairable
 };
 
 // A number as people write it in messages: up to 10 significant digits, no trailing zeros.

@@ -75,6 +75,17 @@ struct ManifestOptions {
 };
 json run_manifest(const ManifestOptions& o);
 
+// Mean Earth radius used for every spherical computation (the renderer uses the same).
+inline constexpr double kEarthRadius = 6371000.0;
+
+struct ProxyOptions {
+  std::string land, out, pack, dem;
+  Region region;
+  std::optional<double> depth_max;
+  double tolerance = 100.0;  // metres
+};
+json run_proxy(const ProxyOptions& o);
+
 struct SynthOptions {
   std::string kind, out;
   std::optional<Region> region;  // gebco and land only

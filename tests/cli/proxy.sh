@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: MIT
+# ocast-proxy: closed, outward, bounding meshes; checked by ocast-test-proxy (CGAL
+# Surface_mesh + GEOS on the source land), on synthetic and Natural Earth land.
+source "$(dirname "$0")/lib.sh"
+L="$SYNTH/land.geojson"
+NE=/usr/local/share/oceancast/world-atlas/land-10m.json
+[ -r "$NE" ] || fail "missing $NE (tools/install-deps.sh installs world-atlas)"
+# Synthetic HYCOM scene: footprint clipped by the data's top layer, bottom from the DEM.
+ocast-pack "$SYNTH/hycom.nc" --var water_temp --depth-max 300 --out t.png
+ocast-dem "$SYNTH/gebco.nc" --region 98.8,-9,130,28 --max-size 1024 --out dem.png
+ocast-proxy --land "$L" --region 98.8,-9,130,28 --pack t.png.json --dem dem.png.json --out scs.ply
+ocast-test-validate scs.ply.json
+ocast-test-proxy scs.ply.json "$L" t.png.json
+python3 - scs.ply.json <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+r = d["mean_ray_length_m"]
+print(f"synthetic SCS: {d['mesh']['triangles']} triangles, volume ratio {d['volume_ratio']:.3f}, "
+      f"mean top-down ray {r['proxy']:.1f} m vs shell {r['shell']:.1f} m")
+assert d["tolerance_m"]["reached"] <= d["tolerance_m"]["requested"]
+assert d["volume_ratio"] < 0.8 and r["proxy"] < r["shell"]
+PY
+# Without a pack: the footprint area within 1% of GEOS' region - land on the sphere.
+ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --out yb.ply
+ocast-test-proxy yb.ply.json "$L"
+# A finer tolerance gives more triangles (the count follows the tolerance).
+ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --tolerance 25 --out yb25.ply
+[ "$(json_get yb25.ply.json 'd["mesh"]["top_triangles"] > 2 * json.load(open("yb.ply.json"))["mesh"]["top_triangles"]')" = True ] || fail "tolerance 25 m should need > 2x the triangles of 100 m"
+# Natural Earth 10m: self-intersecting rings (one near 104.01E 10.44N) are repaired.
+ocast-proxy --land "$NE" --region 98.8,-9,130,28 --depth-max 300 --out ne_scs.ply
+ocast-test-proxy ne_scs.ply.json "$NE"
+[ "$(json_get ne_scs.ply.json 'd["land"]["repaired"] >= 1')" = True ] || fail "expected repaired polygons"
+# Across the antimeridian (Fiji), and a region without land.
+ocast-proxy --land "$NE" --region 175,-25,-175,-10 --depth-max 500 --out fiji.ply
+ocast-test-proxy fiji.ply.json "$NE"
+ocast-proxy --land "$L" --region 112,10,116,14 --depth-max 200 --out sea.ply
+ocast-test-proxy sea.ply.json "$L"
+[ "$(json_get sea.ply.json 'd["land"]["polygons"]')" = 0 ] || fail "no land expected"
+# Deterministic.
+ocast-proxy --land "$L" --region 98.8,-9,130,28 --pack t.png.json --dem dem.png.json --out scs2.ply 2>/dev/null
+cmp scs.ply scs2.ply && cmp scs.ply.json <(sed 's/scs2.ply/scs.ply/' scs2.ply.json) || fail "not deterministic"
+# Bad inputs: message, exit code, no output.
+expect_fail 5 "is all land" o.ply -- ocast-proxy --land "$L" --region 113.5,0.5,114.5,1.5 --depth-max 100 --out o.ply
+echo '{"type":"FeatureCollection","features":[]}' > empty.geojson
+expect_fail 3 "empty.geojson: no features (empty vector file)" o.ply -- ocast-proxy --land empty.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
+echo '{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"LineString","coordinates":[[110,10],[112,10]]}}]}' > line.geojson
+expect_fail 3 "line.geojson: no polygon features" o.ply -- ocast-proxy --land line.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
+echo '{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[110,10],[112,10],[112,12],[110,12]]]}}]}' > unclosed.geojson
+expect_fail 9 "unclosed.geojson: layer 'unclosed' feature 0: exterior ring is not closed" o.ply -- ocast-proxy --land unclosed.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
+echo '{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[110,10],[112,10],[114,10],[110,10]]]}}]}' > flat.geojson
+expect_fail 9 "flat.geojson: layer 'flat' feature 0: exterior ring has zero area" o.ply -- ocast-proxy --land flat.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
+: > zero_bytes.geojson
+expect_fail 3 "zero_bytes.geojson: GDAL cannot read it as a vector source" o.ply -- ocast-proxy --land zero_bytes.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
+expect_fail 2 "give --depth-max" o.ply -- ocast-proxy --land "$L" --region 112,10,116,14 --out o.ply

@@ -1,0 +1,620 @@
+// SPDX-License-Identifier: MIT
+// ocast-proxy: the paper's coastline-clipped minimal proxy volume. The footprint (region minus
+// land, intersected with the data's valid top layer) is computed with CGAL's exact Boolean set
+// operations, triangulated by constrained Delaunay refinement until no top triangle departs from
+// the sphere by more than the tolerance, and closed with a bottom that follows the seabed and
+// walls along the footprint boundary.
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_criteria_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
+#include <OpenImageIO/imageio.h>
+#include <gdal_priv.h>
+#include <ogrsf_frmts.h>
+
+#include <algorithm>
+#include <bit>
+#include <functional>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "ocast/error.hpp"
+#include "ocast/tools.hpp"
+
+namespace ocast {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+using EPolygon = CGAL::Polygon_2<EK>;
+using EPolygonWithHoles = CGAL::Polygon_with_holes_2<EK>;
+using EPolygonSet = CGAL::Polygon_set_2<EK>;
+
+using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<IK>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<IK>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<IK, Tds, CGAL::Exact_predicates_tag>;
+using IPoint = IK::Point_2;
+
+// Unit vector of (lon, lat) in degrees.
+struct V3 {
+  double x, y, z;
+};
+V3 unit(double lon, double lat) {
+  return {std::cos(lat * kDeg) * std::cos(lon * kDeg), std::cos(lat * kDeg) * std::sin(lon * kDeg), std::sin(lat * kDeg)};
+}
+V3 sub(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double norm(V3 a) { return std::sqrt(dot(a, a)); }
+
+// Upper bound of how far the flat triangle through three sphere points (radius r) lies inside
+// the sphere: r - sqrt(r^2 - rho^2), rho the triangle's circumradius.
+double sagitta(const IPoint& a, const IPoint& b, const IPoint& c, double r) {
+  V3 A = unit(a.x(), a.y()), B = unit(b.x(), b.y()), C = unit(c.x(), c.y());
+  const double la = norm(sub(B, C)), lb = norm(sub(C, A)), lc = norm(sub(A, B));
+  const double area2 = norm(cross(sub(B, A), sub(C, A)));  // twice the area (unit sphere)
+  if (area2 <= 0) return r;
+  const double rho = std::min(1.0, la * lb * lc / (2 * area2));
+  return r * (1 - std::sqrt(1 - rho * rho));
+}
+
+// Mesh criteria: a face is bad while its sagitta bound exceeds the tolerance.
+class SagittaCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
+ public:
+  using Base = CGAL::Delaunay_mesh_criteria_2<CDT>;
+  struct Quality {
+    double sine = 0, ratio = 0;  // ratio = sagitta / tolerance
+    bool operator<(const Quality& q) const { return ratio > q.ratio; }
+  };
+  SagittaCriteria(double tolerance, double radius) : Base(0.0), tol_(tolerance), radius_(radius) {}
+  class Is_bad {
+   public:
+    Is_bad(double tol, double radius) : tol_(tol), radius_(radius) {}
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
+      return q.ratio > 1 ? CGAL::Mesh_2::IMPERATIVELY_BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+    CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& f, Quality& q) const {
+      q.ratio = sagitta(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), radius_) / tol_;
+      return operator()(q);
+    }
+
+   private:
+    double tol_, radius_;
+  };
+  Is_bad is_bad_object() const { return Is_bad(tol_, radius_); }
+
+ private:
+  double tol_, radius_;
+};
+
+struct Grid {  // a descriptor's regular lon/lat grid decoded from its PNG
+  RegularAxis lon, lat;
+  double vmin = 0, vmax = 0;
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::uint8_t> px;
+};
+
+Grid load_grid(const std::string& desc_file, const std::string& kind) {
+  json d = read_json_file(desc_file);
+  validate_document(d, desc_file, kind);
+  Grid g;
+  auto axis = [](const json& a) { return RegularAxis{a["first"], a["step"], a["count"]}; };
+  g.lon = axis(d["grid"]["lon"]);
+  g.lat = axis(d["grid"]["lat"]);
+  g.vmin = d["texture"].value("min", 0.0);
+  g.vmax = d["texture"].value("max", 0.0);
+  std::string png = (std::filesystem::path(desc_file).parent_path() / d["texture"]["path"].get<std::string>()).string();
+  if (sha256_file(png) != d["texture"]["sha256"])
+    throw Error(Exit::descriptor, desc_file + ": texture.sha256: " + png + " does not match its descriptor");
+  auto in = OIIO::ImageInput::open(png);
+  if (!in) throw Error(Exit::input, png + ": cannot read PNG");
+  g.width = in->spec().width;
+  g.height = in->spec().height;
+  g.channels = in->spec().nchannels;
+  g.px.resize(static_cast<std::size_t>(g.width) * g.height * g.channels);
+  in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, g.px.data());
+  return g;
+}
+
+// Longitude shift (a multiple of 360) that brings a grid's first column into the frame.
+double frame_shift(double lon, const Region& r) { return r.west + r.offset(lon) - lon; }
+
+// Boundary loops (CCW around valid cells) of a binary mask, in corner coordinates with y north.
+std::vector<std::vector<std::pair<long, long>>> trace_mask(const std::vector<bool>& valid, long nx, long ny) {
+  auto at = [&](long i, long y) { return i >= 0 && i < nx && y >= 0 && y < ny && valid[static_cast<std::size_t>((ny - 1 - y) * nx + i)]; };
+  std::multimap<std::pair<long, long>, std::pair<long, long>> next;  // edge start -> end
+  for (long y = 0; y < ny; ++y)
+    for (long i = 0; i < nx; ++i) {
+      if (!at(i, y)) continue;
+      if (!at(i, y - 1)) next.insert({{i, y}, {i + 1, y}});
+      if (!at(i + 1, y)) next.insert({{i + 1, y}, {i + 1, y + 1}});
+      if (!at(i, y + 1)) next.insert({{i + 1, y + 1}, {i, y + 1}});
+      if (!at(i - 1, y)) next.insert({{i, y + 1}, {i, y}});
+    }
+  std::vector<std::vector<std::pair<long, long>>> loops;
+  while (!next.empty()) {
+    auto it = next.begin();
+    std::vector<std::pair<long, long>> loop{it->first};
+    auto prev = it->first, cur = it->second;
+    next.erase(it);
+    while (cur != loop.front()) {
+      auto [b, e] = next.equal_range(cur);
+      if (b == e) throw Error(Exit::internal, "mask boundary is not closed");
+      auto pick = b;
+      if (std::next(b) != e) {  // a corner shared by two diagonal cells: turn left
+        long dx = cur.first - prev.first, dy = cur.second - prev.second;
+        for (auto c = b; c != e; ++c) {
+          long ex = c->second.first - cur.first, ey = c->second.second - cur.second;
+          if (dx * ey - dy * ex > 0) pick = c;
+        }
+      }
+      loop.push_back(cur);
+      prev = cur;
+      cur = pick->second;
+      next.erase(pick);
+    }
+    std::vector<std::pair<long, long>> merged;  // drop collinear corners
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      auto p = loop[(k + loop.size() - 1) % loop.size()], q = loop[k], r = loop[(k + 1) % loop.size()];
+      if ((q.first - p.first) * (r.second - q.second) - (q.second - p.second) * (r.first - q.first) != 0)
+        merged.push_back(q);
+    }
+    loops.push_back(merged);
+  }
+  return loops;
+}
+
+EPolygon to_cgal_ring(const OGRLinearRing& ring, bool want_ccw, const std::string& what) {
+  std::vector<EK::Point_2> pts;
+  const int n = ring.getNumPoints();
+  for (int k = 0; k < n; ++k) {
+    EK::Point_2 p(ring.getX(k), ring.getY(k));
+    if (pts.empty() || pts.back() != p) pts.push_back(p);
+  }
+  if (pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
+  EPolygon poly(pts.begin(), pts.end());
+  if (pts.size() < 3 || poly.area() == 0) return EPolygon();
+  if (!poly.is_simple()) throw Error(Exit::geometry, what + ": ring is not simple after repair");
+  if ((poly.orientation() == CGAL::COUNTERCLOCKWISE) != want_ccw) poly.reverse_orientation();
+  return poly;
+}
+
+// Land polygons in the region's longitude frame, repaired, clipped to the region, joined.
+struct Land {
+  EPolygonSet set;
+  std::vector<EPolygonWithHoles> pieces;  // joined at once: one aggregated sweep, not one per polygon
+  std::vector<std::unique_ptr<OGRGeometry>> parts;  // clipped, valid, in the frame (for the checks)
+  std::size_t features = 0, polygons = 0, repaired = 0, dropped = 0;
+};
+
+void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, const std::string& what, bool only_part) {
+  const OGRLinearRing* ext = poly.getExteriorRing();
+  if (!ext || ext->getNumPoints() == 0) return;
+  OGREnvelope env, fenv;
+  poly.getEnvelope(&env);
+  frame.getEnvelope(&fenv);
+  for (double shift : {-360.0, 0.0, 360.0}) {
+    if (env.MaxX + shift < fenv.MinX || env.MinX + shift > fenv.MaxX || env.MaxY < fenv.MinY || env.MinY > fenv.MaxY)
+      continue;
+    for (int r = -1; r < poly.getNumInteriorRings(); ++r) {
+      const OGRLinearRing* ring = r < 0 ? ext : poly.getInteriorRing(r);
+      if (ring->getNumPoints() < 4 || !ring->get_IsClosed())
+        throw Error(Exit::geometry, what + ": " + (r < 0 ? std::string("exterior ring") : "interior ring " + std::to_string(r)) + " is not closed (" +
+                                        std::to_string(ring->getNumPoints()) + " points)");
+    }
+    if (ext->get_Area() == 0) {
+      // A degenerate sliver inside a multipolygon holds no land: dropped and counted. As the
+      // whole feature it is bad input.
+      if (only_part) throw Error(Exit::geometry, what + ": exterior ring has zero area");
+      ++land.dropped;
+      return;
+    }
+    std::unique_ptr<OGRGeometry> g(poly.clone());
+    if (shift != 0) {
+      OGRPolygon* p = g->toPolygon();
+      for (int r = -1; r < p->getNumInteriorRings(); ++r) {
+        OGRLinearRing* ring = r < 0 ? p->getExteriorRing() : p->getInteriorRing(r);
+        for (int k = 0; k < ring->getNumPoints(); ++k) ring->setPoint(k, ring->getX(k) + shift, ring->getY(k));
+      }
+    }
+    if (!g->IsValid()) {
+      std::unique_ptr<OGRGeometry> fixed(g->MakeValid());
+      if (!fixed) throw Error(Exit::geometry, what + ": invalid polygon that GEOS cannot repair");
+      g = std::move(fixed);
+      ++land.repaired;
+    }
+    std::unique_ptr<OGRGeometry> clipped(g->Intersection(&frame));
+    if (!clipped) throw Error(Exit::geometry, what + ": clipping to the region failed");
+    std::vector<const OGRPolygon*> polys;
+    std::function<void(const OGRGeometry*)> collect = [&](const OGRGeometry* x) {
+      auto t = wkbFlatten(x->getGeometryType());
+      if (t == wkbPolygon) polys.push_back(x->toPolygon());
+      else if (t == wkbMultiPolygon || t == wkbGeometryCollection)
+        for (const OGRGeometry* c : *x->toGeometryCollection()) collect(c);
+    };
+    collect(clipped.get());
+    for (const OGRPolygon* p : polys) {
+      if (p->IsEmpty() || !p->getExteriorRing()) continue;  // clipping can leave empty parts
+      EPolygon outer = to_cgal_ring(*p->getExteriorRing(), true, what);
+      if (outer.is_empty()) continue;
+      std::vector<EPolygon> holes;
+      for (int r = 0; r < p->getNumInteriorRings(); ++r) {
+        EPolygon h = to_cgal_ring(*p->getInteriorRing(r), false, what);
+        if (!h.is_empty()) holes.push_back(h);
+      }
+      land.pieces.emplace_back(outer, holes.begin(), holes.end());
+      land.parts.emplace_back(p->clone());
+      ++land.polygons;
+    }
+  }
+}
+
+Land load_land(const std::string& file, const OGRPolygon& frame) {
+  GDALAllRegister();
+  CPLSetErrorHandler(CPLQuietErrorHandler);
+  if (!std::filesystem::exists(file)) throw Error(Exit::input, file + ": cannot open file (does it exist?)");
+  std::unique_ptr<GDALDataset> ds(GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY));
+  if (!ds) {
+    std::string why = CPLGetLastErrorMsg();
+    throw Error(Exit::input, file + ": GDAL cannot read it as a vector source" + (why.empty() ? "" : " (" + why + ")"));
+  }
+  Land land;
+  std::size_t polygon_features = 0;
+  for (OGRLayer* layer : ds->GetLayers()) {
+    layer->ResetReading();
+    for (auto& feature : *layer) {
+      ++land.features;
+      const OGRGeometry* g = feature->GetGeometryRef();
+      if (!g || g->IsEmpty()) continue;
+      const std::string what = file + ": layer '" + layer->GetName() + "' feature " + std::to_string(feature->GetFID());
+      auto t = wkbFlatten(g->getGeometryType());
+      std::vector<const OGRPolygon*> polys;
+      if (t == wkbPolygon) polys.push_back(g->toPolygon());
+      else if (t == wkbMultiPolygon)
+        for (const OGRGeometry* c : *g->toMultiPolygon()) polys.push_back(c->toPolygon());
+      else if (t == wkbGeometryCollection)
+        for (const OGRGeometry* c : *g->toGeometryCollection())
+          if (wkbFlatten(c->getGeometryType()) == wkbPolygon) polys.push_back(c->toPolygon());
+      if (!polys.empty()) ++polygon_features;
+      for (std::size_t k = 0; k < polys.size(); ++k)
+        add_polygon(land, *polys[k], frame, what + (polys.size() > 1 ? " part " + std::to_string(k) : ""), polys.size() == 1);
+    }
+  }
+  if (land.features == 0) throw Error(Exit::input, file + ": no features (empty vector file)");
+  if (polygon_features == 0) throw Error(Exit::input, file + ": no polygon features (land must be polygons)");
+  land.set.join(land.pieces.begin(), land.pieces.end());
+  return land;
+}
+
+// Marks faces inside the constrained boundary (odd nesting level), as in CGAL's examples.
+void mark_domains(CDT& cdt) {
+  for (auto f : cdt.all_face_handles()) f->set_in_domain(false);
+  std::map<CDT::Face_handle, int> level;
+  std::vector<CDT::Face_handle> border{cdt.infinite_face()};
+  int nesting = 0;
+  while (!border.empty()) {
+    std::vector<CDT::Face_handle> next_border;
+    std::vector<CDT::Face_handle> queue = border;
+    while (!queue.empty()) {
+      CDT::Face_handle f = queue.back();
+      queue.pop_back();
+      if (level.count(f)) continue;
+      level[f] = nesting;
+      f->set_in_domain(nesting % 2 == 1);
+      for (int i = 0; i < 3; ++i) {
+        CDT::Face_handle n = f->neighbor(i);
+        if (level.count(n)) continue;
+        (cdt.is_constrained(CDT::Edge(f, i)) ? next_border : queue).push_back(n);
+      }
+    }
+    border = next_border;
+    ++nesting;
+  }
+}
+
+void put_le(std::string& s, const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); }
+
+}  // namespace
+
+json run_proxy(const ProxyOptions& o) {
+  if (!(o.tolerance > 0)) throw Error(Exit::usage, "--tolerance must be positive");
+  const Region& rg = o.region;
+  const double R = kEarthRadius;
+  const double x0 = rg.west, x1 = rg.west + rg.width();
+  std::optional<Grid> pack, dem;
+  std::vector<double> deepest;  // per pack cell: depth of its deepest valid layer (-1: none)
+  json sources = {{"land", {{"file", std::filesystem::path(o.land).filename().string()}, {"sha256", sha256_file(o.land)}}}};
+  double depth_max = o.depth_max.value_or(-1);
+  std::vector<bool> valid_top;
+  if (!o.pack.empty()) {
+    pack = load_grid(o.pack, "ocast-pack");
+    json d = read_json_file(o.pack);
+    const std::size_t nx = pack->lon.count, ny = pack->lat.count, cols = d["texture"]["columns"];
+    auto depths = d["grid"]["depths_m"].get<std::vector<double>>();
+    if (depth_max < 0) depth_max = depths.back();
+    std::vector<bool>& valid = valid_top;
+    valid.assign(nx * ny, false);
+    deepest.assign(nx * ny, -1);
+    for (std::size_t k = 0; k < depths.size(); ++k) {
+      if (depths[k] > depth_max + 1e-9) break;
+      for (std::size_t j = 0; j < ny; ++j)
+        for (std::size_t i = 0; i < nx; ++i) {
+          std::size_t x = (k % cols) * nx + i, y = (k / cols) * ny + j;
+          if (pack->px[(y * static_cast<std::size_t>(pack->width) + x) * 4 + 3] != 255) continue;
+          if (k == 0) valid[j * nx + i] = true;
+          deepest[j * nx + i] = depths[k];
+        }
+    }
+  }
+  // With a pack, the footprint reaches the edges of the cells whose centres lie in the region.
+  const double mx = pack ? std::fabs(pack->lon.step) / 2 : 0, my = pack ? std::fabs(pack->lat.step) / 2 : 0;
+  const double fx0 = x0 - mx, fx1 = x1 + mx, fy0 = std::max(-90.0, rg.south - my), fy1 = std::min(90.0, rg.north + my);
+  OGRPolygon frame;
+  {
+    OGRLinearRing ring;
+    ring.addPoint(fx0, fy0);
+    ring.addPoint(fx1, fy0);
+    ring.addPoint(fx1, fy1);
+    ring.addPoint(fx0, fy1);
+    ring.addPoint(fx0, fy0);
+    frame.addRing(&ring);
+  }
+  Land land = load_land(o.land, frame);
+
+  // Footprint = region - land (exact), intersected with the data's valid top layer.
+  EPolygonSet footprint;
+  {
+    std::vector<EK::Point_2> rect = {{fx0, fy0}, {fx1, fy0}, {fx1, fy1}, {fx0, fy1}};
+    footprint.insert(EPolygon(rect.begin(), rect.end()));
+  }
+  footprint.difference(land.set);
+
+  if (pack) {
+    const std::size_t nx = pack->lon.count, ny = pack->lat.count;
+    const std::vector<bool>& valid = valid_top;
+    const double shift = frame_shift(pack->lon.first, rg);
+    const double west_edge = pack->lon.first + shift - pack->lon.step / 2;
+    const double south_edge = pack->lat.value(ny - 1) + pack->lat.step / 2;  // lat.step < 0
+    EPolygonSet data;
+    for (auto& loop : trace_mask(valid, static_cast<long>(nx), static_cast<long>(ny))) {
+      std::vector<EK::Point_2> pts;
+      for (auto [i, y] : loop)
+        pts.emplace_back(west_edge + static_cast<double>(i) * pack->lon.step, south_edge - static_cast<double>(y) * pack->lat.step);
+      EPolygon p(pts.begin(), pts.end());
+      if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+      data.symmetric_difference(p);
+    }
+    footprint.intersection(data);
+    sources["pack"] = {{"file", std::filesystem::path(o.pack).filename().string()}, {"sha256", sha256_file(o.pack)}};
+  }
+  if (!o.dem.empty()) {
+    dem = load_grid(o.dem, "ocast-dem");
+    sources["dem"] = {{"file", std::filesystem::path(o.dem).filename().string()}, {"sha256", sha256_file(o.dem)}};
+  }
+  if (depth_max < 0) {
+    if (!dem) throw Error(Exit::usage, "give --depth-max, or --pack or --dem to take it from");
+    json d = read_json_file(o.dem);
+    depth_max = std::max(1.0, -d["texture"]["min"].get<double>());
+  }
+  if (footprint.is_empty())
+    throw Error(Exit::selection, o.land + ": region " + rg.str() + " is all land" + (pack ? " or has no data" : "") +
+                                     ": the proxy footprint is empty");
+
+  // Constrained Delaunay refinement of the footprint.
+  std::vector<EPolygonWithHoles> pwhs;
+  footprint.polygons_with_holes(std::back_inserter(pwhs));
+  CDT cdt;
+  auto insert_ring = [&](const EPolygon& ring) {
+    std::vector<CDT::Vertex_handle> vs;
+    for (auto it = ring.vertices_begin(); it != ring.vertices_end(); ++it)
+      vs.push_back(cdt.insert(IPoint(CGAL::to_double(it->x()), CGAL::to_double(it->y()))));
+    for (std::size_t k = 0; k < vs.size(); ++k)
+      if (vs[k] != vs[(k + 1) % vs.size()]) cdt.insert_constraint(vs[k], vs[(k + 1) % vs.size()]);
+  };
+  for (const auto& p : pwhs) {
+    insert_ring(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) insert_ring(*h);
+  }
+  mark_domains(cdt);
+  CGAL::Delaunay_mesher_2<CDT, SagittaCriteria> mesher(cdt, SagittaCriteria(o.tolerance, R));
+  mesher.init(true);
+  mesher.refine_mesh();
+
+  // Top vertices and triangles (in domain). A vertex where the footprint pinches (two boundary
+  // loops touching) gets one copy per fan of triangles around it, so the closed mesh stays
+  // 2-manifold: corners of faces that share a non-boundary edge belong to the same fan.
+  std::vector<CDT::Face_handle> in_domain;
+  std::map<CDT::Face_handle, std::size_t> face_id;
+  for (auto f : cdt.finite_face_handles())
+    if (f->is_in_domain()) {
+      face_id[f] = in_domain.size();
+      in_domain.push_back(f);
+    }
+  std::vector<std::size_t> parent(3 * in_domain.size());
+  for (std::size_t c = 0; c < parent.size(); ++c) parent[c] = c;
+  std::function<std::size_t(std::size_t)> find = [&](std::size_t c) { return parent[c] == c ? c : parent[c] = find(parent[c]); };
+  for (std::size_t id = 0; id < in_domain.size(); ++id) {
+    CDT::Face_handle f = in_domain[id];
+    for (int i = 0; i < 3; ++i) {
+      CDT::Face_handle n = f->neighbor(i);
+      if (cdt.is_infinite(n) || !n->is_in_domain()) continue;
+      const std::size_t nid = face_id.at(n);
+      for (int end : {CDT::ccw(i), CDT::cw(i)})
+        parent[find(3 * id + static_cast<std::size_t>(end))] = find(3 * nid + static_cast<std::size_t>(n->index(f->vertex(end))));
+    }
+  }
+  std::map<std::size_t, std::uint32_t> fan_index;  // corner root -> vertex index
+  std::vector<IPoint> pts;
+  std::vector<std::array<std::uint32_t, 3>> top;
+  auto corner_index = [&](std::size_t id, int i) {
+    auto [it, fresh] = fan_index.emplace(find(3 * id + static_cast<std::size_t>(i)), static_cast<std::uint32_t>(pts.size()));
+    if (fresh) pts.push_back(in_domain[id]->vertex(i)->point());
+    return it->second;
+  };
+  double reached = 0;
+  for (std::size_t id = 0; id < in_domain.size(); ++id) {
+    std::array<std::uint32_t, 3> t{corner_index(id, 0), corner_index(id, 1), corner_index(id, 2)};
+    reached = std::max(reached, sagitta(pts[t[0]], pts[t[1]], pts[t[2]], R));
+    top.push_back(t);
+  }
+  const std::size_t nv = pts.size();
+  // Deepest seabed or data under each triangle (every DEM pixel / data cell meeting its bbox).
+  auto deepest_under = [&](const Grid& g, const std::array<std::uint32_t, 3>& t, auto depth_of) {
+    double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+    for (auto v : t) {
+      lo_x = std::min(lo_x, pts[v].x());
+      hi_x = std::max(hi_x, pts[v].x());
+      lo_y = std::min(lo_y, pts[v].y());
+      hi_y = std::max(hi_y, pts[v].y());
+    }
+    const double shift = frame_shift(g.lon.first, rg);
+    auto col = [&](double x) { return (x - g.lon.first - shift) / g.lon.step; };
+    auto row = [&](double y) { return (y - g.lat.first) / g.lat.step; };
+    long i0 = std::max(0L, static_cast<long>(std::floor(col(lo_x) - 0.5))), i1 = std::min(static_cast<long>(g.lon.count) - 1, static_cast<long>(std::ceil(col(hi_x) + 0.5)));
+    long j0 = std::max(0L, static_cast<long>(std::floor(row(hi_y) - 0.5))), j1 = std::min(static_cast<long>(g.lat.count) - 1, static_cast<long>(std::ceil(row(lo_y) + 0.5)));
+    double best = 0;
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) best = std::max(best, depth_of(static_cast<std::size_t>(j), static_cast<std::size_t>(i)));
+    return best;
+  };
+  std::vector<double> bottom(nv, dem || pack ? 0.0 : depth_max);
+  if (dem || pack)
+    for (const auto& t : top) {
+      double d = 0;
+      if (dem)
+        d = std::max(d, deepest_under(*dem, t, [&](std::size_t j, std::size_t i) {
+              const std::uint8_t* p = &dem->px[(j * dem->lon.count + i) * 4];
+              if (p[3] != 255) return 0.0;
+              return -decode_rgb24(Rgb{p[0], p[1], p[2]}, dem->vmin, dem->vmax);
+            }));
+      if (pack) d = std::max(d, deepest_under(*pack, t, [&](std::size_t j, std::size_t i) { return deepest[j * pack->lon.count + i]; }));
+      for (auto v : t) bottom[v] = std::max(bottom[v], d);
+    }
+  for (double& b : bottom) b = std::clamp(b, 1.0, depth_max);
+  const double lift = reached;  // the top is pushed out by the largest sagitta: flat triangles stay above the surface
+
+  // Walls along boundary edges (interior on the left of a -> b).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  for (std::size_t id = 0; id < in_domain.size(); ++id) {
+    CDT::Face_handle f = in_domain[id];
+    for (int i = 0; i < 3; ++i) {
+      CDT::Face_handle n = f->neighbor(i);
+      if (cdt.is_infinite(n) || !n->is_in_domain()) boundary.emplace_back(top[id][CDT::ccw(i)], top[id][CDT::cw(i)]);
+    }
+  }
+  struct Tri {
+    std::uint32_t a, b, c;
+    std::uint8_t part;  // 0 top, 1 bottom, 2 wall
+  };
+  std::vector<Tri> faces;
+  const auto N = static_cast<std::uint32_t>(nv);
+  for (const auto& t : top) faces.push_back({t[0], t[1], t[2], 0});
+  for (const auto& t : top) faces.push_back({t[0] + N, t[2] + N, t[1] + N, 1});
+  for (auto [a, b] : boundary) {
+    faces.push_back({a, a + N, b + N, 2});
+    faces.push_back({a, b + N, b, 2});
+  }
+  auto depth_of = [&](std::uint32_t v) { return v < N ? -lift : bottom[v - N]; };
+  auto lonlat = [&](std::uint32_t v) { return pts[v < N ? v : v - N]; };
+
+  // Measures: enclosed volume (local origin, double), footprint area (spherical excess),
+  // the double shell's volume, and the mean top-down ray length through each.
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (rg.south + rg.north);
+  const V3 origin = unit(cx, cy);
+  auto ecef = [&](std::uint32_t v) {
+    IPoint p = lonlat(v);
+    V3 u = unit(p.x(), p.y());
+    const double r = R - depth_of(v);
+    return V3{r * u.x - R * origin.x, r * u.y - R * origin.y, r * u.z - R * origin.z};
+  };
+  double volume = 0;
+  for (const Tri& t : faces) volume += dot(ecef(t.a), cross(ecef(t.b), ecef(t.c))) / 6.0;
+  double area = 0, ray_integral = 0;
+  for (const auto& t : top) {
+    V3 a = unit(pts[t[0]].x(), pts[t[0]].y()), b = unit(pts[t[1]].x(), pts[t[1]].y()), c = unit(pts[t[2]].x(), pts[t[2]].y());
+    double excess = 2 * std::atan2(std::fabs(dot(a, cross(b, c))), 1 + dot(a, b) + dot(b, c) + dot(c, a));
+    double A = excess * R * R;
+    area += A;
+    ray_integral += A * (lift + (bottom[t[0]] + bottom[t[1]] + bottom[t[2]]) / 3.0);
+  }
+  const double dlon = (x1 - x0) * kDeg, band = std::sin(rg.north * kDeg) - std::sin(rg.south * kDeg);
+  const double region_area = R * R * dlon * band;
+  // The double shell built to the same tolerance needs the same lift of its top.
+  const double shell_volume = (std::pow(R + lift, 3) - std::pow(R - depth_max, 3)) / 3.0 * dlon * band;
+
+  // PLY, binary little endian: double lon, lat, depth; uchar-counted uint indices; uchar part.
+  std::string ply = "ply\nformat binary_little_endian 1.0\n"
+                    "comment OceanCast proxy volume: lon and lat in degrees, depth in metres positive down\n"
+                    "element vertex " + std::to_string(2 * nv) + "\nproperty double lon\nproperty double lat\n"
+                    "property double depth\nelement face " + std::to_string(faces.size()) +
+                    "\nproperty list uchar uint vertex_indices\nproperty uchar part\nend_header\n";
+  for (std::uint32_t v = 0; v < 2 * N; ++v) {
+    double xyz[3] = {lonlat(v).x(), lonlat(v).y(), depth_of(v)};
+    put_le(ply, xyz, sizeof xyz);
+  }
+  for (const Tri& t : faces) {
+    std::uint8_t three = 3;
+    std::uint32_t idx[3] = {t.a, t.b, t.c};
+    put_le(ply, &three, 1);
+    put_le(ply, idx, sizeof idx);
+    put_le(ply, &t.part, 1);
+  }
+  static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
+  std::filesystem::path out(o.out);
+  AtomicFile mesh(out);
+  mesh.write(ply);
+  std::size_t walls = 2 * boundary.size();
+  json d = {
+      {"kind", "ocast-proxy"},
+      {"format_version", kFormatVersion},
+      {"tool", {{"name", "ocast-proxy"}, {"version", kToolVersion}}},
+      {"sources", sources},
+      {"region", {{"west", rg.west}, {"south", rg.south}, {"east", rg.east}, {"north", rg.north}}},
+      {"mesh",
+       {{"path", out.filename().string()},
+        {"sha256", sha256_file(mesh.temp_path().string())},
+        {"format", "ply-binary-little-endian"},
+        {"vertices", 2 * nv},
+        {"triangles", faces.size()},
+        {"top_triangles", top.size()},
+        {"bottom_triangles", top.size()},
+        {"wall_triangles", walls}}},
+      {"earth_radius_m", R},
+      {"depth_max_m", depth_max},
+      {"tolerance_m", {{"requested", o.tolerance}, {"reached", reached}}},
+      {"lift_m", lift},
+      {"footprint_area_km2", area / 1e6},
+      {"volume_m3", volume},
+      {"shell_volume_m3", shell_volume},
+      {"volume_ratio", volume / shell_volume},
+      {"mean_ray_length_m", {{"proxy", ray_integral / region_area}, {"shell", depth_max + lift}}},
+      {"land",
+       {{"features", land.features},
+        {"polygons", land.polygons},
+        {"repaired", land.repaired},
+        {"dropped_zero_area", land.dropped}}},
+  };
+  validate_document(d, o.out + ".json", "ocast-proxy");
+  AtomicFile desc(o.out + ".json");
+  desc.write(dump_json(d));
+  mesh.commit();
+  desc.commit();
+  std::cerr << "ocast-proxy: wrote " << o.out << " (" << faces.size() << " triangles, " << 2 * nv << " vertices; footprint "
+            << area / 1e6 << " km2; volume " << volume / shell_volume << " of the double shell; " << land.repaired
+            << " polygon(s) repaired, " << land.dropped << " zero-area part(s) dropped)\n";
+  return d;
+}
+
+}  // namespace ocast

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// ocast-proxy: the coastline-clipped minimal proxy volume (CGAL) for the ray caster.
+#include "ocast/cli.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Mesh the coastline-clipped minimal proxy volume of a region (closed PLY mesh plus a JSON descriptor)",
+               "ocast-proxy"};
+  ocast::ProxyOptions o;
+  std::optional<ocast::Region> region;
+  app.add_option("--land", o.land, "Land polygons: any OGR vector source (GeoJSON, TopoJSON, Shapefile, GPKG, GMT)")
+      ->required();
+  ocast::add_region(app, region, "Region W,S,E,N (W > E crosses the antimeridian)")->required();
+  app.add_option("--out", o.out, "Output mesh (PLY); the descriptor is written to OUT.json")->required();
+  app.add_option("--pack", o.pack, "ocast-pack descriptor: clip to cells with data in the top layer, bound the data");
+  app.add_option("--dem", o.dem, "ocast-dem descriptor: the bottom follows the deepest seabed around each vertex");
+  app.add_option("--depth-max", o.depth_max, "Deepest bottom (m; default: the pack's deepest layer, else the DEM's)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--tolerance", o.tolerance, "Largest departure of a top triangle from the sphere (m; default 100)")
+      ->check(CLI::PositiveNumber);
+  return ocast::tool_main(app, argc, argv, [&] {
+    o.region = *region;
+    ocast::run_proxy(o);
+  });
+}
