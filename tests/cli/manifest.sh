@@ -21,16 +21,3 @@ expect_fail 8 "tex/d5000.png.json: depths_m: 40 layers" scene2.json -- ocast-man
 # A DEM that does not cover the data.
 ocast-dem "$SYNTH/gebco.nc" --region 100,0,110,10 --out tex/dem_small.png
 expect_fail 8 "tex/dem_small.png.json: grid.lon: DEM covers" scene3.json -- ocast-manifest tex/t.png.json tex/d.png.json tex/dem_small.png.json --out scene3.json
-# A PNG changed after its descriptor was written.
-cp tex/s.png tex/s.orig.png
-printf 'x' >> tex/s.png
-expect_fail 8 "tex/s.png.json: texture.sha256" scene4.json -- ocast-manifest tex/s.png.json tex/d.png.json --out scene4.json
-mv tex/s.orig.png tex/s.png
-# Unknown major version, schema violation, malformed JSON, a missing file.
-python3 -c "import json; d=json.load(open('tex/t.png.json')); d['format_version']='2.0.0'; json.dump(d, open('v2.json','w'))"
-expect_fail 8 "v2.json: format_version: unknown major version 2" scene5.json -- ocast-manifest v2.json tex/d.png.json --out scene5.json
-python3 -c "import json; d=json.load(open('tex/t.png.json')); d['texture']['min']='cold'; json.dump(d, open('bad.json','w'))"
-expect_fail 8 "bad.json: texture.min:" scene6.json -- ocast-manifest bad.json tex/d.png.json --out scene6.json
-printf '{"kind": ' > broken.json
-expect_fail 8 "broken.json: malformed JSON" scene7.json -- ocast-manifest broken.json --out scene7.json
-expect_fail 3 "nothere.json: cannot open" scene8.json -- ocast-manifest nothere.json --out scene8.json

@@ -39,16 +39,5 @@ ocast-test-proxy sea.ply.json "$L"
 # Deterministic.
 ocast-proxy --land "$L" --region 98.8,-9,130,28 --pack t.png.json --dem dem.png.json --out scs2.ply 2>/dev/null
 cmp scs.ply scs2.ply && cmp scs.ply.json <(sed 's/scs2.ply/scs.ply/' scs2.ply.json) || fail "not deterministic"
-# Bad inputs: message, exit code, no output.
-expect_fail 5 "is all land" o.ply -- ocast-proxy --land "$L" --region 113.5,0.5,114.5,1.5 --depth-max 100 --out o.ply
-echo '{"type":"FeatureCollection","features":[]}' > empty.geojson
-expect_fail 3 "empty.geojson: no features (empty vector file)" o.ply -- ocast-proxy --land empty.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
-echo '{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"LineString","coordinates":[[110,10],[112,10]]}}]}' > line.geojson
-expect_fail 3 "line.geojson: no polygon features" o.ply -- ocast-proxy --land line.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
-echo '{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[110,10],[112,10],[112,12],[110,12]]]}}]}' > unclosed.geojson
-expect_fail 9 "unclosed.geojson: layer 'unclosed' feature 0: exterior ring is not closed" o.ply -- ocast-proxy --land unclosed.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
-echo '{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[110,10],[112,10],[114,10],[110,10]]]}}]}' > flat.geojson
-expect_fail 9 "flat.geojson: layer 'flat' feature 0: exterior ring has zero area" o.ply -- ocast-proxy --land flat.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
-: > zero_bytes.geojson
-expect_fail 3 "zero_bytes.geojson: GDAL cannot read it as a vector source" o.ply -- ocast-proxy --land zero_bytes.geojson --region 105,5,115,15 --depth-max 100 --out o.ply
+# Bad land inputs are in the corpus (tests/corpus/cases.txt).
 expect_fail 2 "give --depth-max" o.ply -- ocast-proxy --land "$L" --region 112,10,116,14 --out o.ply

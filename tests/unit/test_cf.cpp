@@ -57,7 +57,7 @@ TEST(CF, HycomPackedShortsUnpackInTheRightOrder) {
 
 TEST(CF, ValidRangeTypedLikeScaleIsUnpacked) {
   // CF: valid_range of the scale_factor's type (not the variable's) is in physical units.
-  test::GridSpec g{test::range(0, 1, 2), test::range(0, 1, 1), {}, NC_SHORT};
+  test::GridSpec g{test::range(0, 1, 2), test::range(0, 1, 2), {}, NC_SHORT};
   auto path = test::write_grid(
       "unpacked_range.nc", g,
       [](int id, int v) {
@@ -66,7 +66,7 @@ TEST(CF, ValidRangeTypedLikeScaleIsUnpacked) {
         nc_ok(nc_put_att_float(id, v, "valid_range", NC_FLOAT, 2, range));
       },
       [](int id, int v) {
-        short d[2] = {20, 21};  // 10.0 valid, 10.5 not
+        short d[4] = {20, 21, 20, 21};  // 10.0 valid, 10.5 not
         nc_ok(nc_put_var_short(id, v, d));
       });
   Field f = read_field(path, ReadRequest{"v"});
@@ -75,7 +75,7 @@ TEST(CF, ValidRangeTypedLikeScaleIsUnpacked) {
 }
 
 TEST(CF, MissingValueNanInfAndDefaultFill) {
-  test::GridSpec g{test::range(0, 1, 5), test::range(0, 1, 1), {}, NC_FLOAT};
+  test::GridSpec g{test::range(0, 1, 5), test::range(0, 1, 2), {}, NC_FLOAT};
   auto path = test::write_grid(
       "floats.nc", g,
       [](int id, int v) {
@@ -83,7 +83,7 @@ TEST(CF, MissingValueNanInfAndDefaultFill) {
         nc_ok(nc_put_att_float(id, v, "missing_value", NC_FLOAT, 2, mv));
       },
       [](int id, int v) {
-        float d[5] = {1.5f, -999.f, NAN, INFINITY, -1e10f};
+        float d[10] = {1.5f, -999.f, NAN, INFINITY, -1e10f, 1.5f, -999.f, NAN, INFINITY, -1e10f};
         nc_ok(nc_put_var_float(id, v, d));
       });
   Field f = read_field(path, ReadRequest{"v"});
@@ -95,7 +95,7 @@ TEST(CF, MissingValueNanInfAndDefaultFill) {
   auto p2 = test::write_grid(
       "default_fill.nc", g, [](int, int) {},
       [](int id, int v) {
-        float d[5] = {1, NC_FILL_FLOAT, 3, 4, 5};
+        float d[10] = {1, NC_FILL_FLOAT, 3, 4, 5, 1, NC_FILL_FLOAT, 3, 4, 5};
         nc_ok(nc_put_var_float(id, v, d));
       });
   Field f2 = read_field(p2, ReadRequest{"v"});
@@ -126,12 +126,12 @@ TEST(CF, NegativeHeightsDescendingLatitudeAndTime) {
 }
 
 TEST(CF, FindsVariableByStandardName) {
-  test::GridSpec g{test::range(0, 1, 2), test::range(0, 1, 1)};
+  test::GridSpec g{test::range(0, 1, 2), test::range(0, 1, 2)};
   auto path = test::write_grid(
       "stdname.nc", g,
       [](int id, int v) { nc_ok(nc_put_att_text(id, v, "standard_name", 22, "sea_water_temperature")); },
       [](int id, int v) {
-        float d[2] = {1, 2};
+        float d[4] = {1, 2, 1, 2};
         nc_ok(nc_put_var_float(id, v, d));
       });
   Field f = read_field(path, ReadRequest{"sea_water_temperature"});
@@ -146,10 +146,25 @@ TEST(CF, FindsVariableByStandardName) {
   }
 }
 
-TEST(CF, BadAxesAndTypes) {
-  test::GridSpec g{{0, 2, 1}, test::range(0, 1, 1)};
-  auto path = test::write_grid("nonmono.nc", g, [](int, int) {}, [](int id, int v) {
+TEST(CF, SinglePointAxisIsRefused) {
+  test::GridSpec g{test::range(0, 1, 3), {5.0}};
+  auto path = test::write_grid("onepoint.nc", g, [](int, int) {}, [](int id, int v) {
     float d[3] = {1, 2, 3};
+    nc_ok(nc_put_var_float(id, v, d));
+  });
+  try {
+    read_field(path, ReadRequest{"v"});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Exit::variable);
+    EXPECT_NE(std::string(e.what()).find("axis 'lat' has a single point"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CF, BadAxesAndTypes) {
+  test::GridSpec g{{0, 2, 1}, test::range(0, 1, 2)};
+  auto path = test::write_grid("nonmono.nc", g, [](int, int) {}, [](int id, int v) {
+    float d[6] = {1, 2, 3, 4, 5, 6};
     nc_ok(nc_put_var_float(id, v, d));
   });
   try {
@@ -159,8 +174,8 @@ TEST(CF, BadAxesAndTypes) {
     EXPECT_EQ(e.code(), Exit::variable);
     EXPECT_NE(std::string(e.what()).find("axis 'lon': axis is not strictly monotonic"), std::string::npos);
   }
-  test::GridSpec c{test::range(0, 1, 2), test::range(0, 1, 1), {}, NC_CHAR};
-  auto p2 = test::write_grid("chars.nc", c, [](int, int) {}, [](int id, int v) { nc_ok(nc_put_var_text(id, v, "ab")); });
+  test::GridSpec c{test::range(0, 1, 2), test::range(0, 1, 2), {}, NC_CHAR};
+  auto p2 = test::write_grid("chars.nc", c, [](int, int) {}, [](int id, int v) { nc_ok(nc_put_var_text(id, v, "abcd")); });
   EXPECT_EQ(code_of([&] { read_field(p2, ReadRequest{"v"}); }), Exit::variable);
   EXPECT_EQ(code_of([&] { read_field("/nonexistent/x.nc", ReadRequest{"v"}); }), Exit::input);
 }

@@ -247,6 +247,10 @@ Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
   }
   if (L.x < 0 || L.y < 0)
     throw Error(Exit::variable, what + ": needs a longitude and a latitude axis (CF units degrees_east / degrees_north)");
+  for (int p : {L.x, L.y})
+    if (L.dims[p].size < 2)
+      throw Error(Exit::variable, what + ": axis '" + L.dims[p].name +
+                                      "' has a single point, so its cell size is unknown (need at least 2)");
   for (int p : {L.x, L.y, L.z})
     if (p >= 0) require_monotonic(L.dims[p].values, f.path() + ": axis '" + L.dims[p].name + "'");
   if (L.z >= 0) to_depths(ncid, L.dims[L.z], f.path() + ": axis '" + L.dims[L.z].name + "'");

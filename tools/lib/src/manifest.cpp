@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // ocast-manifest: the scene manifest the renderer reads, assembled from descriptors.
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <filesystem>
 #include <iostream>
 
@@ -48,6 +50,20 @@ void relink(json& texture, const std::string& desc_file, const fs::path& manifes
   fs::path data = fs::path(desc_file).parent_path() / texture["path"].get<std::string>();
   const std::string key = texture.contains("format") ? "mesh" : "texture";
   if (!fs::exists(data)) throw Error(Exit::input, desc_file + ": " + key + ".path: " + data.string() + " does not exist");
+  if (key == "texture") {  // the PNG's own header (IHDR) must agree with the descriptor's size
+    std::ifstream in(data, std::ios::binary);
+    unsigned char h[24] = {0};
+    in.read(reinterpret_cast<char*>(h), 24);
+    auto be32 = [&](int at) { return (std::uint32_t{h[at]} << 24) | (std::uint32_t{h[at + 1]} << 16) | (std::uint32_t{h[at + 2]} << 8) | h[at + 3]; };
+    if (!in || std::memcmp(h, "\x89PNG\r\n\x1a\n", 8) != 0)
+      throw Error(Exit::input, desc_file + ": texture.path: " + data.string() + " is not a PNG file");
+    const std::uint32_t w = be32(16), hgt = be32(20);
+    if (w != texture["width"].get<std::uint32_t>() || hgt != texture["height"].get<std::uint32_t>())
+      throw Error(Exit::descriptor, desc_file + ": texture.width: the PNG is " + std::to_string(w) + " x " +
+                                        std::to_string(hgt) + ", the descriptor says " +
+                                        std::to_string(texture["width"].get<std::uint32_t>()) + " x " +
+                                        std::to_string(texture["height"].get<std::uint32_t>()));
+  }
   std::string hash = sha256_file(data.string());
   if (hash != texture["sha256"])
     throw Error(Exit::descriptor, desc_file + ": " + key + ".sha256: " + data.string() +

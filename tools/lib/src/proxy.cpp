@@ -214,13 +214,6 @@ void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, co
         throw Error(Exit::geometry, what + ": " + (r < 0 ? std::string("exterior ring") : "interior ring " + std::to_string(r)) + " is not closed (" +
                                         std::to_string(ring->getNumPoints()) + " points)");
     }
-    if (ext->get_Area() == 0) {
-      // A degenerate sliver inside a multipolygon holds no land: dropped and counted. As the
-      // whole feature it is bad input.
-      if (only_part) throw Error(Exit::geometry, what + ": exterior ring has zero area");
-      ++land.dropped;
-      return;
-    }
     std::unique_ptr<OGRGeometry> g(poly.clone());
     if (shift != 0) {
       OGRPolygon* p = g->toPolygon();
@@ -234,6 +227,13 @@ void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, co
       if (!fixed) throw Error(Exit::geometry, what + ": invalid polygon that GEOS cannot repair");
       g = std::move(fixed);
       ++land.repaired;
+    }
+    if (OGR_G_Area(OGRGeometry::ToHandle(g.get())) == 0) {
+      // A degenerate sliver inside a multipolygon holds no land: dropped and counted. As the
+      // whole feature it is bad input.
+      if (only_part) throw Error(Exit::geometry, what + ": exterior ring has zero area");
+      ++land.dropped;
+      return;
     }
     std::unique_ptr<OGRGeometry> clipped(g->Intersection(&frame));
     if (!clipped) throw Error(Exit::geometry, what + ": clipping to the region failed");
