@@ -19,6 +19,16 @@ add_library(ocast_format STATIC lib/src/format.cpp lib/src/region.cpp ${CMAKE_BI
 target_include_directories(ocast_format PUBLIC lib/include)
 target_link_libraries(ocast_format PUBLIC nlohmann_json::nlohmann_json valijson)
 
+if(OCAST_FUZZ)
+  # Fuzzing builds only what the fuzz targets exercise, instrumented.
+  add_library(ocast_cf STATIC lib/src/cf.cpp lib/src/nc3_size.cpp)
+  target_link_libraries(ocast_cf PUBLIC ocast_format netCDF::netcdf)
+  foreach(lib ocast_format ocast_cf)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
+  return()
+endif()
+
 # ocast_core: the preprocessing work (netCDF, GDAL, OpenImageIO).
 add_library(ocast_core STATIC
   lib/src/cf.cpp lib/src/nc3_size.cpp lib/src/io.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
