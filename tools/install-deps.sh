@@ -16,6 +16,7 @@ PKGS=(
   libssl-dev
   libgtest-dev
   glslang-tools
+  clang-14 libclang-rt-14-dev
   ferret-datasets
   python3
 )

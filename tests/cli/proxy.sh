@@ -23,6 +23,12 @@ PY
 # Without a pack: the footprint area within 1% of GEOS' region - land on the sphere.
 ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --out yb.ply
 ocast-test-proxy yb.ply.json "$L"
+# Any OGR source: the same polygons as Shapefile, GeoPackage and GMT give the same mesh.
+for f in "ESRI Shapefile:land.shp" "GPKG:land.gpkg" "OGR_GMT:land.gmt"; do
+  ogr2ogr -f "${f%%:*}" "${f##*:}" "$L"
+  ocast-proxy --land "${f##*:}" --region 117.6,31.9,127.1,41 --depth-max 120 --out "yb_${f##*.}.ply"
+  cmp yb.ply "yb_${f##*.}.ply" || fail "${f%%:*} gives another mesh than GeoJSON"
+done
 # A finer tolerance gives more triangles (the count follows the tolerance).
 ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --tolerance 25 --out yb25.ply
 [ "$(json_get yb25.ply.json 'd["mesh"]["top_triangles"] > 2 * json.load(open("yb.ply.json"))["mesh"]["top_triangles"]')" = True ] || fail "tolerance 25 m should need > 2x the triangles of 100 m"

@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   ocast::Field ocean = ocast::read_field(argv[1], ocast::ReadRequest{argv[2]});
   ocast::Field dem = ocast::read_field(argv[3], ocast::ReadRequest{"elevation"});
   std::vector<Ring> land;
-  for (const json& f : json::parse(std::ifstream(argv[4]))["features"]) {
+  const json geojson = json::parse(std::ifstream(argv[4]));  // named: a temporary would die before the loop
+  for (const json& f : geojson["features"]) {
     Ring r;
     for (const json& p : f["geometry"]["coordinates"][0]) r.emplace_back(p[0], p[1]);
     land.push_back(r);

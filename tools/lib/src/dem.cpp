@@ -184,32 +184,18 @@ json run_dem(const DemOptions& o) {
     }
   if (valid == 0) throw Error(Exit::selection, o.input + ": every pixel in region " + o.region.str() + " is nodata");
   std::vector<std::uint8_t> rgba(ox * oy * 4, 0);
-  double max_err = 0, sum_sq = 0;
-  for (std::size_t p = 0; p < dem.size(); ++p) {
-    if (std::isnan(dem[p])) continue;
-    Rgb c = encode_rgb24(dem[p], vmin, vmax);
-    double e = std::fabs(decode_rgb24(c, vmin, vmax) - dem[p]);
-    max_err = std::max(max_err, e);
-    sum_sq += e * e;
-    rgba[p * 4] = c.r;
-    rgba[p * 4 + 1] = c.g;
-    rgba[p * 4 + 2] = c.b;
-    rgba[p * 4 + 3] = 255;
-  }
+  Quantizer q(vmin, vmax);
+  for (std::size_t p = 0; p < dem.size(); ++p)
+    if (!std::isnan(dem[p])) q.put(dem[p], &rgba[p * 4]);
   std::filesystem::path out(o.out);
   AtomicFile png(out);
   write_png(png, static_cast<int>(ox), static_cast<int>(oy), 4, rgba);
-  auto axis_json = [](const RegularAxis& a) { return json{{"first", a.first}, {"step", a.step}, {"count", a.count}}; };
   json d = {
       {"kind", "ocast-dem"},
       {"format_version", kFormatVersion},
-      {"tool", {{"name", "ocast-dem"}, {"version", kToolVersion}}},
-      {"source",
-       {{"file", std::filesystem::path(o.input).filename().string()},
-        {"sha256", sha256_file(o.input)},
-        {"width", W},
-        {"height", H}}},
-      {"region", {{"west", o.region.west}, {"south", o.region.south}, {"east", o.region.east}, {"north", o.region.north}}},
+      {"tool", tool_json("ocast-dem")},
+      {"source", source_json(o.input)},
+      {"region", region_json(o.region)},
       {"grid", {{"lon", axis_json(lon_axis)}, {"lat", axis_json(lat_axis)}}},
       {"resampling",
        {{"method", ox == nx && oy == ny ? "none" : "area-average"}, {"crop_width", nx}, {"crop_height", ny}}},
@@ -222,17 +208,11 @@ json run_dem(const DemOptions& o) {
         {"units", "m"},
         {"min", vmin},
         {"max", vmax}}},
-      {"quantization",
-       {{"max_abs_error", max_err},
-        {"rms_error", std::sqrt(sum_sq / static_cast<double>(valid))},
-        {"valid_cells", valid},
-        {"missing_cells", dem.size() - valid}}},
+      {"quantization", q.report(dem.size() - valid)},
   };
-  validate_document(d, o.out + ".json", "ocast-dem");
-  AtomicFile desc(o.out + ".json");
-  desc.write(dump_json(d));
-  png.commit();
-  desc.commit();
+  d["source"]["width"] = W;
+  d["source"]["height"] = H;
+  commit_with_descriptor(png, d, "ocast-dem");
   std::cerr << "ocast-dem: wrote " << o.out << " (" << ox << " x " << oy << " from a " << nx << " x " << ny
             << " crop, elevation " << vmin << " .. " << vmax << " m)\n";
   return d;

@@ -60,8 +60,8 @@ json run_depthid(const DepthIdOptions& o) {
   json d = {
       {"kind", "ocast-depthid"},
       {"format_version", kFormatVersion},
-      {"tool", {{"name", "ocast-depthid"}, {"version", kToolVersion}}},
-      {"source", {{"file", std::filesystem::path(o.input).filename().string()}, {"sha256", sha256_file(o.input)}}},
+      {"tool", tool_json("ocast-depthid")},
+      {"source", source_json(o.input)},
       {"depths_m", depths},
       {"texture",
        {{"path", out.filename().string()},
@@ -73,11 +73,7 @@ json run_depthid(const DepthIdOptions& o) {
         {"depth_max_m", depth_max},
         {"interval_unit_m", unit}}},
   };
-  validate_document(d, o.out + ".json", "ocast-depthid");
-  AtomicFile desc(o.out + ".json");
-  desc.write(dump_json(d));
-  png.commit();
-  desc.commit();
+  commit_with_descriptor(png, d, "ocast-depthid");
   std::cerr << "ocast-depthid: wrote " << o.out << " (" << width << " texels, " << depths.size() << " layers, 0.."
             << depth_max << " m)\n";
   return d;

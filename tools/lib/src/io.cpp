@@ -2,6 +2,9 @@
 #include <openssl/evp.h>
 
 #include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -33,6 +36,46 @@ std::string sha256_file(const std::string& file) {
     s += hex[md[i] & 15];
   }
   return s;
+}
+
+json axis_json(const RegularAxis& a) { return {{"first", a.first}, {"step", a.step}, {"count", a.count}}; }
+
+json region_json(const Region& r) {
+  return {{"west", r.west}, {"south", r.south}, {"east", r.east}, {"north", r.north}};
+}
+
+json tool_json(const char* name) { return {{"name", name}, {"version", kToolVersion}}; }
+
+json source_json(const std::string& input) {
+  return {{"file", std::filesystem::path(input).filename().string()}, {"sha256", sha256_file(input)}};
+}
+
+void Quantizer::put(double v, std::uint8_t* p) {
+  Rgb c = encode_rgb24(v, min_, max_);
+  const double err = std::fabs(decode_rgb24(c, min_, max_) - v);
+  max_err_ = std::max(max_err_, err);
+  sum_sq_ += err * err;
+  ++n_;
+  p[0] = c.r;
+  p[1] = c.g;
+  p[2] = c.b;
+  p[3] = 255;
+}
+
+json Quantizer::report(std::size_t missing) const {
+  return {{"max_abs_error", max_err_},
+          {"rms_error", n_ ? std::sqrt(sum_sq_ / static_cast<double>(n_)) : 0.0},
+          {"valid_cells", n_},
+          {"missing_cells", missing}};
+}
+
+void commit_with_descriptor(AtomicFile& data, const json& d, const std::string& kind) {
+  const std::string file = data.target().string() + ".json";
+  validate_document(d, file, kind);
+  AtomicFile desc(file);
+  desc.write(dump_json(d));
+  data.commit();
+  desc.commit();
 }
 
 void write_png(const AtomicFile& out, int width, int height, int channels, const std::vector<std::uint8_t>& pixels) {

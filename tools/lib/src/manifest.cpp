@@ -161,7 +161,7 @@ json run_manifest(const ManifestOptions& o) {
   json scene = {
       {"kind", "ocast-scene"},
       {"format_version", kFormatVersion},
-      {"tool", {{"name", "ocast-manifest"}, {"version", kToolVersion}}},
+      {"tool", tool_json("ocast-manifest")},
       {"region", ref.doc["region"]},
       {"grid", grid},
       {"variables", variables},

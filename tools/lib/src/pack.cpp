@@ -13,10 +13,6 @@ namespace ocast {
 namespace {
 constexpr std::size_t kMaxTexture = 16384;  // GL_MAX_TEXTURE_SIZE of current desktop GPUs and llvmpipe
 
-json axis_json(const RegularAxis& a) { return {{"first", a.first}, {"step", a.step}, {"count", a.count}}; }
-json region_json(const Region& r) {
-  return {{"west", r.west}, {"south", r.south}, {"east", r.east}, {"north", r.north}};
-}
 }  // namespace
 
 json run_pack(const PackOptions& o) {
@@ -43,23 +39,12 @@ json run_pack(const PackOptions& o) {
                                      " pixels exceeds " + std::to_string(kMaxTexture) +
                                      "; choose a smaller --region or --depth-max");
   std::vector<std::uint8_t> px(width * height * 4, 0);
-  double max_err = 0, sum_sq = 0;
+  Quantizer q(vmin, vmax);
   for (std::size_t k = 0; k < nz; ++k) {
     const std::size_t ox = (k % cols) * nx, oy = (k / cols) * ny;
     for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
-        double v = f.at(k, j, i);
-        if (std::isnan(v)) continue;
-        Rgb c = encode_rgb24(v, vmin, vmax);
-        double err = std::fabs(decode_rgb24(c, vmin, vmax) - v);
-        max_err = std::max(max_err, err);
-        sum_sq += err * err;
-        std::uint8_t* p = &px[((oy + j) * width + ox + i) * 4];
-        p[0] = c.r;
-        p[1] = c.g;
-        p[2] = c.b;
-        p[3] = 255;
-      }
+      for (std::size_t i = 0; i < nx; ++i)
+        if (double v = f.at(k, j, i); !std::isnan(v)) q.put(v, &px[((oy + j) * width + ox + i) * 4]);
   }
   std::filesystem::path out(o.out);
   AtomicFile png(out);
@@ -67,11 +52,8 @@ json run_pack(const PackOptions& o) {
   json d = {
       {"kind", "ocast-pack"},
       {"format_version", kFormatVersion},
-      {"tool", {{"name", "ocast-pack"}, {"version", kToolVersion}}},
-      {"source",
-       {{"file", std::filesystem::path(o.input).filename().string()},
-        {"sha256", sha256_file(o.input)},
-        {"time_index", f.time}}},
+      {"tool", tool_json("ocast-pack")},
+      {"source", source_json(o.input)},
       {"variable",
        {{"name", f.variable}, {"units", f.units}, {"long_name", f.long_name}, {"standard_name", f.standard_name}}},
       {"region", region_json(f.region)},
@@ -89,19 +71,12 @@ json run_pack(const PackOptions& o) {
         {"encoding", "rgb24"},
         {"min", vmin},
         {"max", vmax}}},
-      {"quantization",
-       {{"max_abs_error", max_err},
-        {"rms_error", std::sqrt(sum_sq / static_cast<double>(valid))},
-        {"valid_cells", valid},
-        {"missing_cells", f.values.size() - valid}}},
+      {"quantization", q.report(f.values.size() - valid)},
   };
-  validate_document(d, o.out + ".json", "ocast-pack");
-  AtomicFile desc(o.out + ".json");
-  desc.write(dump_json(d));
-  png.commit();
-  desc.commit();
+  d["source"]["time_index"] = f.time;
+  commit_with_descriptor(png, d, "ocast-pack");
   std::cerr << "ocast-pack: wrote " << o.out << " (" << width << " x " << height << ", " << nz << " layers of " << nx
-            << " x " << ny << ", max quantization error " << max_err << " " << f.units << ")\n";
+            << " x " << ny << ", max quantization error " << q.max_error() << " " << f.units << ")\n";
   return d;
 }
 

@@ -335,7 +335,7 @@ json run_proxy(const ProxyOptions& o) {
   const double x0 = rg.west, x1 = rg.west + rg.width();
   std::optional<Grid> pack, dem;
   std::vector<double> deepest;  // per pack cell: depth of its deepest valid layer (-1: none)
-  json sources = {{"land", {{"file", std::filesystem::path(o.land).filename().string()}, {"sha256", sha256_file(o.land)}}}};
+  json sources = {{"land", source_json(o.land)}};
   double depth_max = o.depth_max.value_or(-1);
   std::vector<bool> valid_top;
   if (!o.pack.empty()) {
@@ -397,11 +397,11 @@ json run_proxy(const ProxyOptions& o) {
       data.symmetric_difference(p);
     }
     footprint.intersection(data);
-    sources["pack"] = {{"file", std::filesystem::path(o.pack).filename().string()}, {"sha256", sha256_file(o.pack)}};
+    sources["pack"] = source_json(o.pack);
   }
   if (!o.dem.empty()) {
     dem = load_grid(o.dem, "ocast-dem");
-    sources["dem"] = {{"file", std::filesystem::path(o.dem).filename().string()}, {"sha256", sha256_file(o.dem)}};
+    sources["dem"] = source_json(o.dem);
   }
   if (depth_max < 0) {
     if (!dem) throw Error(Exit::usage, "give --depth-max, or --pack or --dem to take it from");
@@ -579,9 +579,9 @@ json run_proxy(const ProxyOptions& o) {
   json d = {
       {"kind", "ocast-proxy"},
       {"format_version", kFormatVersion},
-      {"tool", {{"name", "ocast-proxy"}, {"version", kToolVersion}}},
+      {"tool", tool_json("ocast-proxy")},
       {"sources", sources},
-      {"region", {{"west", rg.west}, {"south", rg.south}, {"east", rg.east}, {"north", rg.north}}},
+      {"region", region_json(rg)},
       {"mesh",
        {{"path", out.filename().string()},
         {"sha256", sha256_file(mesh.temp_path().string())},
@@ -606,11 +606,7 @@ json run_proxy(const ProxyOptions& o) {
         {"repaired", land.repaired},
         {"dropped_zero_area", land.dropped}}},
   };
-  validate_document(d, o.out + ".json", "ocast-proxy");
-  AtomicFile desc(o.out + ".json");
-  desc.write(dump_json(d));
-  mesh.commit();
-  desc.commit();
+  commit_with_descriptor(mesh, d, "ocast-proxy");
   std::cerr << "ocast-proxy: wrote " << o.out << " (" << faces.size() << " triangles, " << 2 * nv << " vertices; footprint "
             << area / 1e6 << " km2; volume " << volume / shell_volume << " of the double shell; " << land.repaired
             << " polygon(s) repaired, " << land.dropped << " zero-area part(s) dropped)\n";

@@ -87,13 +87,10 @@ json run_stats(const StatsOptions& o) {
   json d = {
       {"kind", "ocast-stats"},
       {"format_version", kFormatVersion},
-      {"tool", {{"name", "ocast-stats"}, {"version", kToolVersion}}},
-      {"source",
-       {{"file", std::filesystem::path(o.input).filename().string()},
-        {"sha256", sha256_file(o.input)},
-        {"time_index", f.time}}},
+      {"tool", tool_json("ocast-stats")},
+      {"source", source_json(o.input)},
       {"variable", {{"name", f.variable}, {"units", f.units}, {"long_name", f.long_name}}},
-      {"region", {{"west", f.region.west}, {"south", f.region.south}, {"east", f.region.east}, {"north", f.region.north}}},
+      {"region", region_json(f.region)},
       {"depths_m", f.depths},
       {"count", s.count},
       {"missing", f.values.size() - v.size()},
@@ -114,6 +111,7 @@ json run_stats(const StatsOptions& o) {
       {"method", "population moments by Terriberry/Pebay one-pass updates in double; percentiles by linear "
                  "interpolation between order statistics"},
   };
+  d["source"]["time_index"] = f.time;
   validate_document(d, o.out, "ocast-stats");
   AtomicFile out(o.out);
   out.write(dump_json(d));

@@ -22,6 +22,29 @@ std::string sha256_file(const std::string& file);
 // atomic file's temporary path.
 void write_png(const AtomicFile& out, int width, int height, int channels, const std::vector<std::uint8_t>& pixels);
 
+// Descriptor pieces shared by the tools.
+json axis_json(const RegularAxis& a);
+json region_json(const Region& r);
+json tool_json(const char* name);
+json source_json(const std::string& input);  // {file: basename, sha256}
+
+// rgb24-encodes values into RGBA8 pixels (A = 255) and accumulates the quantization error.
+class Quantizer {
+ public:
+  Quantizer(double min, double max) : min_(min), max_(max) {}
+  void put(double v, std::uint8_t* rgba);
+  json report(std::size_t missing) const;  // {max_abs_error, rms_error, valid_cells, missing_cells}
+  double max_error() const { return max_err_; }
+
+ private:
+  double min_, max_, max_err_ = 0, sum_sq_ = 0;
+  std::size_t n_ = 0;
+};
+
+// Validates the descriptor `d` of kind, writes it to OUT.json under a temporary name, then
+// renames the data file and the descriptor into place (the descriptor last).
+void commit_with_descriptor(AtomicFile& data, const json& d, const std::string& kind);
+
 struct PackOptions {
   std::string input, out;
   ReadRequest read;
