@@ -11,6 +11,19 @@ using namespace ocast;
 using test::nc_ok;
 
 namespace {
+// The message of the Error that f throws, after checking its code; fails the test if none.
+template <class F>
+std::string message_of(F f, Exit expected) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), expected);
+    return e.what();
+  }
+  ADD_FAILURE() << "no ocast::Error thrown";
+  return "";
+}
+
 template <class F>
 Exit code_of(F f) {
   try {
@@ -136,14 +149,9 @@ TEST(CF, FindsVariableByStandardName) {
       });
   Field f = read_field(path, ReadRequest{"sea_water_temperature"});
   EXPECT_EQ(f.variable, "v");
-  try {
-    read_field(path, ReadRequest{"salinity"});
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Exit::variable);
-    EXPECT_NE(std::string(e.what()).find("no variable named 'salinity'"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("stdname.nc"), std::string::npos);
-  }
+  const std::string m = message_of([&] { read_field(path, ReadRequest{"salinity"}); }, Exit::variable);
+  EXPECT_NE(m.find("no variable named 'salinity'"), std::string::npos);
+  EXPECT_NE(m.find("stdname.nc"), std::string::npos);
 }
 
 TEST(CF, SinglePointAxisIsRefused) {
@@ -152,13 +160,8 @@ TEST(CF, SinglePointAxisIsRefused) {
     float d[3] = {1, 2, 3};
     nc_ok(nc_put_var_float(id, v, d));
   });
-  try {
-    read_field(path, ReadRequest{"v"});
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Exit::variable);
-    EXPECT_NE(std::string(e.what()).find("axis 'lat' has a single point"), std::string::npos) << e.what();
-  }
+  const std::string m = message_of([&] { read_field(path, ReadRequest{"v"}); }, Exit::variable);
+  EXPECT_NE(m.find("axis 'lat' has a single point"), std::string::npos) << m;
 }
 
 TEST(CF, BadAxesAndTypes) {
@@ -167,13 +170,8 @@ TEST(CF, BadAxesAndTypes) {
     float d[6] = {1, 2, 3, 4, 5, 6};
     nc_ok(nc_put_var_float(id, v, d));
   });
-  try {
-    read_field(path, ReadRequest{"v"});
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Exit::variable);
-    EXPECT_NE(std::string(e.what()).find("axis 'lon': axis is not strictly monotonic"), std::string::npos);
-  }
+  const std::string m = message_of([&] { read_field(path, ReadRequest{"v"}); }, Exit::variable);
+  EXPECT_NE(m.find("axis 'lon': axis is not strictly monotonic"), std::string::npos);
   test::GridSpec c{test::range(0, 1, 2), test::range(0, 1, 2), {}, NC_CHAR};
   auto p2 = test::write_grid("chars.nc", c, [](int, int) {}, [](int id, int v) { nc_ok(nc_put_var_text(id, v, "abcd")); });
   EXPECT_EQ(code_of([&] { read_field(p2, ReadRequest{"v"}); }), Exit::variable);
@@ -200,13 +198,8 @@ TEST(CF, RefusesHugeRequestsBeforeAllocating) {
   nc_ok(nc_put_var_double(id, vy, lat.data()));
   nc_ok(nc_put_var_double(id, vx, lon.data()));
   nc_ok(nc_close(id));
-  try {
-    read_field(path, ReadRequest{"v"});
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Exit::memory);
-    EXPECT_NE(std::string(e.what()).find("GiB, more than the memory limit"), std::string::npos) << e.what();
-  }
+  const std::string m = message_of([&] { read_field(path, ReadRequest{"v"}); }, Exit::memory);
+  EXPECT_NE(m.find("GiB, more than the memory limit"), std::string::npos) << m;
   ReadRequest small{"v", Region{0, 0, 0.01, 0.01}};
   EXPECT_NO_THROW(read_field(path, small));  // a small region of it is fine
 }

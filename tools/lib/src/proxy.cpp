@@ -100,6 +100,7 @@ class SagittaCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
 };
 
 struct Grid {  // a descriptor's regular lon/lat grid decoded from its PNG
+  json doc;  // the validated descriptor
   RegularAxis lon, lat;
   double vmin = 0, vmax = 0;
   int width = 0, height = 0, channels = 0;
@@ -110,6 +111,7 @@ Grid load_grid(const std::string& desc_file, const std::string& kind) {
   json d = read_json_file(desc_file);
   validate_document(d, desc_file, kind);
   Grid g;
+  g.doc = d;
   auto axis = [](const json& a) { return RegularAxis{a["first"], a["step"], a["count"]}; };
   g.lon = axis(d["grid"]["lon"]);
   g.lat = axis(d["grid"]["lat"]);
@@ -340,7 +342,7 @@ json run_proxy(const ProxyOptions& o) {
   std::vector<bool> valid_top;
   if (!o.pack.empty()) {
     pack = load_grid(o.pack, "ocast-pack");
-    json d = read_json_file(o.pack);
+    const json& d = pack->doc;
     const std::size_t nx = pack->lon.count, ny = pack->lat.count, cols = d["texture"]["columns"];
     auto depths = d["grid"]["depths_m"].get<std::vector<double>>();
     if (depth_max < 0) depth_max = depths.back();
@@ -405,8 +407,7 @@ json run_proxy(const ProxyOptions& o) {
   }
   if (depth_max < 0) {
     if (!dem) throw Error(Exit::usage, "give --depth-max, or --pack or --dem to take it from");
-    json d = read_json_file(o.dem);
-    depth_max = std::max(1.0, -d["texture"]["min"].get<double>());
+    depth_max = std::max(1.0, -dem->vmin);
   }
   if (footprint.is_empty())
     throw Error(Exit::selection, o.land + ": region " + rg.str() + " is all land" + (pack ? " or has no data" : "") +
