@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Schemas compiled into the binaries, so validation needs no files at run time.
-set(OCAST_SCHEMAS common pack depthid dem stats proxy scene)
+set(OCAST_SCHEMAS common pack depthid dem stats proxy scene tf)
 set(schema_files)
 foreach(s IN LISTS OCAST_SCHEMAS)
   list(APPEND schema_files ${CMAKE_SOURCE_DIR}/schemas/${s}.schema.json)

@@ -20,6 +20,7 @@ enum class Exit : int {
   output = 7,     // an output file cannot be written
   descriptor = 8, // a descriptor or manifest is invalid, of an unknown version or inconsistent
   geometry = 9,   // a land polygon is unusable: unclosed or zero-area ring, unrepairable
+  gl = 10,        // no usable OpenGL 4.5 context (EGL or the window system failed) or a GL failure
 };
 
 // A number as people write it in messages: up to 10 significant digits, no trailing zeros.

@@ -1,0 +1,521 @@
+// SPDX-License-Identifier: MIT
+#include "renderer.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "colormap.hpp"
+#include "ocast/error.hpp"
+#include "shaders.hpp"
+
+namespace ocast::render {
+namespace {
+
+constexpr float kFar = 3.0e38f;
+constexpr int kMaxSamples = 65536;
+
+void check_gl(const char* where) {
+  const GLenum e = glGetError();
+  if (e != GL_NO_ERROR) throw Error(Exit::gl, std::string("OpenGL error 0x") + [&] {
+    char b[16];
+    std::snprintf(b, sizeof b, "%x", e);
+    return std::string(b);
+  }() + " in " + where);
+}
+
+GLint loc(GLuint p, const char* name) { return glGetUniformLocation(p, name); }
+void set1i(GLuint p, const char* n, int v) { glProgramUniform1i(p, loc(p, n), v); }
+void set1f(GLuint p, const char* n, double v) { glProgramUniform1f(p, loc(p, n), static_cast<float>(v)); }
+void set2f(GLuint p, const char* n, double a, double b) { glProgramUniform2f(p, loc(p, n), float(a), float(b)); }
+void set3f(GLuint p, const char* n, const dvec3& v) { glProgramUniform3f(p, loc(p, n), float(v.x), float(v.y), float(v.z)); }
+void set4f(GLuint p, const char* n, double a, double b, double c, double d) {
+  glProgramUniform4f(p, loc(p, n), float(a), float(b), float(c), float(d));
+}
+void set3d(GLuint p, const char* n, const dvec3& v) { glProgramUniform3d(p, loc(p, n), v.x, v.y, v.z); }
+void setmat(GLuint p, const char* n, const dmat4& m) {
+  const auto f = m.to_float();
+  glProgramUniformMatrix4fv(p, loc(p, n), 1, GL_FALSE, f.data());
+}
+
+GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {
+  GLuint t = 0;
+  glCreateTextures(target, 1, &t);
+  if (target == GL_TEXTURE_1D) glTextureStorage1D(t, 1, internal, w);
+  else if (target == GL_TEXTURE_2D) glTextureStorage2D(t, 1, internal, w, h);
+  else glTextureStorage3D(t, 1, internal, w, h, d);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, filter);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, filter);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+double continuous_lon(double lon, double centre) {
+  while (lon < centre - 180) lon += 360;
+  while (lon >= centre + 180) lon -= 360;
+  return lon;
+}
+
+void push_vertex(std::vector<float>& v, const dvec3& p, const dvec3& n, double value) {
+  v.insert(v.end(), {float(p.x), float(p.y), float(p.z), float(n.x), float(n.y), float(n.z), float(value)});
+}
+
+}  // namespace
+
+Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {
+  var_ = find_variable(scene_, options_.var);
+  if (options_.proxy == ProxyKind::minimal && !scene_.proxy)
+    throw Error(Exit::usage, "--proxy minimal: " + scene_.file.string() +
+                                 " has no proxy mesh (add one with ocast-proxy, or use --proxy shell)");
+  origin_ = ecef((scene_.west + scene_.east) / 2, (scene_.south + scene_.north) / 2, scene_.earth_radius_m);
+  default_opacity_ = {{0.0, 1.0, 0.02}};
+  glCreateVertexArrays(1, &empty_vao_);
+  glCreateQueries(GL_TIMESTAMP, 2, timers_);
+  upload_scene();
+  check_gl("uploading the scene");
+}
+
+Renderer::~Renderer() {
+  for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
+  for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
+    if (p) glDeleteProgram(p);
+  GLuint tex[] = {volume_tex_, depthid_tex_, dem_tex_, lut_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+                  entry_tex_, exit_tex_};
+  glDeleteTextures(sizeof tex / sizeof tex[0], tex);
+  glDeleteRenderbuffers(1, &depth_rb_);
+  GLuint fbo[] = {surface_fbo_, proxy_fbo_, volume_fbo_};
+  glDeleteFramebuffers(3, fbo);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteQueries(2, timers_);
+}
+
+void Renderer::options_changed() { var_ = find_variable(scene_, options_.var); upload_scene(); }
+
+void Renderer::upload_scene() {
+  const Variable& v = scene_.variables[var_];
+  const int nx = scene_.lon.count, ny = scene_.lat.count, nz = static_cast<int>(scene_.depths_m.size());
+  std::vector<float> rg(static_cast<std::size_t>(nx) * ny * nz * 2);
+  for (std::size_t i = 0; i < v.values.size(); ++i) {
+    rg[2 * i] = v.values[i];
+    rg[2 * i + 1] = v.valid[i];
+  }
+  if (volume_tex_) glDeleteTextures(1, &volume_tex_);
+  volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, rg.data());
+
+  if (!depthid_tex_) {
+    const int n = static_cast<int>(scene_.depthid_layer.size());
+    std::vector<float> d(2 * n);
+    for (int t = 0; t < n; ++t) {
+      d[2 * t] = scene_.depthid_layer[t];
+      d[2 * t + 1] = scene_.depthid_interval_m[t];
+    }
+    depthid_tex_ = make_texture(GL_TEXTURE_1D, GL_RG32F, n, 1, 1, GL_NEAREST);
+    glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RG, GL_FLOAT, d.data());
+  }
+  if (!dem_tex_) {
+    if (scene_.dem) {
+      dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, scene_.dem->lon.count, scene_.dem->lat.count, 1, GL_LINEAR);
+      glTextureSubImage2D(dem_tex_, 0, 0, 0, scene_.dem->lon.count, scene_.dem->lat.count, GL_RED, GL_FLOAT,
+                          scene_.dem->elevation_m.data());
+    } else {
+      const float deep = -11000.0f;
+      dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, 1, 1, 1, GL_LINEAR);
+      glTextureSubImage2D(dem_tex_, 0, 0, 0, 1, 1, GL_RED, GL_FLOAT, &deep);
+    }
+  }
+  if (!lut_tex_) lut_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA8, 256, 1, 1, GL_LINEAR);
+}
+
+void Renderer::free_mesh(MeshBuffers& m) {
+  if (m.vao) glDeleteVertexArrays(1, &m.vao);
+  if (m.vbo) glDeleteBuffers(1, &m.vbo);
+  if (m.ibo) glDeleteBuffers(1, &m.ibo);
+  m = {};
+}
+
+Renderer::MeshBuffers Renderer::upload_mesh(const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices) {
+  MeshBuffers m;
+  glCreateVertexArrays(1, &m.vao);
+  glCreateBuffers(1, &m.vbo);
+  glCreateBuffers(1, &m.ibo);
+  glNamedBufferStorage(m.vbo, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), 0);
+  glNamedBufferStorage(m.ibo, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+  glVertexArrayVertexBuffer(m.vao, 0, m.vbo, 0, 7 * sizeof(float));
+  glVertexArrayElementBuffer(m.vao, m.ibo);
+  const int sizes[3] = {3, 3, 1}, offsets[3] = {0, 3, 6};
+  for (int a = 0; a < 3; ++a) {
+    glEnableVertexArrayAttrib(m.vao, a);
+    glVertexArrayAttribFormat(m.vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a] * sizeof(float));
+    glVertexArrayAttribBinding(m.vao, a, 0);
+  }
+  m.count = static_cast<int>(indices.size());
+  return m;
+}
+
+// Proxy vertices: below the surface the depth is exaggerated, the lift above it is not.
+Renderer::MeshBuffers Renderer::proxy_mesh(const Mesh& mesh) {
+  const double R = scene_.earth_radius_m, K = options_.exaggeration;
+  std::vector<float> v;
+  std::vector<dvec3> p(mesh.lon.size());
+  for (std::size_t i = 0; i < mesh.lon.size(); ++i) {
+    const double d = mesh.depth[i];
+    p[i] = ecef(mesh.lon[i], mesh.lat[i], d > 0 ? R - K * d : R - d);
+    push_vertex(v, p[i] - origin_, {0, 0, 0}, d);
+  }
+  double volume = 0;
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    volume += dot(p[mesh.indices[t]], cross(p[mesh.indices[t + 1]], p[mesh.indices[t + 2]]));
+  MeshBuffers m = upload_mesh(v, mesh.indices);
+  m.clockwise = volume < 0;
+  return m;
+}
+
+void Renderer::build_meshes() {
+  const double R = scene_.earth_radius_m, K = options_.exaggeration;
+  if (!globe_.vao) {
+    std::vector<float> v;
+    std::vector<std::uint32_t> idx;
+    const int nlon = 180, nlat = 90;
+    for (int j = 0; j <= nlat; ++j)
+      for (int i = 0; i <= nlon; ++i) {
+        const double lon = -180.0 + 360.0 * i / nlon, lat = -90.0 + 180.0 * j / nlat;
+        push_vertex(v, ecef(lon, lat, R) - origin_, normalize(ecef(lon, lat, 1)), 0);
+      }
+    for (int j = 0; j < nlat; ++j)
+      for (int i = 0; i < nlon; ++i) {
+        const std::uint32_t a = j * (nlon + 1) + i, b = a + 1, c = a + nlon + 1, d = c + 1;
+        idx.insert(idx.end(), {a, b, d, a, d, c});
+      }
+    globe_ = upload_mesh(v, idx);
+  }
+  free_mesh(terrain_);
+  {
+    // The seabed and coast heightfield: the DEM (or a flat floor at the deepest layer), at
+    // most 512 vertices a side, over the region plus one cell.
+    Dem flat;
+    const Dem* dem = scene_.dem ? &*scene_.dem : nullptr;
+    if (!dem) {
+      flat.lon = {scene_.west, (scene_.east - scene_.west) / 63, 64};
+      flat.lat = {scene_.south, (scene_.north - scene_.south) / 63, 64};
+      flat.elevation_m.assign(64 * 64, static_cast<float>(-scene_.depth_max()));
+      dem = &flat;
+    }
+    const double centre = (scene_.west + scene_.east) / 2;
+    const int stride = std::max(1, static_cast<int>(std::ceil(std::max(dem->lon.count, dem->lat.count) / 512.0)));
+    std::vector<int> cols, rows;
+    const double mx = std::fabs(dem->lon.step) * stride, my = std::fabs(dem->lat.step) * stride;
+    for (int i = 0; i < dem->lon.count; i += stride) {
+      const double lon = continuous_lon(dem->lon.at(i), centre);
+      if (lon >= scene_.west - mx && lon <= scene_.east + mx) cols.push_back(i);
+    }
+    for (int j = 0; j < dem->lat.count; j += stride) {
+      const double lat = dem->lat.at(j);
+      if (lat >= scene_.south - my && lat <= scene_.north + my) rows.push_back(j);
+    }
+    const int w = static_cast<int>(cols.size()), h = static_cast<int>(rows.size());
+    if (w >= 2 && h >= 2) {
+      std::vector<dvec3> p(static_cast<std::size_t>(w) * h);
+      std::vector<double> e(p.size());
+      for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) {
+          const double elev = dem->elevation_m[static_cast<std::size_t>(rows[r]) * dem->lon.count + cols[c]];
+          e[r * w + c] = elev;
+          p[r * w + c] = ecef(continuous_lon(dem->lon.at(cols[c]), centre), dem->lat.at(rows[r]), R + K * elev);
+        }
+      std::vector<float> v;
+      for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) {
+          const dvec3 dx = p[r * w + std::min(c + 1, w - 1)] - p[r * w + std::max(c - 1, 0)];
+          const dvec3 dy = p[std::min(r + 1, h - 1) * w + c] - p[std::max(r - 1, 0) * w + c];
+          dvec3 n = normalize(cross(dx, dy));
+          if (dot(n, p[r * w + c]) < 0) n = n * -1.0;
+          push_vertex(v, p[r * w + c] - origin_, n, e[r * w + c]);
+        }
+      std::vector<std::uint32_t> idx;
+      for (int r = 0; r + 1 < h; ++r)
+        for (int c = 0; c + 1 < w; ++c) {
+          const std::uint32_t a = r * w + c, b = a + 1, cc = a + w, d = cc + 1;
+          idx.insert(idx.end(), {a, b, d, a, d, cc});
+        }
+      terrain_ = upload_mesh(v, idx);
+    }
+  }
+  free_mesh(proxy_);
+  proxy_ = proxy_mesh(options_.proxy == ProxyKind::minimal ? *scene_.proxy : shell_mesh(scene_, 64));
+  built_exaggeration_ = K;
+  built_proxy_ = options_.proxy;
+}
+
+void Renderer::build_programs() {
+  std::vector<std::string> defines = {
+      options_.sampling == Sampling::uniform ? "SAMPLING_UNIFORM"
+      : options_.sampling == Sampling::paper ? "SAMPLING_PAPER"
+                                             : "SAMPLING_ADAPTIVE",
+      options_.interp == Interp::seabed ? "INTERP_SEABED" : "INTERP_TRILINEAR",
+      std::string("OPACITY_CORRECTION ") + (options_.opacity_correction ? "1" : "0"),
+      std::string("REFINE ") + (options_.refine ? "1" : "0"),
+      std::string("HAS_DEM ") + (scene_.dem ? "1" : "0")};
+  std::string key;
+  for (const auto& d : defines) key += d + ";";
+  if (key == built_defines_) return;
+  if (!globe_prog_) {
+    globe_prog_ = build_program("mesh.vert", "surface.frag", {"SURFACE_GLOBE"});
+    terrain_prog_ = build_program("mesh.vert", "surface.frag", {"SURFACE_TERRAIN"});
+    proxy_prog_ = build_program("mesh.vert", "proxy.frag", {});
+  }
+  if (raycast_prog_) glDeleteProgram(raycast_prog_);
+  raycast_prog_ = build_program("fullscreen.vert", "raycast.frag", defines);
+  built_defines_ = key;
+}
+
+void Renderer::ensure_targets(int width, int height) {
+  if (width == width_ && height == height_) return;
+  GLuint tex[] = {color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_, entry_tex_, exit_tex_};
+  glDeleteTextures(6, tex);
+  glDeleteRenderbuffers(1, &depth_rb_);
+  GLuint fbo[] = {surface_fbo_, proxy_fbo_, volume_fbo_};
+  glDeleteFramebuffers(3, fbo);
+  width_ = width;
+  height_ = height;
+  color_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
+  aux_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA32F, width, height, 1, GL_NEAREST);
+  surface_color_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
+  surface_hit_tex_ = make_texture(GL_TEXTURE_2D, GL_RG32F, width, height, 1, GL_NEAREST);
+  entry_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
+  exit_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
+  glCreateRenderbuffers(1, &depth_rb_);
+  glNamedRenderbufferStorage(depth_rb_, GL_DEPTH_COMPONENT32F, width, height);
+  auto fbo_with = [](std::initializer_list<GLuint> colors, GLuint depth) {
+    GLuint f = 0;
+    glCreateFramebuffers(1, &f);
+    std::vector<GLenum> bufs;
+    int i = 0;
+    for (GLuint c : colors) {
+      glNamedFramebufferTexture(f, GL_COLOR_ATTACHMENT0 + i, c, 0);
+      bufs.push_back(GL_COLOR_ATTACHMENT0 + i++);
+    }
+    if (depth) glNamedFramebufferRenderbuffer(f, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glNamedFramebufferDrawBuffers(f, static_cast<GLsizei>(bufs.size()), bufs.data());
+    if (glCheckNamedFramebufferStatus(f, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error(Exit::gl, "framebuffer incomplete (float render targets unsupported?)");
+    return f;
+  };
+  surface_fbo_ = fbo_with({surface_color_tex_, surface_hit_tex_}, depth_rb_);
+  proxy_fbo_ = fbo_with({entry_tex_, exit_tex_}, 0);
+  volume_fbo_ = fbo_with({color_tex_, aux_tex_}, 0);
+}
+
+Camera Renderer::default_camera() const {
+  Camera c;
+  c.lon = (scene_.west + scene_.east) / 2;
+  c.lat = (scene_.south + scene_.north) / 2;
+  const double ew = (scene_.east - scene_.west) * std::cos(radians(c.lat)), ns = scene_.north - scene_.south;
+  const double extent = radians(std::max(ew * 9.0 / 16.0, ns)) * scene_.earth_radius_m;
+  c.range_m = extent / (2 * std::tan(radians(c.fov_y_deg) / 2)) * 1.15;
+  c.pitch = 30;
+  return c;
+}
+
+double Renderer::nonlinear_L() const {
+  if (options_.nonlinear_L) return *options_.nonlinear_L;
+  if (options_.nonlinear_auto && variable().stats_L) return *variable().stats_L;
+  return 1.0;
+}
+
+const std::vector<Interval>& Renderer::opacity() const {
+  return options_.opacity.empty() ? default_opacity_ : options_.opacity;
+}
+
+std::string Renderer::method_line() const {
+  char b[200];
+  const char* s = options_.sampling == Sampling::uniform ? "uniform" : options_.sampling == Sampling::paper ? "paper" : "adaptive";
+  if (options_.sampling == Sampling::uniform)
+    std::snprintf(b, sizeof b, "uniform step %.4g m", options_.step_m.value_or(options_.exaggeration * scene_.min_interval() / options_.sf));
+  else
+    std::snprintf(b, sizeof b, "%s sf %.4g", s, options_.sf);
+  char c[300];
+  std::snprintf(c, sizeof c, "%s | %s | %s | L %.3g | depth x%.4g", b,
+                options_.proxy == ProxyKind::minimal ? "minimal proxy" : "shell proxy",
+                options_.interp == Interp::seabed ? "seabed" : "trilinear", nonlinear_L(), options_.exaggeration);
+  return c;
+}
+
+double Renderer::draw(const Camera& camera, int width, int height) {
+  if (built_exaggeration_ != options_.exaggeration || built_proxy_ != options_.proxy || !proxy_.vao) build_meshes();
+  build_programs();
+  ensure_targets(width, height);
+  const double R = scene_.earth_radius_m, K = options_.exaggeration;
+  frame_ = camera_frame(camera, R, width, height);
+  const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
+  const Variable& var = variable();
+
+  // Transfer: the colormap table.
+  const Colormap cm = colormap(options_.colormap == "auto" ? default_colormap(var.name, var.long_name) : options_.colormap);
+  std::vector<std::uint8_t> lut(256 * 4);
+  for (int i = 0; i < 256; ++i) {
+    std::memcpy(&lut[4 * i], cm[i].data(), 3);
+    lut[4 * i + 3] = 255;
+  }
+  glTextureSubImage1D(lut_tex_, 0, 0, 256, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
+
+  glQueryCounter(timers_[0], GL_TIMESTAMP);
+  glViewport(0, 0, width, height);
+  // (1) Surfaces.
+  glBindFramebuffer(GL_FRAMEBUFFER, surface_fbo_);
+  const float zero[4] = {0, 0, 0, 0}, far_hit[4] = {kFar, 0, 0, 0}, one = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, far_hit);
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  const dvec3 vertical = normalize(origin_);
+  const dvec3 light = normalize(vertical * 0.8 + frame_.back * 0.4 - frame_.right * 0.35 + frame_.up * 0.35);
+  for (GLuint p : {globe_prog_, terrain_prog_}) {
+    setmat(p, "u_originToEye", view);
+    setmat(p, "u_eyeToClip", proj);
+    set3f(p, "u_originEarth", origin_);
+    set3f(p, "u_lightEarth", light);
+    set4f(p, "u_region", scene_.west, scene_.south, scene_.east, scene_.north);
+  }
+  glUseProgram(globe_prog_);
+  glBindVertexArray(globe_.vao);
+  glDrawElements(GL_TRIANGLES, globe_.count, GL_UNSIGNED_INT, nullptr);
+  if (options_.terrain && terrain_.vao) {
+    glUseProgram(terrain_prog_);
+    glBindVertexArray(terrain_.vao);
+    glDrawElements(GL_TRIANGLES, terrain_.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_DEPTH_TEST);
+
+  // (2) Ray entry (nearest front face) and exit (farthest back face).
+  glBindFramebuffer(GL_FRAMEBUFFER, proxy_fbo_);
+  const float entry_clear[4] = {kFar, 0, 0, 0}, exit_clear[4] = {-kFar, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, entry_clear);
+  glClearBufferfv(GL_COLOR, 1, exit_clear);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glBlendEquationi(0, GL_MIN);
+  glBlendEquationi(1, GL_MAX);
+  glFrontFace(proxy_.clockwise ? GL_CW : GL_CCW);
+  setmat(proxy_prog_, "u_originToEye", view);
+  setmat(proxy_prog_, "u_eyeToClip", proj);
+  glUseProgram(proxy_prog_);
+  glBindVertexArray(proxy_.vao);
+  glDrawElements(GL_TRIANGLES, proxy_.count, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_BLEND);
+  glFrontFace(GL_CCW);
+
+  // (3) Ray casting.
+  const GLuint p = raycast_prog_;
+  glBindFramebuffer(GL_FRAMEBUFFER, volume_fbo_);
+  GLuint units[] = {entry_tex_, exit_tex_, surface_color_tex_, surface_hit_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_};
+  glBindTextures(0, 8, units);
+  set1i(p, "u_volume", 4);
+  set1i(p, "u_depthid", 5);
+  set1i(p, "u_dem", 6);
+  set1i(p, "u_colormap", 7);
+  set3d(p, "u_eyeEarth", frame_.eye);
+  set3d(p, "u_right", frame_.right);
+  set3d(p, "u_up", frame_.up);
+  set3d(p, "u_back", frame_.back);
+  glProgramUniform2d(p, loc(p, "u_tanHalfFov"), frame_.tan_half_fov_y * frame_.aspect, frame_.tan_half_fov_y);
+  set2f(p, "u_viewport", width, height);
+  glProgramUniform1d(p, loc(p, "u_earthRadius"), R);
+  set3d(p, "u_originEarthD", origin_);
+  set3f(p, "u_originEarth", origin_);
+  set1f(p, "u_exaggeration", K);
+  set1f(p, "u_west", scene_.west);
+  set2f(p, "u_valueRange", var.range_min, var.range_max);
+  set1f(p, "u_sf", options_.sf);
+  set1f(p, "u_step", options_.step_m.value_or(K * scene_.min_interval() / options_.sf));
+  set1f(p, "u_dsRef", K * scene_.depth_max() / 100.0);
+  set1f(p, "u_minStep", 1e-3 * K * scene_.min_interval());
+  set1i(p, "u_maxSamples", kMaxSamples);
+  set1f(p, "u_rateThreshold", options_.rate_threshold);
+  set2f(p, "u_cellAngle", radians(std::fabs(scene_.lon.step)), radians(std::fabs(scene_.lat.step)));
+  set3f(p, "u_background", {0.02, 0.025, 0.05});
+  set1f(p, "u_depthidResolution", scene_.depthid_resolution_m);
+  const Axis dlon = scene_.dem ? scene_.dem->lon : Axis{0, 1, 1}, dlat = scene_.dem ? scene_.dem->lat : Axis{0, 1, 1};
+  set4f(p, "u_demAxes", dlon.first, dlon.step, dlat.first, dlat.step);
+  set4f(p, "u_gridAxes", scene_.lon.first, scene_.lon.step, scene_.lat.first, scene_.lat.step);
+  glProgramUniform3i(p, loc(p, "u_gridSize"), scene_.lon.count, scene_.lat.count, static_cast<int>(scene_.depths_m.size()));
+  std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
+  glProgramUniform1fv(p, loc(p, "u_depths"), static_cast<GLsizei>(depths.size()), depths.data());
+  set1f(p, "u_L", nonlinear_L());
+  const auto& tf = opacity();
+  std::vector<float> iv;
+  for (const auto& i : tf) iv.insert(iv.end(), {float(i.from), float(i.to), float(i.alpha)});
+  set1i(p, "u_intervalCount", static_cast<int>(tf.size()));
+  glProgramUniform3fv(p, loc(p, "u_intervals"), static_cast<GLsizei>(tf.size()), iv.data());
+  glUseProgram(p);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glQueryCounter(timers_[1], GL_TIMESTAMP);
+  GLuint64 start = 0, end = 0;
+  glGetQueryObjectui64v(timers_[0], GL_QUERY_RESULT, &start);
+  glGetQueryObjectui64v(timers_[1], GL_QUERY_RESULT, &end);
+  const double ns = static_cast<double>(end - start);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("drawing a frame");
+  return ns / 1e6;
+}
+
+Image Renderer::read_image(FrameStats& st) {
+  const int w = width_, h = height_;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  Image img;
+  img.width = w;
+  img.height = h;
+  std::vector<std::uint8_t> flipped(n * 4);
+  glGetTextureImage(color_tex_, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(flipped.size()), flipped.data());
+  img.rgba.resize(n * 4);
+  for (int y = 0; y < h; ++y)
+    std::memcpy(&img.rgba[static_cast<std::size_t>(y) * w * 4], &flipped[static_cast<std::size_t>(h - 1 - y) * w * 4], w * 4);
+  std::vector<float> aux(n * 4), hit(n * 2), entry(n);
+  glGetTextureImage(aux_tex_, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(aux.size() * 4), aux.data());
+  glGetTextureImage(surface_hit_tex_, 0, GL_RG, GL_FLOAT, static_cast<GLsizei>(hit.size() * 4), hit.data());
+  glGetTextureImage(entry_tex_, 0, GL_RED, GL_FLOAT, static_cast<GLsizei>(entry.size() * 4), entry.data());
+  check_gl("reading the frame back");
+  st = FrameStats{};
+  double sum = 0;
+  const long double R = scene_.earth_radius_m, K = options_.exaggeration;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const float samples = aux[4 * i], alpha = aux[4 * i + 1];
+      if (samples > 0) {
+        ++st.covered_pixels;
+        sum += samples;
+        st.samples_max = std::max<double>(st.samples_max, samples);
+      }
+      const bool land = hit[2 * i + 1] > 0.5f && hit[2 * i] < kFar;
+      if (land) {
+        ++st.land_pixels;
+        if (alpha > 1.0f / 255.0f) ++st.land_pixels_with_volume;
+      }
+      const float s = aux[4 * i + 3];
+      if (s >= 0 && options_.exaggeration == 1.0) {
+        // The same ray as the shader's, in long double.
+        const dvec3 d = pixel_ray(frame_, x + 0.5, y + 0.5, w, h);
+        const long double t = static_cast<long double>(entry[i]) + s;
+        const long double px = frame_.eye.x + t * d.x, py = frame_.eye.y + t * d.y, pz = frame_.eye.z + t * d.z;
+        const long double hexact = R - std::sqrt(px * px + py * py + pz * pz);
+        const long double exact = hexact > 0 ? hexact / K : hexact;
+        st.depth_max_error_m = std::max<double>(st.depth_max_error_m, std::fabs(static_cast<long double>(aux[4 * i + 2]) - exact));
+        const float fx = static_cast<float>(px), fy = static_cast<float>(py), fz = static_cast<float>(pz);
+        const float naive = static_cast<float>(R) - std::sqrt(fx * fx + fy * fy + fz * fz);
+        st.depth_naive_float_max_error_m = std::max<double>(st.depth_naive_float_max_error_m, std::fabs(naive - exact));
+        ++st.depth_checked;
+      }
+    }
+  st.samples_mean = st.covered_pixels ? sum / st.covered_pixels : 0;
+  return img;
+}
+
+}  // namespace ocast::render

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// GLSL sources from shaders/ (compiled into the binary), with `#include "x.glsl"` resolved and
+// feature defines injected after the #version line, and the programs built from them.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace ocast::render {
+
+// The source of stage file `name` with its includes expanded and `defines` ("NAME" or
+// "NAME VALUE") inserted. Error(internal) for an unknown file or include cycle.
+std::string shader_source(const std::string& name, const std::vector<std::string>& defines);
+std::vector<std::string> shader_files();
+
+// Compiles and links a program; Error(gl) with the info log (and stage name) on failure.
+unsigned build_program(const std::string& vertex, const std::string& fragment, const std::vector<std::string>& defines);
+
+}  // namespace ocast::render

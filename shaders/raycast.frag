@@ -1,0 +1,141 @@
+#version 450 core
+// SPDX-License-Identifier: MIT
+// Ray casting between the proxy's entry and exit distances, composited over the surface pass.
+// Outside symbols: volume.glsl (field_sample, layer_index), transfer.glsl (value_color,
+// value_alpha), geo.glsl (lon_lat). Uniforms set by Renderer::draw_volume.
+// Defines: SAMPLING_UNIFORM | SAMPLING_PAPER | SAMPLING_ADAPTIVE; REFINE 0/1 (change-rate
+// refinement, adaptive only); OPACITY_CORRECTION 0/1; and volume.glsl's.
+#extension GL_ARB_gpu_shader_fp64 : enable
+#include "geo.glsl"
+#include "volume.glsl"
+#include "transfer.glsl"
+
+layout(binding = 0) uniform sampler2D u_entry;         // R32F distance from the eye, 3e38 = none
+layout(binding = 1) uniform sampler2D u_exit;          // R32F, -3e38 = none
+layout(binding = 2) uniform sampler2D u_surfaceColor;  // RGBA8, alpha 0 = nothing drawn
+layout(binding = 3) uniform sampler2D u_surfaceHit;    // RG32F distance from the eye, land flag
+
+// Camera in the Earth-centred frame, in double: rays are rebuilt per pixel from these, so the
+// sample depth never comes from a float position at Earth scale.
+uniform dvec3 u_eyeEarth;
+uniform dvec3 u_right;
+uniform dvec3 u_up;
+uniform dvec3 u_back;
+uniform dvec2 u_tanHalfFov;       // x (includes aspect), y
+uniform vec2 u_viewport;
+uniform double u_earthRadius;
+uniform dvec3 u_originEarthD;
+uniform vec3 u_originEarth;
+uniform float u_exaggeration;     // render depth = exaggeration * true depth below the surface
+uniform float u_west;
+uniform vec2 u_valueRange;        // colour-mapping min, max
+uniform float u_sf;
+uniform float u_step;             // uniform sampling step (render metres)
+uniform float u_dsRef;            // reference length of the transfer function's opacities
+uniform float u_minStep;
+uniform int u_maxSamples;
+uniform float u_rateThreshold;    // change of V between samples that halves the step
+uniform vec2 u_cellAngle;         // |lon step|, |lat step| in radians
+uniform vec3 u_background;
+
+layout(location = 0) out vec4 out_color;
+layout(location = 1) out vec4 out_aux;  // samples, volume opacity, debug depth, debug s
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec4 surface = texelFetch(u_surfaceColor, pixel, 0);
+  vec2 hit = texelFetch(u_surfaceHit, pixel, 0).rg;
+  vec3 under = surface.a > 0.0 ? surface.rgb : u_background;
+  float tEntry = texelFetch(u_entry, pixel, 0).r;
+  float tExit = texelFetch(u_exit, pixel, 0).r;
+  out_aux = vec4(0.0, 0.0, 0.0, -1.0);
+#if defined(INTERP_SEABED)
+  if (surface.a > 0.0) tExit = min(tExit, hit.r);  // composited by depth with the seabed and land
+#endif
+  if (!(tEntry < tExit)) { out_color = vec4(under, 1.0); return; }
+
+  dvec2 ndc = dvec2(2.0 * dvec2(gl_FragCoord.xy) / dvec2(u_viewport) - 1.0);
+  dvec3 dirD = normalize(u_right * (ndc.x * u_tanHalfFov.x) + u_up * (ndc.y * u_tanHalfFov.y) - u_back);
+  dvec3 entryD = u_eyeEarth + dirD * double(tEntry);
+  double rEntryD = length(entryD);
+  double hEntryD = u_earthRadius - rEntryD;  // render depth of the entry, exact to double
+  // Start at the sea surface when the ray enters above it: nothing above the surface has data.
+  double b = dot(entryD, dirD);
+  float sStart = 0.0;
+  if (hEntryD < 0.0) {
+    double disc = b * b + hEntryD * (rEntryD + u_earthRadius);
+    if (disc < 0.0) { out_color = vec4(under, 1.0); return; }
+    sStart = float(-b - sqrt(disc));
+  }
+  float sEnd = tExit - tEntry;
+  float hEntry = float(hEntryD);
+  float bf = float(b);
+  float rEntry = float(rEntryD);
+  vec3 dir = vec3(dirD);
+  vec3 entryOrigin = vec3(entryD - u_originEarthD);
+
+  vec3 color = vec3(0.0);
+  float alpha = 0.0;
+  int samples = 0;
+  float previous = -1.0;
+  int level = 0;
+  float s = max(sStart, 0.0);
+  float lastDepth = 0.0, lastS = -1.0;
+  while (s < sEnd && samples < u_maxSamples) {
+    vec3 positionEarth = u_originEarth + (entryOrigin + dir * s);
+    float r = length(positionEarth);
+    // |P(s)|^2 = |P_e|^2 + 2 s (P_e . d) + s^2, so h(s) = h_e - (2 s b + s^2) / (|P(s)| + |P_e|):
+    // no difference of two Earth-sized numbers.
+    float h = hEntry - (2.0 * s * bf + s * s) / (r + rEntry);
+    float depth = h > 0.0 ? h / u_exaggeration : h;
+    vec2 ll = lon_lat(positionEarth, u_west);
+    ++samples;
+
+    float ds;
+#if defined(SAMPLING_UNIFORM)
+    ds = u_step;
+#else
+    float interval;
+    layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), interval);
+    float cosA = abs(dot(dir, positionEarth / r));
+    ds = u_exaggeration * interval / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2)
+#if defined(SAMPLING_ADAPTIVE)
+    // Clamp by the horizontal cell extent along the ray's horizontal component.
+    float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
+    float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y);
+    ds = min(ds, cell / (u_sf * max(sinA, 1e-6)));
+#if REFINE
+    ds /= float(1 << level);
+#endif
+#endif
+#endif
+    ds = max(ds, u_minStep);
+    float segment = min(ds, sEnd - s);
+
+    float value;
+    if (field_sample(ll, depth, value)) {
+      float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
+      float a = value_alpha(v);
+#if OPACITY_CORRECTION
+      a = 1.0 - pow(1.0 - min(a, 0.9999), segment / u_dsRef);
+#endif
+      color += (1.0 - alpha) * a * value_color(v);
+      alpha += (1.0 - alpha) * a;
+#if defined(SAMPLING_ADAPTIVE) && REFINE
+      if (previous >= 0.0) {
+        float change = abs(v - previous);
+        if (change > u_rateThreshold) level = min(level + 1, 2);
+        else if (change < 0.25 * u_rateThreshold) level = max(level - 1, 0);
+      }
+      previous = v;
+#endif
+      lastDepth = depth;
+      lastS = s;
+      if (alpha > 0.995) break;  // early ray termination
+    }
+    s += segment;
+  }
+  out_color = vec4(color + (1.0 - alpha) * under, 1.0);
+  // The depth computed for the last contributing sample and its s, for the precision check.
+  out_aux = vec4(float(samples), alpha, lastDepth, lastS);
+}

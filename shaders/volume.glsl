@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// Reconstruction of the scalar field at (lon, lat, depth). Uniforms set by Renderer::set_volume.
+// Defines: INTERP_SEABED (bilinear over valid neighbours, linear between layers, seabed rule) or
+// INTERP_TRILINEAR (the paper's conventional baseline: plain weights, no-data cells read as the
+// texture minimum, no seabed test). HAS_DEM 0/1.
+#ifndef OCAST_VOLUME_GLSL
+#define OCAST_VOLUME_GLSL
+
+uniform sampler3D u_volume;       // RG32F: value, valid (texelFetch only)
+uniform sampler1D u_depthid;      // RG32F: layer index, interval to the next layer (m); texel = depth / resolution
+uniform float u_depthidResolution;
+uniform sampler2D u_dem;          // R32F elevation (m), linear filtering
+uniform vec4 u_demAxes;           // lon first, lon step, lat first, lat step
+uniform vec4 u_gridAxes;          // same for the data grid
+uniform ivec3 u_gridSize;         // lon count, lat count, layers
+const int kMaxLayers = 256;
+uniform float u_depths[kMaxLayers];
+
+struct Layer { float value; float weight; };
+
+// Bilinear in layer k at fractional cell coordinates (x, y).
+Layer layer_sample(vec2 xy, int k) {
+  ivec2 i0 = ivec2(floor(xy));
+  vec2 f = xy - vec2(i0);
+  ivec2 size = u_gridSize.xy;
+  Layer r = Layer(0.0, 0.0);
+  for (int c = 0; c < 4; ++c) {
+    ivec2 o = ivec2(c & 1, c >> 1);
+    ivec2 ij = clamp(i0 + o, ivec2(0), size - 1);
+    float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
+    vec2 cell = texelFetch(u_volume, ivec3(ij, k), 0).rg;
+#if defined(INTERP_SEABED)
+    w *= cell.g;
+#endif
+    r.value += w * cell.r;
+    r.weight += w;
+  }
+#if defined(INTERP_SEABED)
+  if (r.weight > 1e-6) r.value /= r.weight;
+  else r.weight = 0.0;
+#endif
+  return r;
+}
+
+// Seabed depth (m, positive down) under (lon, lat).
+float seabed_depth(vec2 ll) {
+#if HAS_DEM
+  vec2 uv = (ll - u_demAxes.xz) / u_demAxes.yw;
+  uv = (uv + 0.5) / vec2(textureSize(u_dem, 0));
+  return -texture(u_dem, uv).r;
+#else
+  return 1e30;
+#endif
+}
+
+// The layer at or above `depth` (the depth-identification texture, corrected at texel edges)
+// and the interval to the next layer.
+int layer_index(float depth, out float interval) {
+  int n = u_gridSize.z;
+  int t = clamp(int(depth / u_depthidResolution), 0, textureSize(u_depthid, 0) - 1);
+  vec2 id = texelFetch(u_depthid, t, 0).rg;
+  int k = clamp(int(id.r + 0.5), 0, n - 1);
+  if (k > 0 && depth < u_depths[k]) --k;
+  if (k + 1 < n && depth >= u_depths[k + 1]) ++k;
+  interval = id.g;
+  return k;
+}
+
+// Field value at (lon, lat, depth); false where the sample must not contribute.
+bool field_sample(vec2 ll, float depth, out float value) {
+  value = 0.0;
+  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
+  vec2 size = vec2(u_gridSize.xy);
+  if (any(lessThan(xy, vec2(-0.5))) || any(greaterThan(xy, size - 0.5))) return false;
+  if (depth < 0.0 || depth > u_depths[u_gridSize.z - 1]) return false;
+  xy = clamp(xy, vec2(0.0), size - 1.0);
+  float interval;
+  int k = layer_index(depth, interval);
+  float w = 0.0;
+  if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
+  Layer upper = layer_sample(xy, k);
+  Layer lower = w > 0.0 ? layer_sample(xy, k + 1) : upper;
+#if defined(INTERP_SEABED)
+  if (depth >= seabed_depth(ll)) return false;  // no sample below the seabed ever contributes
+  if (upper.weight == 0.0 && lower.weight == 0.0) return false;
+  if (upper.weight == 0.0) { value = lower.value; return true; }
+  if (lower.weight == 0.0) { value = upper.value; return true; }  // above the seabed: the upper value
+#endif
+  value = mix(upper.value, lower.value, w);
+  return true;
+}
+
+#endif
