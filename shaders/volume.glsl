@@ -71,8 +71,10 @@ bool field_sample(vec2 ll, float depth, out float value) {
   value = 0.0;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
-  if (any(lessThan(xy, vec2(-0.5))) || any(greaterThan(xy, size - 0.5))) return false;
-  if (depth < 0.0 || depth > u_depths[u_gridSize.z - 1]) return false;
+  // Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
+  if (any(lessThan(xy, vec2(-0.501))) || any(greaterThan(xy, size - 0.499))) return false;
+  if (depth < -0.05 || depth > u_depths[u_gridSize.z - 1]) return false;
+  depth = max(depth, 0.0);
   xy = clamp(xy, vec2(0.0), size - 1.0);
   float interval;
   int k = layer_index(depth, interval);

@@ -16,6 +16,7 @@ target_link_libraries(ocast-test-validate PRIVATE ocast_format)
 # Integration tests: the real binaries on generated and real inputs (tests/cli/*.sh).
 set(OCAST_CLI_ENV
   "OCAST_BIN=$<TARGET_FILE_DIR:ocast-pack>"
+  "OCAST_RENDER_BIN=$<TARGET_FILE_DIR:ocast-render>"
   "OCAST_TEST_BIN=$<TARGET_FILE_DIR:ocast-test-roundtrip>"
   "OCAST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work"
   "OCAST_LEVITUS=/usr/share/ferret-vis/data/levitus_climatology.cdf"
@@ -47,3 +48,13 @@ foreach(line IN LISTS corpus_lines)
   add_test(NAME corpus.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_case.sh ${case})
   set_tests_properties(corpus.${case} PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}" FIXTURES_REQUIRED "synth;corpus")
 endforeach()
+
+# Renderer tests: the real ocast-render under EGL (llvmpipe here).
+add_executable(ocast-test-imgdiff helpers/image_diff.cpp)
+target_link_libraries(ocast-test-imgdiff PRIVATE ocast_render)
+add_test(NAME cli.render_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_scenes.sh)
+set_tests_properties(cli.render_scenes PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}" FIXTURES_REQUIRED synth FIXTURES_SETUP render)
+foreach(t render_golden render_land render_opacity render_grazing render_precision render_errors)
+  ocast_cli_test(${t} FIXTURES_REQUIRED render)
+endforeach()
+ocast_cli_test(shaders)

@@ -63,6 +63,8 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
       {"frame_ms_all", times},
       {"samples_per_ray", {{"mean", st.samples_mean}, {"max", st.samples_max}}},
       {"covered_pixels", st.covered_pixels},
+      {"volume_pixels", st.volume_pixels},
+      {"opaque_pixels", st.opaque_pixels},
       {"land", {{"pixels", st.land_pixels}, {"pixels_with_volume", st.land_pixels_with_volume}}},
   };
   if (st.depth_checked > 0)

@@ -77,7 +77,9 @@ std::unique_ptr<GlContext> GlContext::headless() {
     dpy = d;
     c->platform_ = "EGL surfaceless";
   }
-  if (dpy == EGL_NO_DISPLAY) fail("no EGL device or surfaceless platform (EGL client extensions: " + std::string(client_ext) + ")");
+  if (dpy == EGL_NO_DISPLAY)
+    fail(*client_ext ? "no EGL device or surfaceless platform (EGL client extensions: " + std::string(client_ext) + ")"
+                     : std::string("no EGL driver answered (libglvnd found no vendor library)"));
   c->display_ = dpy;
   if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed: " + egl_error_name(eglGetError()));
   const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};

@@ -56,8 +56,8 @@ std::vector<Interval> parse_opacity(const std::string& s) {
     const auto dash = item.find('-', 1);
     if (colon == std::string::npos || dash == std::string::npos || dash > colon)
       throw Error(Exit::usage, "--opacity " + s + ": '" + item + "' is not A-B:ALPHA");
-    Interval iv{number(item.substr(0, dash), "--opacity A"), number(item.substr(dash + 1, colon - dash - 1), "--opacity B"),
-                number(item.substr(colon + 1), "--opacity ALPHA")};
+    Interval iv{number(item.substr(0, dash), "--opacity " + item + ": A"), number(item.substr(dash + 1, colon - dash - 1), "--opacity " + item + ": B"),
+                number(item.substr(colon + 1), "--opacity " + item + ": ALPHA")};
     if (iv.from < 0 || iv.to > 1 || iv.from > iv.to)
       throw Error(Exit::usage, "--opacity " + item + ": the interval must lie in [0, 1] with A <= B");
     if (iv.alpha < 0 || iv.alpha > 1) throw Error(Exit::usage, "--opacity " + item + ": ALPHA outside [0, 1]");

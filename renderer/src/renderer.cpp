@@ -494,6 +494,8 @@ Image Renderer::read_image(FrameStats& st) {
         sum += samples;
         st.samples_max = std::max<double>(st.samples_max, samples);
       }
+      if (alpha > 1.0f / 255.0f) ++st.volume_pixels;
+      if (alpha > 0.5f) ++st.opaque_pixels;
       const bool land = hit[2 * i + 1] > 0.5f && hit[2 * i] < kFar;
       if (land) {
         ++st.land_pixels;

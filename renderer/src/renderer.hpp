@@ -19,6 +19,8 @@ struct FrameStats {
   double samples_mean = 0;       // over covered pixels
   double samples_max = 0;
   long covered_pixels = 0;       // pixels whose ray meets the proxy (and, for seabed, water)
+  long volume_pixels = 0;        // volume opacity > 1/255
+  long opaque_pixels = 0;        // volume opacity > 0.5
   long land_pixels = 0;          // pixels whose first surface hit is land
   long land_pixels_with_volume = 0;  // ... that still get volume opacity > 1/255
   // Precision: the shader's depth of each ray's last contributing sample against the exact

@@ -51,6 +51,8 @@ Variable load_variable(const Scene& s, const json& entry, std::size_t index) {
     v.range_max = st.at("max").get<double>();
     v.stats_L = st.at("nonlinear").at("L").get<double>();
   }
+  // A constant field has no range to map: give it one so that V = 0 everywhere.
+  if (!(v.range_max > v.range_min)) v.range_max = v.range_min + 1.0;
   const int tw = tex.at("tile_width").get<int>(), th = tex.at("tile_height").get<int>();
   const int cols = tex.at("columns").get<int>(), layers = tex.at("layers").get<int>();
   if (tw != s.lon.count || th != s.lat.count || layers != static_cast<int>(s.depths_m.size()))

@@ -2,7 +2,7 @@
 # Shared helpers for the integration tests; sourced by tests/cli/*.sh.
 set -euo pipefail
 : "${OCAST_BIN:?}" "${OCAST_WORK:?}"
-export PATH="$OCAST_BIN:$OCAST_TEST_BIN:$PATH"
+export PATH="$OCAST_BIN:${OCAST_RENDER_BIN:-$OCAST_BIN}:$OCAST_TEST_BIN:$PATH"
 SYNTH="$OCAST_WORK/synth"
 T="$OCAST_WORK/$(basename "$0" .sh)"
 rm -rf "$T"

@@ -292,6 +292,51 @@ void write_ocean(const SynthOptions& o, bool hycom) {
   af.commit();
 }
 
+// Renderer test field: 64 x 64 cells of 0.1 degrees (110-116.3E, 10-16.3N), HYCOM's levels
+// down to 300 m, all sea. "uniform" is 10 everywhere; "front" is 0 except one column of cells
+// (lon 113.2E, every depth and latitude) at 1: a feature one cell (about 11 km) wide.
+void write_probe(const SynthOptions& o) {
+  std::vector<double> lons(64), lats(64), levels;
+  for (int i = 0; i < 64; ++i) {
+    lons[i] = 110.0 + 0.1 * i;
+    lats[i] = 10.0 + 0.1 * i;
+  }
+  for (double z : kHycomLevels)
+    if (z <= 300) levels.push_back(z);
+  const std::size_t nx = 64, ny = 64, nz = levels.size();
+  AtomicFile af(o.out);
+  NcOut nc(af.temp_path().string(), o.out);
+  int dz, dy, dx;
+  nc.check(nc_def_dim(nc.id(), "depth", nz, &dz));
+  nc.check(nc_def_dim(nc.id(), "lat", ny, &dy));
+  nc.check(nc_def_dim(nc.id(), "lon", nx, &dx));
+  int vz = nc.coord("depth", dz, "m", "Z", "depth");
+  nc.text(vz, "positive", "down");
+  int vy = nc.coord("lat", dy, "degrees_north", "Y", "latitude");
+  int vx = nc.coord("lon", dx, "degrees_east", "X", "longitude");
+  int dims[3] = {dz, dy, dx};
+  int vu, vf;
+  nc.check(nc_def_var(nc.id(), "uniform", NC_FLOAT, 3, dims, &vu));
+  nc.check(nc_def_var(nc.id(), "front", NC_FLOAT, 3, dims, &vf));
+  nc.text(vu, "units", "1");
+  nc.text(vu, "long_name", "Uniform field");
+  nc.text(vf, "units", "1");
+  nc.text(vf, "long_name", "Thin front");
+  nc.text(NC_GLOBAL, "Conventions", "CF-1.6");
+  nc.text(NC_GLOBAL, "title", "OceanCast renderer probe field (ocast-synth --kind probe)");
+  nc.check(nc_enddef(nc.id()));
+  nc.check(nc_put_var_double(nc.id(), vz, levels.data()));
+  nc.check(nc_put_var_double(nc.id(), vy, lats.data()));
+  nc.check(nc_put_var_double(nc.id(), vx, lons.data()));
+  std::vector<float> u(nx * ny * nz, 10.0f), f(nx * ny * nz, 0.0f);
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j) f[(k * ny + j) * nx + 32] = 1.0f;
+  nc.check(nc_put_var_float(nc.id(), vu, u.data()));
+  nc.check(nc_put_var_float(nc.id(), vf, f.data()));
+  nc.close();
+  af.commit();
+}
+
 const Region kHycomRegion{98.8, -9.0, 130.0, 28.0};
 
 void write_gebco(const SynthOptions& o) {
@@ -362,7 +407,8 @@ void run_synth(const SynthOptions& o) {
   else if (o.kind == "roms") write_ocean(o, false);
   else if (o.kind == "gebco") write_gebco(o);
   else if (o.kind == "land") write_land(o);
-  else throw Error(Exit::usage, "--kind '" + o.kind + "': expected hycom, roms, gebco or land");
+  else if (o.kind == "probe") write_probe(o);
+  else throw Error(Exit::usage, "--kind '" + o.kind + "': expected hycom, roms, gebco, land or probe");
   std::cerr << "ocast-synth: wrote " << o.out << " (" << o.kind << ", seed " << o.seed << ")\n";
 }
 
