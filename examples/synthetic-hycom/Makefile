@@ -1,14 +1,16 @@
 # SPDX-License-Identifier: MIT
 # The HYCOM-size synthetic scene (391 x 463 x 40, 98.8E-130E, 9S-28N), 0-300 m: every
-# preprocessing step as a rule. Safe under make -j; each rule's target is the descriptor, which
-# the tools write last, so an interrupted step is redone. Rendering will be added with the renderer.
-#   make [OUT=out] [BIN=../../build/tools]
+# preprocessing step as a rule, then the renderer at 1280x720. Safe under make -j; each rule's
+# target is the file its tool writes last (a descriptor, or the image after its statistics), so
+# an interrupted step is redone.
+#   make [OUT=out] [BIN=../../build/tools] [RBIN=../../build/renderer]
 BIN ?= $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../../build/tools)
+RBIN ?= $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../../build/renderer)
 OUT ?= out
 REGION := 98.8,-9,130,28
 DEPTH := 300
 
-all: $(OUT)/scene.json
+all: $(OUT)/temperature.png $(OUT)/salinity.png
 
 $(OUT)/.dir:
 	mkdir -p $(OUT) && touch $@
@@ -38,6 +40,12 @@ $(OUT)/proxy.ply.json: $(OUT)/land.geojson $(OUT)/temp.png.json $(OUT)/dem.png.j
 DESCRIPTORS := temp.png.json salt.png.json depth.png.json dem.png.json temp.stats.json salt.stats.json proxy.ply.json
 $(OUT)/scene.json: $(addprefix $(OUT)/,$(DESCRIPTORS))
 	$(BIN)/ocast-manifest $^ --out $@
+
+# The benchmark's view: the whole region from above at 30 degrees, adaptive sampling, sf 4.
+$(OUT)/temperature.png: $(OUT)/scene.json
+	$(RBIN)/ocast-render $< --var water_temp --frames 3 --stats-json $(OUT)/temperature.render.json --out $@
+$(OUT)/salinity.png: $(OUT)/scene.json
+	$(RBIN)/ocast-render $< --var salinity --frames 3 --stats-json $(OUT)/salinity.render.json --out $@
 
 clean:
 	rm -rf $(OUT)
