@@ -21,18 +21,8 @@
 namespace ocast::render {
 namespace {
 
-LegendInfo legend_info(const Renderer& r) {
-  const Variable& v = r.variable();
-  LegendInfo info;
-  info.title = (v.long_name.empty() ? v.name : v.long_name) + " (" + v.units + ")";
-  info.subtitle = r.method_line();
-  info.vmin = v.range_min;
-  info.vmax = v.range_max;
-  info.L = r.nonlinear_L();
-  const std::string cm = const_cast<Renderer&>(r).options().colormap;
-  info.colors = colormap(cm == "auto" ? default_colormap(v.name, v.long_name) : cm);
-  info.opacity = r.opacity();
-  return info;
+LegendInfo legend_info(Renderer& r) {
+  return ocast::render::legend_info(r.variable(), r.options(), r.nonlinear_L(), r.method_line());
 }
 
 const char* sampling_name(Sampling s) {
@@ -87,7 +77,7 @@ void run_headless(const RenderOptions& o) {
   const Scene scene = load_scene(o.scene);
   auto ctx = GlContext::headless();
   Renderer r(scene, o);
-  const Camera cam = o.camera.value_or(r.default_camera());
+  const Camera cam = o.camera.value_or(default_camera(scene));
   std::vector<double> times;
   for (int f = 0; f < o.frames; ++f) times.push_back(r.draw(cam, o.width, o.height));
   FrameStats st;
@@ -180,7 +170,7 @@ void run_window(const RenderOptions& o) {
   auto ctx = GlContext::window(o.width, o.height, "ocast-render");
   Renderer r(scene, o);
   WindowState state;
-  state.cam = o.camera.value_or(r.default_camera());
+  state.cam = o.camera.value_or(default_camera(scene));
   state.renderer = &r;
   state.has_proxy = scene.proxy.has_value();
   GLFWwindow* w = ctx->glfw_window();

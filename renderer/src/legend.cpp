@@ -29,6 +29,18 @@ std::string label(double v) {
 
 }  // namespace
 
+LegendInfo legend_info(const Variable& v, const RenderOptions& o, double L, const std::string& subtitle) {
+  LegendInfo info;
+  info.title = (v.long_name.empty() ? v.name : v.long_name) + " (" + v.units + ")";
+  info.subtitle = subtitle;
+  info.vmin = v.range_min;
+  info.vmax = v.range_max;
+  info.L = L;
+  info.colors = colormap(o.colormap == "auto" ? default_colormap(v.name, v.long_name) : o.colormap);
+  info.opacity = effective_opacity(o);
+  return info;
+}
+
 int text_width(const std::string& text) { return static_cast<int>(text.size()) * kFontWidth; }
 
 void draw_text(Image& img, int x, int y, const std::string& text, const std::uint8_t rgb[3]) {

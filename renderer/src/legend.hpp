@@ -8,6 +8,7 @@
 #include "colormap.hpp"
 #include "options.hpp"
 #include "png_io.hpp"
+#include "scene.hpp"
 
 namespace ocast::render {
 
@@ -18,6 +19,9 @@ struct LegendInfo {
   Colormap colors{};
   std::vector<Interval> opacity;
 };
+
+// The legend of variable v drawn with options o, nonlinear factor L and a method line.
+LegendInfo legend_info(const Variable& v, const RenderOptions& o, double L, const std::string& subtitle);
 
 // Draws the legend in the bottom-left corner. Colorbar position p shows the colour of
 // V' = p; its ticks are labelled with the data value v whose V maps to p. Where the transfer

@@ -29,9 +29,14 @@ struct RenderOptions {
   bool nonlinear_auto = true;
   std::vector<Interval> opacity;      // empty: the default 0-1:0.02
   double exaggeration = 100.0;
-  bool opacity_correction = true, refine = true, terrain = true, legend = true, window = false;
+  bool opacity_correction = true, refine = true, terrain = true, globe = true, legend = true, window = false;
   double rate_threshold = 0.02;
 };
+
+// The transfer function in effect: the options' intervals, else 0-1:0.02.
+inline std::vector<Interval> effective_opacity(const RenderOptions& o) {
+  return o.opacity.empty() ? std::vector<Interval>{{0.0, 1.0, 0.02}} : o.opacity;
+}
 
 // "LON,LAT,RANGE_KM,HEADING,PITCH"; Error(usage) naming the option on a bad value.
 Camera parse_camera(const std::string& s);

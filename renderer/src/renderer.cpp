@@ -72,7 +72,6 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
     throw Error(Exit::usage, "--proxy minimal: " + scene_.file.string() +
                                  " has no proxy mesh (add one with ocast-proxy, or use --proxy shell)");
   origin_ = ecef((scene_.west + scene_.east) / 2, (scene_.south + scene_.north) / 2, scene_.earth_radius_m);
-  default_opacity_ = {{0.0, 1.0, 0.02}};
   glCreateVertexArrays(1, &empty_vao_);
   glCreateQueries(GL_TIMESTAMP, 2, timers_);
   upload_scene();
@@ -310,25 +309,10 @@ void Renderer::ensure_targets(int width, int height) {
   volume_fbo_ = fbo_with({color_tex_, aux_tex_}, 0);
 }
 
-Camera Renderer::default_camera() const {
-  Camera c;
-  c.lon = (scene_.west + scene_.east) / 2;
-  c.lat = (scene_.south + scene_.north) / 2;
-  const double ew = (scene_.east - scene_.west) * std::cos(radians(c.lat)), ns = scene_.north - scene_.south;
-  const double extent = radians(std::max(ew * 9.0 / 16.0, ns)) * scene_.earth_radius_m;
-  c.range_m = extent / (2 * std::tan(radians(c.fov_y_deg) / 2)) * 1.15;
-  c.pitch = 30;
-  return c;
-}
-
 double Renderer::nonlinear_L() const {
   if (options_.nonlinear_L) return *options_.nonlinear_L;
   if (options_.nonlinear_auto && variable().stats_L) return *variable().stats_L;
   return 1.0;
-}
-
-const std::vector<Interval>& Renderer::opacity() const {
-  return options_.opacity.empty() ? default_opacity_ : options_.opacity;
 }
 
 std::string Renderer::method_line() const {
@@ -381,11 +365,13 @@ double Renderer::draw(const Camera& camera, int width, int height) {
     setmat(p, "u_eyeToClip", proj);
     set3f(p, "u_originEarth", origin_);
     set3f(p, "u_lightEarth", light);
-    set4f(p, "u_region", scene_.west, scene_.south, scene_.east, scene_.north);
+    set4f(p, "u_region", scene_.data_west, scene_.data_south, scene_.data_east, scene_.data_north);
   }
-  glUseProgram(globe_prog_);
-  glBindVertexArray(globe_.vao);
-  glDrawElements(GL_TRIANGLES, globe_.count, GL_UNSIGNED_INT, nullptr);
+  if (options_.globe) {
+    glUseProgram(globe_prog_);
+    glBindVertexArray(globe_.vao);
+    glDrawElements(GL_TRIANGLES, globe_.count, GL_UNSIGNED_INT, nullptr);
+  }
   if (options_.terrain && terrain_.vao) {
     glUseProgram(terrain_prog_);
     glBindVertexArray(terrain_.vao);
@@ -430,7 +416,7 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   set3d(p, "u_originEarthD", origin_);
   set3f(p, "u_originEarth", origin_);
   set1f(p, "u_exaggeration", K);
-  set1f(p, "u_west", scene_.west);
+  set1f(p, "u_west", scene_.data_west - 1.0);
   set2f(p, "u_valueRange", var.range_min, var.range_max);
   set1f(p, "u_sf", options_.sf);
   set1f(p, "u_step", options_.step_m.value_or(K * scene_.min_interval() / options_.sf));
@@ -439,7 +425,7 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   set1i(p, "u_maxSamples", kMaxSamples);
   set1f(p, "u_rateThreshold", options_.rate_threshold);
   set2f(p, "u_cellAngle", radians(std::fabs(scene_.lon.step)), radians(std::fabs(scene_.lat.step)));
-  set3f(p, "u_background", {0.02, 0.025, 0.05});
+  set3f(p, "u_background", kBackground);
   set1f(p, "u_depthidResolution", scene_.depthid_resolution_m);
   const Axis dlon = scene_.dem ? scene_.dem->lon : Axis{0, 1, 1}, dlat = scene_.dem ? scene_.dem->lat : Axis{0, 1, 1};
   set4f(p, "u_demAxes", dlon.first, dlon.step, dlat.first, dlat.step);
@@ -448,7 +434,7 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
   glProgramUniform1fv(p, loc(p, "u_depths"), static_cast<GLsizei>(depths.size()), depths.data());
   set1f(p, "u_L", nonlinear_L());
-  const auto& tf = opacity();
+  const auto tf = opacity();
   std::vector<float> iv;
   for (const auto& i : tf) iv.insert(iv.end(), {float(i.from), float(i.to), float(i.alpha)});
   set1i(p, "u_intervalCount", static_cast<int>(tf.size()));

@@ -15,6 +15,9 @@
 
 namespace ocast::render {
 
+// Colour behind everything (also the reference renderer's).
+inline constexpr dvec3 kBackground{0.02, 0.025, 0.05};
+
 struct FrameStats {
   double samples_mean = 0;       // over covered pixels
   double samples_max = 0;
@@ -47,10 +50,9 @@ class Renderer {
   Image read_image(FrameStats& stats);
   unsigned color_texture() const { return color_tex_; }
 
-  Camera default_camera() const;
   double nonlinear_L() const;        // the L in use
   const Variable& variable() const { return scene_.variables[var_]; }
-  const std::vector<Interval>& opacity() const;
+  std::vector<Interval> opacity() const { return effective_opacity(options_); }
   std::string method_line() const;
 
  private:
@@ -78,7 +80,6 @@ class Renderer {
   unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0, timers_[2] = {0, 0};
   unsigned globe_prog_ = 0, terrain_prog_ = 0, proxy_prog_ = 0, raycast_prog_ = 0;
   MeshBuffers globe_, terrain_, proxy_;
-  std::vector<Interval> default_opacity_;
 };
 
 }  // namespace ocast::render

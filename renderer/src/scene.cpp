@@ -178,6 +178,14 @@ Scene load_scene(const fs::path& manifest) {
   if (s.lon.count < 2 || s.lat.count < 2)
     throw Error(Exit::descriptor, manifest.string() + ": grid: the renderer needs at least 2x2 cells");
   s.depths_m = doc.at("grid").at("depths_m").get<std::vector<double>>();
+  {
+    const double a = s.lon.first, b = s.lon.at(s.lon.count - 1), c = s.lat.first, d = s.lat.at(s.lat.count - 1);
+    const double hx = std::fabs(s.lon.step) / 2, hy = std::fabs(s.lat.step) / 2;
+    s.data_west = std::min(a, b) - hx;
+    s.data_east = std::max(a, b) + hx;
+    s.data_south = std::max(-90.0, std::min(c, d) - hy);
+    s.data_north = std::min(90.0, std::max(c, d) + hy);
+  }
   const auto& vars = doc.at("variables");
   for (std::size_t i = 0; i < vars.size(); ++i) s.variables.push_back(load_variable(s, vars[i], i));
 
@@ -211,9 +219,20 @@ std::size_t find_variable(const Scene& scene, const std::string& name) {
   throw Error(Exit::usage, "--var " + name + ": " + scene.file.string() + " has " + names);
 }
 
+Camera default_camera(const Scene& scene_) {
+  Camera c;
+  c.lon = (scene_.west + scene_.east) / 2;
+  c.lat = (scene_.south + scene_.north) / 2;
+  const double ew = (scene_.east - scene_.west) * std::cos(radians(c.lat)), ns = scene_.north - scene_.south;
+  const double extent = radians(std::max(ew * 9.0 / 16.0, ns)) * scene_.earth_radius_m;
+  c.range_m = extent / (2 * std::tan(radians(c.fov_y_deg) / 2)) * 1.15;
+  c.pitch = 30;
+  return c;
+}
+
 Mesh shell_mesh(const Scene& s, int n) {
   Mesh m;
-  const double w = s.west, e = s.east, so = s.south, no = s.north;
+  const double w = s.data_west, e = s.data_east, so = s.data_south, no = s.data_north;
   // Lift the top so that the flat triangles stay above the sphere: the sagitta of a cell diagonal.
   const double diag = std::hypot((e - w) / n * std::cos(radians(std::min(std::fabs(so), std::fabs(no)))), (no - so) / n);
   m.lift_m = s.earth_radius_m * (1 - std::cos(radians(diag) / 2)) * 1.05;

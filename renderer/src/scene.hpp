@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "geo.hpp"
+
 namespace ocast::render {
 
 struct Axis {
@@ -44,6 +46,8 @@ struct Mesh {
 struct Scene {
   std::filesystem::path file;
   double west = 0, south = 0, east = 0, north = 0;  // region, east continuous from west
+  // The data's extent: the outer edges of its cells (may exceed the region by half a cell).
+  double data_west = 0, data_south = 0, data_east = 0, data_north = 0;
   Axis lon, lat;
   std::vector<double> depths_m;
   double earth_radius_m = 6371000.0;
@@ -67,7 +71,10 @@ Scene load_scene(const std::filesystem::path& manifest);
 // Index of the variable named `name` (or the first when empty); Error(usage) listing the names otherwise.
 std::size_t find_variable(const Scene& scene, const std::string& name);
 
-// A closed double spherical shell over the region rectangle (the paper's baseline proxy),
+// The whole region seen from above at 30 degrees from the vertical.
+Camera default_camera(const Scene& scene);
+
+// A closed double spherical shell over the data's rectangle (the paper's baseline proxy),
 // from lift above the sea surface down to depth_max, tessellated so its chords stay above the sphere.
 Mesh shell_mesh(const Scene& scene, int segments);
 
