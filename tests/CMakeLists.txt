@@ -3,10 +3,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(ocast_unit_tests
-  unit/test_region.cpp unit/test_cf.cpp unit/test_format.cpp unit/test_stats.cpp)
+  unit/test_region.cpp unit/test_cf.cpp unit/test_format.cpp unit/test_stats.cpp unit/test_metrics.cpp)
 target_link_libraries(ocast_unit_tests PRIVATE ocast_core GTest::gtest_main)
 target_compile_definitions(ocast_unit_tests PRIVATE OCAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(ocast_unit_tests DISCOVERY_TIMEOUT 60)
+add_executable(ocast_render_unit_tests unit/test_reference.cpp)
+target_link_libraries(ocast_render_unit_tests PRIVATE ocast_render GTest::gtest_main)
+gtest_discover_tests(ocast_render_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(ocast-test-roundtrip helpers/roundtrip_check.cpp)
 target_link_libraries(ocast-test-roundtrip PRIVATE netCDF::netcdf PkgConfig::OIIO nlohmann_json::nlohmann_json)

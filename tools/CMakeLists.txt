@@ -29,16 +29,20 @@ if(OCAST_FUZZ)
   return()
 endif()
 
+# ocast_metrics: image error metrics (no dependencies), for ocast-compare and ocast-bench.
+add_library(ocast_metrics STATIC lib/src/metrics.cpp)
+target_include_directories(ocast_metrics PUBLIC lib/include)
+
 # ocast_core: the preprocessing work (netCDF, GDAL, OpenImageIO).
 add_library(ocast_core STATIC
   lib/src/cf.cpp lib/src/nc3_size.cpp lib/src/io.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
-  lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp lib/src/proxy.cpp)
+  lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp lib/src/proxy.cpp lib/src/compare.cpp)
 target_link_libraries(ocast_core PUBLIC ocast_format CLI11::CLI11 netCDF::netcdf GDAL::GDAL
-                      PkgConfig::OIIO OpenSSL::Crypto CGAL::CGAL)
+                      PkgConfig::OIIO OpenSSL::Crypto CGAL::CGAL ocast_metrics)
 target_compile_definitions(ocast_core PRIVATE OCAST_VERSION="${PROJECT_VERSION}")
 
-foreach(tool pack depthid dem stats manifest synth proxy)
+foreach(tool pack depthid dem stats manifest synth proxy compare)
   add_executable(ocast-${tool} ocast-${tool}/main.cpp)
   target_link_libraries(ocast-${tool} PRIVATE ocast_core)
 endforeach()
-install(TARGETS ocast-pack ocast-depthid ocast-dem ocast-stats ocast-manifest ocast-synth ocast-proxy)
+install(TARGETS ocast-pack ocast-depthid ocast-dem ocast-stats ocast-manifest ocast-synth ocast-proxy ocast-compare)

@@ -109,6 +109,14 @@ struct ProxyOptions {
 };
 json run_proxy(const ProxyOptions& o);
 
+struct CompareOptions {
+  std::string a, b, json_out;
+  double threshold = 1.0 / 255.0;  // share of pixels whose largest RGB difference exceeds this
+};
+// RMSE, PSNR, maximum error and share over threshold from OpenImageIO's ImageBufAlgo::compare
+// (RGB channels), SSIM from ocast_metrics. Returns the JSON it prints or writes.
+json run_compare(const CompareOptions& o);
+
 struct SynthOptions {
   std::string kind, out;
   std::optional<Region> region;  // gebco and land only

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// The reference renderer against closed forms: a constant field gives the analytic
+// transmittance, a field linear in depth the analytic emission integral.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reference.hpp"
+
+using namespace ocast::render;
+
+namespace {
+
+// An 8 x 8 all-sea grid (0.1 degree cells around 113E 13N) with HYCOM's levels down to 300 m.
+Scene column_scene(bool linear) {
+  Scene s;
+  s.lon = {112.65, 0.1, 8};
+  s.lat = {12.65, 0.1, 8};
+  s.west = s.data_west = 112.6;
+  s.east = s.data_east = 113.4;
+  s.south = s.data_south = 12.6;
+  s.north = s.data_north = 13.4;
+  s.depths_m = {0, 2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 35, 40, 45, 50, 60, 70, 80, 90, 100, 125, 150, 200, 250, 300};
+  Variable v;
+  v.name = "t";
+  v.units = "1";
+  v.range_min = linear ? 0 : 10;
+  v.range_max = linear ? 300 : 11;
+  const std::size_t plane = 64;
+  for (double z : s.depths_m)
+    for (std::size_t i = 0; i < plane; ++i) {
+      v.values.push_back(static_cast<float>(linear ? z : 10.0));
+      v.valid.push_back(1);
+    }
+  s.variables.push_back(v);
+  return s;
+}
+
+// The ray straight down through (113.02, 13.02), inside one cell, from 100 km above the surface.
+void vertical_ray(const Scene& s, dvec3& eye, dvec3& dir) {
+  eye = ecef(113.02, 13.02, s.earth_radius_m + 1e5);
+  dir = normalize(eye) * -1.0;
+}
+
+}  // namespace
+
+TEST(Reference, ConstantFieldGivesTheAnalyticTransmittance) {
+  const Scene s = column_scene(false);
+  RenderOptions o;
+  o.opacity = {{0.0, 1.0, 0.05}};
+  o.colormap = "viridis";
+  o.nonlinear_L = 1.0;
+  const Reference ref(s, o);
+  dvec3 eye, dir;
+  vertical_ray(s, eye, dir);
+  const RayResult r = ref.trace(eye, dir);
+  // Path through the water: exaggeration x 300 m = 100 reference lengths (ds_ref = 1/100 of it).
+  const double alpha = 1 - std::pow(0.95, 100.0);
+  EXPECT_NEAR(r.alpha, alpha, 1e-10);
+  const auto c = colormap("viridis")[0];  // V = 0 everywhere
+  EXPECT_NEAR(r.r, alpha * c[0] / 255.0, 1e-10);
+  EXPECT_NEAR(r.g, alpha * c[1] / 255.0, 1e-10);
+  EXPECT_NEAR(r.b, alpha * c[2] / 255.0, 1e-10);
+  EXPECT_EQ(r.voxels, 24);  // one cell, 24 layer intervals (the last layer's voxel shares 250-300 m)
+}
+
+TEST(Reference, LinearFieldGivesTheAnalyticIntegral) {
+  const Scene s = column_scene(true);
+  RenderOptions o;
+  o.opacity = {{0.0, 1.0, 0.05}};
+  o.colormap = "viridis";
+  o.nonlinear_L = 1.0;
+  const Reference ref(s, o);
+  dvec3 eye, dir;
+  vertical_ray(s, eye, dir);
+  const RayResult r = ref.trace(eye, dir);
+  // v = depth, so V = s / Lr along the ray (s from the surface, Lr = 100 x 300 m); the colour
+  // is the colormap's piecewise-linear table in V and the extinction sigma is constant:
+  // C = sum over table segments of the integral of sigma e^(-sigma s) (p + q s) ds.
+  const double Lr = 100.0 * 300.0, sigma = -std::log(0.95) / ref.ds_ref();
+  const auto table = colormap("viridis");
+  double expected[3] = {0, 0, 0};
+  for (int j = 0; j < 255; ++j) {
+    const double s0 = Lr * j / 255.0, s1 = Lr * (j + 1) / 255.0;
+    for (int ch = 0; ch < 3; ++ch) {
+      const double c0 = table[j][ch] / 255.0, c1 = table[j + 1][ch] / 255.0;
+      const double q = (c1 - c0) / (s1 - s0), p = c0 - q * s0;
+      auto F = [&](double x) { return -std::exp(-sigma * x) * (p + q * x) - q / sigma * std::exp(-sigma * x); };
+      expected[ch] += F(s1) - F(s0);
+    }
+  }
+  EXPECT_NEAR(r.alpha, 1 - std::exp(-sigma * Lr), 1e-10);
+  // The sub-steps (1/16 of the layer interval) are coarser than the colour table's 8-bit kinks in
+  // the deep layers: the sum is within 2e-5 of the integral, a tenth of half an 8-bit level.
+  EXPECT_NEAR(r.r, expected[0], 2e-5);
+  EXPECT_NEAR(r.g, expected[1], 2e-5);
+  EXPECT_NEAR(r.b, expected[2], 2e-5);
+  EXPECT_GT(r.g, 0.1);
+}
