@@ -34,4 +34,6 @@ target_link_libraries(ocast-reference PRIVATE ocast_render)
 # Writes every shader stage with its includes and one define combination expanded, for glslangValidator.
 add_executable(ocast-shader-source src/shader_source_main.cpp)
 target_link_libraries(ocast-shader-source PRIVATE ocast_render)
-install(TARGETS ocast-render ocast-reference)
+add_executable(ocast-bench src/bench_main.cpp src/bench.cpp)
+target_link_libraries(ocast-bench PRIVATE ocast_render ocast_core ocast_metrics)
+install(TARGETS ocast-render ocast-reference ocast-bench)

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// ocast-bench: the speed-accuracy sweep. Prepares synthetic scenes with the preprocessing
+// library, renders each configuration on the GPU (median GL-timer frame time after a warm-up
+// frame), compares it with ocast-reference's image of the same view (PSNR, SSIM), relates the
+// samples per ray to the Nyquist minimum the reference counts, and writes a CSV, gnuplot
+// charts and a summary.
+#pragma once
+#include <string>
+
+namespace ocast::render {
+
+struct BenchOptions {
+  std::string out;
+  bool quick = false;
+  int width = 320, height = 180, frames = 3, threads = 0;
+};
+
+void run_bench(const BenchOptions& o);
+
+}  // namespace ocast::render
