@@ -1,0 +1,78 @@
+# SPDX-License-Identifier: MIT
+# South China Sea (the paper's HYCOM region 98.8E-130E, 9S-28N, 0-300 m) from public data:
+# NOAA's Levitus climatology (1 degree, annual mean) and ETOPO5 relief from Debian's
+# ferret-datasets, Natural Earth 10m land from the npm package world-atlas. All three are
+# installed by tools/install-deps.sh. Safe under make -j2; every target is written last by its
+# tool, atomically, so an interrupted run is redone and nothing half-written looks up to date.
+#   make [OUT=out] [BIN=../../build/tools] [RBIN=../../build/renderer]
+HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
+BIN ?= $(HERE)/../../build/tools
+RBIN ?= $(HERE)/../../build/renderer
+DATA ?= /usr/share/ferret-vis/data
+LAND ?= /usr/local/share/oceancast/world-atlas/land-10m.json
+OUT ?= out
+REGION := 98.8,-9,130,28
+DEPTH := 300
+LEVITUS := $(DATA)/levitus_climatology.cdf
+RENDER = $(RBIN)/ocast-render $(OUT)/scene.json --stats-json $(basename $@).json --out $@
+
+FIGURES := fig11-temp-linear fig11-temp-nonlinear fig11-salt-linear fig11-salt-nonlinear \
+           fig12-temp-warm-pool fig12-temp-two-bands fig13-salt-middle fig13-salt-high \
+           fig9-minimal-seabed fig9-shell-trilinear
+all: $(addprefix $(OUT)/,$(addsuffix .png,$(FIGURES))) $(OUT)/stats.md
+
+$(OUT)/.dir:
+	mkdir -p $(OUT) && touch $@
+
+$(OUT)/temp.png.json: $(LEVITUS) | $(OUT)/.dir
+	$(BIN)/ocast-pack $< --var TEMP --region $(REGION) --depth-max $(DEPTH) --out $(OUT)/temp.png
+$(OUT)/salt.png.json: $(LEVITUS) | $(OUT)/.dir
+	$(BIN)/ocast-pack $< --var SALT --region $(REGION) --depth-max $(DEPTH) --out $(OUT)/salt.png
+$(OUT)/depth.png.json: $(LEVITUS) | $(OUT)/.dir
+	$(BIN)/ocast-depthid $< --var TEMP --depth-max $(DEPTH) --out $(OUT)/depth.png
+$(OUT)/dem.png.json: $(DATA)/etopo5.cdf | $(OUT)/.dir
+	$(BIN)/ocast-dem $< --var ROSE --region $(REGION) --out $(OUT)/dem.png
+$(OUT)/temp.stats.json: $(LEVITUS) | $(OUT)/.dir
+	$(BIN)/ocast-stats $< --var TEMP --region $(REGION) --depth-max $(DEPTH) --out $@
+$(OUT)/salt.stats.json: $(LEVITUS) | $(OUT)/.dir
+	$(BIN)/ocast-stats $< --var SALT --region $(REGION) --depth-max $(DEPTH) --out $@
+$(OUT)/proxy.ply.json: $(LAND) $(OUT)/temp.png.json $(OUT)/dem.png.json
+	$(BIN)/ocast-proxy --land $< --region $(REGION) --pack $(OUT)/temp.png.json --dem $(OUT)/dem.png.json --out $(OUT)/proxy.ply
+
+DESCRIPTORS := temp.png.json salt.png.json depth.png.json dem.png.json temp.stats.json salt.stats.json proxy.ply.json
+$(OUT)/scene.json: $(addprefix $(OUT)/,$(DESCRIPTORS))
+	$(BIN)/ocast-manifest $^ --out $@
+
+# Fig 11: linear against skewness-driven nonlinear colour mapping (L from ocast-stats).
+$(OUT)/fig11-temp-linear.png: $(OUT)/scene.json
+	$(RENDER) --var TEMP --nonlinear off
+$(OUT)/fig11-temp-nonlinear.png: $(OUT)/scene.json
+	$(RENDER) --var TEMP
+$(OUT)/fig11-salt-linear.png: $(OUT)/scene.json
+	$(RENDER) --var SALT --nonlinear off
+$(OUT)/fig11-salt-nonlinear.png: $(OUT)/scene.json
+	$(RENDER) --var SALT
+# Fig 12: feature extraction on temperature (the warm pool from a transfer-function file).
+$(OUT)/fig12-temp-warm-pool.png: $(OUT)/scene.json $(HERE)/warm-pool.tf.json
+	$(RENDER) --var TEMP --tf $(HERE)/warm-pool.tf.json
+$(OUT)/fig12-temp-two-bands.png: $(OUT)/scene.json
+	$(RENDER) --var TEMP --opacity 0.2-0.3:0.6,0.6-0.9:0.25
+# Fig 13: feature extraction on salinity.
+$(OUT)/fig13-salt-middle.png: $(OUT)/scene.json
+	$(RENDER) --var SALT --opacity 0.4-0.7:0.3
+$(OUT)/fig13-salt-high.png: $(OUT)/scene.json
+	$(RENDER) --var SALT --opacity 0.95-1:1
+# Fig 9: minimal proxy with the seabed rule against the double shell with plain trilinear.
+CLOSE := 109,20,1100,330,55
+$(OUT)/fig9-minimal-seabed.png: $(OUT)/scene.json
+	$(RENDER) --var TEMP --camera $(CLOSE)
+$(OUT)/fig9-shell-trilinear.png: $(OUT)/scene.json
+	$(RENDER) --var TEMP --camera $(CLOSE) --proxy shell --interp trilinear
+
+# The statistics next to the paper's (HYCOM 0.08 degrees: T -1.64, S -3.0; L 4.0 and 6.0).
+$(OUT)/stats.md: $(OUT)/temp.stats.json $(OUT)/salt.stats.json
+	python3 $(HERE)/../stats_table.py $^ > $@.tmp && mv $@.tmp $@
+
+clean:
+	rm -rf $(OUT)
+.PHONY: all clean
