@@ -45,8 +45,14 @@ struct Config {
   bool refine = true, correction = true;
 };
 
+// The transfer functions swept: the default semi-transparent one, where the image is an average
+// over the whole water column, and the paper's feature extraction (Fig 12's warm pool), where
+// a thin layer decides the picture.
+struct Tf { std::string name; std::vector<Interval> intervals; };
+const std::vector<Tf> kTfs = {{"default", {{0.0, 1.0, 0.02}}}, {"warm-pool", {{0.9, 1.0, 1.0}}}};
+
 struct Row {
-  std::string scene, view, method;
+  std::string scene, view, tf, method;
   int layers;
   double pitch, sf, step, frame_ms, samples_mean, samples_max, nyquist, psnr, ssim, rmse;
   long covered;
@@ -204,7 +210,11 @@ void run_bench(const BenchOptions& o) {
       for (double p : angle_pitches)
         if (std::none_of(scene_views.begin(), scene_views.end(), [&](const View& v) { return v.pitch == p; }))
           scene_views.push_back({"pitch" + fmt(p), p, 20});
-    for (const View& view : scene_views) {
+    for (const View& view : scene_views)
+    for (const Tf& tf : kTfs) {
+      if (!spec.main && tf.name != "default") continue;
+      base.opacity = tf.intervals;
+      gpu.options().opacity = tf.intervals;
       Camera cam = default_camera(scene);
       cam.pitch = view.pitch;
       cam.heading = view.heading;
@@ -230,7 +240,8 @@ void run_bench(const BenchOptions& o) {
       if (view.name == "oblique") configs.push_back({"uniform-fine", Sampling::uniform, 0, K * scene.min_interval() / 2});
 
       // The reference image of this view (cached).
-      const fs::path ref_png = refs / (spec.name + "_" + view.name + ".png"), ref_json = refs / (spec.name + "_" + view.name + ".json");
+      const std::string key = spec.name + "_" + view.name + "_" + tf.name;
+      const fs::path ref_png = refs / (key + ".png"), ref_json = refs / (key + ".json");
       ReferenceStats rst;
       Image ref_img;
       if (fs::exists(ref_png) && fs::exists(ref_json)) {
@@ -243,7 +254,7 @@ void run_bench(const BenchOptions& o) {
         write_png_rgba(ref_png, ref_img);
         write_file(ref_json, dump_json({{"nyquist_samples_per_ray", rst.nyquist_mean}, {"seconds", rst.seconds},
                                         {"covered_pixels", rst.covered_pixels}, {"substeps_per_ray", rst.substeps_mean}}));
-        std::cerr << "ocast-bench: reference " << spec.name << "/" << view.name << " in " << rst.seconds << " s\n";
+        std::cerr << "ocast-bench: reference " << key << " in " << rst.seconds << " s\n";
       }
       for (const Config& c : configs) {
         RenderOptions& ro = gpu.options();
@@ -259,21 +270,21 @@ void run_bench(const BenchOptions& o) {
         FrameStats fs_;
         const Image img = gpu.read_image(fs_);
         const ImageMetrics m = image_metrics(img.rgba.data(), ref_img.rgba.data(), o.width, o.height, 4, 1.0 / 255);
-        Row r{spec.name, view.name, c.method, layers, view.pitch, c.sf, c.step.value_or(0), t[t.size() / 2],
+        Row r{spec.name, view.name, tf.name, c.method, layers, view.pitch, c.sf, c.step.value_or(0), t[t.size() / 2],
               fs_.samples_mean, fs_.samples_max, rst.nyquist_mean, m.psnr, m.ssim, m.rmse, fs_.covered_pixels};
         rows.push_back(r);
-        std::fprintf(stderr, "ocast-bench: %-8s %-8s %-22s sf %-5s step %-8s %9.2f ms %7.1f samples/ray  PSNR %6.2f dB  SSIM %.4f\n",
-                     spec.name.c_str(), view.name.c_str(), c.method.c_str(), fmt(c.sf).c_str(), fmt(c.step.value_or(0)).c_str(),
+        std::fprintf(stderr, "ocast-bench: %-8s %-8s %-9s %-22s sf %-5s step %-8s %9.2f ms %7.1f samples/ray  PSNR %6.2f dB  SSIM %.4f\n",
+                     spec.name.c_str(), view.name.c_str(), tf.name.c_str(), c.method.c_str(), fmt(c.sf).c_str(), fmt(c.step.value_or(0)).c_str(),
                      r.frame_ms, r.samples_mean, r.psnr, r.ssim);
       }
     }
   }
 
   // CSV.
-  std::string csv = "scene,layers,view,pitch_deg,method,sf,uniform_step_m,frame_ms,samples_per_ray_mean,samples_per_ray_max,"
+  std::string csv = "scene,layers,view,pitch_deg,tf,method,sf,uniform_step_m,frame_ms,samples_per_ray_mean,samples_per_ray_max,"
                     "nyquist_samples_per_ray,samples_over_nyquist,psnr_db,ssim,rmse,covered_pixels\n";
   for (const Row& r : rows)
-    csv += r.scene + "," + std::to_string(r.layers) + "," + r.view + "," + fmt(r.pitch) + "," + r.method + "," + fmt(r.sf) + "," +
+    csv += r.scene + "," + std::to_string(r.layers) + "," + r.view + "," + fmt(r.pitch) + "," + r.tf + "," + r.method + "," + fmt(r.sf) + "," +
            fmt(r.step) + "," + fmt(r.frame_ms) + "," + fmt(r.samples_mean) + "," + fmt(r.samples_max) + "," + fmt(r.nyquist) + "," +
            fmt(r.nyquist > 0 ? r.samples_mean / r.nyquist : 0) + "," + fmt(r.psnr) + "," + fmt(r.ssim) + "," + fmt(r.rmse) + "," +
            std::to_string(r.covered) + "\n";
@@ -282,25 +293,29 @@ void run_bench(const BenchOptions& o) {
   // Charts.
   const std::string main = specs.front().name;
   const std::string gl = ctx->description().substr(ctx->description().find('|') + 2);
-  auto is = [&](const std::string& scene, const std::string& view, const std::string& method) {
-    return [=](const Row& r) { return r.scene == scene && r.view == view && r.method == method; };
+  auto is = [&](const std::string& scene, const std::string& view, const std::string& tf, const std::string& method) {
+    return [=](const Row& r) { return r.scene == scene && r.view == view && r.tf == tf && r.method == method; };
   };
   auto frame = [](const Row& r) { return r.frame_ms; };
+  auto samples = [](const Row& r) { return r.samples_mean; };
   auto psnr = [](const Row& r) { return r.psnr; };
-  std::vector<Curve> c1;
-  for (const char* m : {"uniform", "paper", "adaptive", "adaptive-norefine"})
-    c1.push_back({m, series(rows, is(main, "oblique", m), frame, psnr)});
-  chart(out, "1_speed_accuracy", main + ", oblique view, " + std::to_string(o.width) + "x" + std::to_string(o.height) + " on " + gl,
-        "frame time (ms, GL timer)", "PSNR against ocast-reference (dB)", c1, "set logscale x\n");
-  std::vector<Curve> c1b;
-  for (const char* m : {"uniform", "paper", "adaptive", "adaptive-norefine"})
-    c1b.push_back({m, series(rows, is(main, "oblique", m), [](const Row& r) { return r.samples_mean; }, psnr)});
-  chart(out, "1b_samples_accuracy", main + ", oblique view: samples per ray against accuracy", "samples per ray (mean)",
-        "PSNR (dB)", c1b, "set logscale x\n");
+  const std::string size = std::to_string(o.width) + "x" + std::to_string(o.height);
+  for (const Tf& tf : kTfs) {
+    std::vector<Curve> c1, c1b;
+    for (const char* m : {"uniform", "paper", "adaptive", "adaptive-norefine"}) {
+      c1.push_back({m, series(rows, is(main, "oblique", tf.name, m), frame, psnr)});
+      c1b.push_back({m, series(rows, is(main, "oblique", tf.name, m), samples, psnr)});
+    }
+    const std::string suffix = tf.name == "default" ? "" : "_" + tf.name;
+    chart(out, "1_speed_accuracy" + suffix, main + ", oblique, " + tf.name + " transfer function, " + size + " on " + gl,
+          "frame time (ms, GL timer)", "PSNR against ocast-reference (dB)", c1, "set logscale x\n");
+    chart(out, "1b_samples_accuracy" + suffix, main + ", oblique, " + tf.name + " transfer function: samples against accuracy",
+          "samples per ray (mean)", "PSNR (dB)", c1b, "set logscale x\n");
+  }
   std::vector<Curve> c2;
   auto layer_series = [&](const std::string& method) {
-    return series(rows, [&](const Row& r) { return r.view == "oblique" && r.method == method && (r.method != "adaptive" || r.sf == 4) &&
-                                                   r.scene.rfind("hycom", 0) == 0; },
+    return series(rows, [&](const Row& r) { return r.view == "oblique" && r.tf == "default" && r.method == method &&
+                                                   (r.method != "adaptive" || r.sf == 4) && r.scene.rfind("hycom", 0) == 0; },
                   [](const Row& r) { return double(r.layers); }, [](const Row& r) { return 1000.0 / r.frame_ms; });
   };
   c2.push_back({"adaptive sf 4", layer_series("adaptive")});
@@ -308,29 +323,34 @@ void run_bench(const BenchOptions& o) {
   chart(out, "2_fps_layers", "Frame rate against layer count (synthetic HYCOM, oblique view, " + gl + ")", "layers", "frames per second",
         c2, "set logscale y\n");
   std::vector<Curve> c3;
-  for (const char* m : {"uniform", "paper", "adaptive"})
-    c3.push_back({std::string(m) + " sf 4", series(rows, [&, m](const Row& r) { return r.scene == main && r.method == m && r.sf == 4; },
-                                                   [](const Row& r) { return r.pitch; }, psnr)});
+  for (const Tf& tf : kTfs)
+    for (const char* m : {"uniform", "paper", "adaptive"})
+      c3.push_back({std::string(m) + " sf 4, " + tf.name,
+                    series(rows, [&, m](const Row& r) { return r.scene == main && r.tf == tf.name && r.method == m && r.sf == 4; },
+                           [](const Row& r) { return r.pitch; }, psnr)});
   chart(out, "3_error_angle", main + ": accuracy against view angle (sf 4)", "camera pitch from the vertical (degrees)", "PSNR (dB)", c3);
   std::vector<Curve> c4;
   auto sfx = [](const Row& r) { return r.sf; };
-  c4.push_back({"adaptive, opacity correction", series(rows, is(main, "oblique", "adaptive"), sfx, psnr)});
-  c4.push_back({"adaptive, no opacity correction", series(rows, is(main, "oblique", "adaptive-nocorrection"), sfx, psnr)});
-  chart(out, "4_psnr_sf_correction", main + ", oblique: opacity correction against sf", "sf", "PSNR (dB)", c4, "set logscale x 2\n");
+  for (const Tf& tf : kTfs) {
+    c4.push_back({"opacity correction, " + tf.name, series(rows, is(main, "oblique", tf.name, "adaptive"), sfx, psnr)});
+    c4.push_back({"no opacity correction, " + tf.name, series(rows, is(main, "oblique", tf.name, "adaptive-nocorrection"), sfx, psnr)});
+  }
+  chart(out, "4_psnr_sf_correction", main + ", oblique, adaptive: opacity correction against sf", "sf", "PSNR (dB)", c4, "set logscale x 2\n");
 
   // Summary: equal accuracy (40 dB), and the default settings everywhere.
   std::ostringstream md;
   md << "# ocast-bench summary\n\n" << ctx->description() << ", " << o.width << "x" << o.height << ", median of " << o.frames
      << " frame(s) after one warm-up.\n";
   json summary = {{"gl", ctx->description()}, {"width", o.width}, {"height", o.height}, {"equal_psnr", json::array()}, {"defaults", json::array()}};
+  for (const Tf& tf : kTfs)
   for (double target : {40.0, 45.0, 50.0}) {
-    md << "\n## At equal accuracy (PSNR >= " << fmt(target) << " dB), " << main << "\n\n"
+    md << "\n## At equal accuracy (PSNR >= " << fmt(target) << " dB), " << main << ", " << tf.name << " transfer function\n\n"
        << "| view | adaptive: sf, ms, samples/ray, x Nyquist | uniform: step m, ms, samples/ray | samples ratio | time ratio |\n"
        << "|---|---|---|---|---|\n";
     for (const View& v : views) {
       const Row *a = nullptr, *u = nullptr;
       for (const Row& r : rows) {
-        if (r.scene != main || r.view != v.name || r.psnr < target) continue;
+        if (r.scene != main || r.view != v.name || r.tf != tf.name || r.psnr < target) continue;
         if (r.method == "adaptive" && (!a || r.samples_mean < a->samples_mean)) a = &r;
         if ((r.method == "uniform" || r.method == "uniform-fine") && (!u || r.samples_mean < u->samples_mean)) u = &r;
       }
@@ -341,22 +361,23 @@ void run_bench(const BenchOptions& o) {
       if (u) md << fmt(u->step) << " m, " << fmt(u->frame_ms) << " ms, " << fmt(u->samples_mean);
       else md << "not reached in the sweep";
       md << " | " << (a && u ? fmt(a->samples_mean / u->samples_mean) : "-") << " | " << (a && u ? fmt(a->frame_ms / u->frame_ms) : "-") << " |\n";
-      json e = {{"view", v.name}, {"psnr_target", target}};
+      json e = {{"view", v.name}, {"tf", tf.name}, {"psnr_target", target}};
       if (a) e["adaptive"] = {{"sf", a->sf}, {"frame_ms", a->frame_ms}, {"samples", a->samples_mean}, {"psnr", a->psnr}, {"over_nyquist", a->samples_mean / a->nyquist}};
       if (u) e["uniform"] = {{"step_m", u->step}, {"frame_ms", u->frame_ms}, {"samples", u->samples_mean}, {"psnr", u->psnr}};
       if (a && u) e["samples_ratio"] = a->samples_mean / u->samples_mean, e["time_ratio"] = a->frame_ms / u->frame_ms;
       summary["equal_psnr"].push_back(e);
     }
   }
-  md << "\n## Default settings (adaptive, sf 4, refinement and opacity correction on)\n\n| scene | view | PSNR dB | SSIM | samples/ray | x Nyquist | ms |\n|---|---|---|---|---|---|---|\n";
+  md << "\n## Default settings (adaptive, sf 4, refinement and opacity correction on)\n\n| scene | view | tf | PSNR dB | SSIM | samples/ray | x Nyquist | ms |\n|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows)
     if (r.method == "adaptive" && r.sf == 4 && (r.view == "top" || r.view == "oblique" || r.view == "grazing")) {
-      md << "| " << r.scene << " | " << r.view << " | " << fmt(r.psnr) << (r.psnr >= 40 ? "" : " (below 40)") << " | " << fmt(r.ssim)
+      md << "| " << r.scene << " | " << r.view << " | " << r.tf << " | " << fmt(r.psnr) << (r.psnr >= 40 ? "" : " (below 40)") << " | " << fmt(r.ssim)
          << " | " << fmt(r.samples_mean) << " | " << fmt(r.samples_mean / r.nyquist) << " | " << fmt(r.frame_ms) << " |\n";
-      summary["defaults"].push_back({{"scene", r.scene}, {"view", r.view}, {"psnr", r.psnr}, {"ssim", r.ssim}, {"samples", r.samples_mean},
+      summary["defaults"].push_back({{"scene", r.scene}, {"view", r.view}, {"tf", r.tf}, {"psnr", r.psnr}, {"ssim", r.ssim}, {"samples", r.samples_mean},
                                      {"over_nyquist", r.samples_mean / r.nyquist}, {"frame_ms", r.frame_ms}});
     }
-  md << "\nCharts: 1_speed_accuracy.png, 1b_samples_accuracy.png, 2_fps_layers.png, 3_error_angle.png, 4_psnr_sf_correction.png; data: bench.csv.\n";
+  md << "\nCharts: 1_speed_accuracy.png and 1_speed_accuracy_warm-pool.png (1b_*: samples per ray), 2_fps_layers.png, "
+        "3_error_angle.png, 4_psnr_sf_correction.png; data: bench.csv.\n";
   write_file(out / "summary.md", md.str());
   write_file(out / "summary.json", dump_json(summary));
   std::cout << md.str();

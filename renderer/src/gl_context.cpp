@@ -122,14 +122,12 @@ std::unique_ptr<GlContext> GlContext::window(int width, int height, const std::s
 }
 
 GlContext::~GlContext() {
-  if (window_) {
-    glfwDestroyWindow(window_);
-    glfwTerminate();
-  }
+  // Neither glfwTerminate nor eglTerminate: both make Mesa unload its driver before the process
+  // exits, after which LeakSanitizer reports two of the driver's own allocations as lost.
+  if (window_) glfwDestroyWindow(window_);
   if (display_) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
   }
 }
 
