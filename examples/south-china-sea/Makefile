@@ -73,6 +73,10 @@ $(OUT)/fig9-shell-trilinear.png: $(OUT)/scene.json
 $(OUT)/stats.md: $(OUT)/temp.stats.json $(OUT)/salt.stats.json
 	python3 $(HERE)/../stats_table.py $^ > $@.tmp && mv $@.tmp $@
 
+# The README's picture (committed): make preview
+preview: $(OUT)/scene.json
+	$(RBIN)/ocast-render $< --var TEMP --camera 114,12,3300,350,38 --width 960 --height 540 --out $(HERE)/preview.png
+
 clean:
 	rm -rf $(OUT)
-.PHONY: all clean
+.PHONY: all clean preview
