@@ -182,7 +182,8 @@ void run_bench(const BenchOptions& o) {
   }
   const std::vector<double> sfs = o.quick ? std::vector<double>{1, 4, 16} : std::vector<double>{1, 2, 4, 8, 16, 20, 32};
   const std::vector<double> uniform_sfs = o.quick ? std::vector<double>{1, 4, 16, 64} : std::vector<double>{1, 2, 4, 8, 16, 20, 32, 64, 128};
-  const std::vector<View> views = {{"top", 0, 0}, {"oblique", 45, 20}, {"grazing", 80, 90}};
+  // One heading for every view, so that the error-against-angle chart varies the pitch only.
+  const std::vector<View> views = {{"top", 0, 20}, {"oblique", 45, 20}, {"grazing", 80, 20}};
   const std::vector<double> angle_pitches = o.quick ? std::vector<double>{0, 45, 80} : std::vector<double>{0, 20, 45, 60, 70, 80, 85};
 
   std::cerr << "ocast-bench: preparing scenes in " << scenes_dir.string() << "\n";
@@ -292,7 +293,9 @@ void run_bench(const BenchOptions& o) {
 
   // Charts.
   const std::string main = specs.front().name;
-  const std::string gl = ctx->description().substr(ctx->description().find('|') + 2);
+  // The GL renderer's name ("llvmpipe (LLVM 15.0.6, 256 bits)", "NVIDIA H100 ...") for chart titles.
+  std::string gl = ctx->description().substr(ctx->description().find('|') + 2);
+  gl = gl.substr(0, gl.find(" |"));
   auto is = [&](const std::string& scene, const std::string& view, const std::string& tf, const std::string& method) {
     return [=](const Row& r) { return r.scene == scene && r.view == view && r.tf == tf && r.method == method; };
   };
@@ -320,7 +323,7 @@ void run_bench(const BenchOptions& o) {
   };
   c2.push_back({"adaptive sf 4", layer_series("adaptive")});
   c2.push_back({"uniform, step = half the smallest interval", layer_series("uniform-fine")});
-  chart(out, "2_fps_layers", "Frame rate against layer count (synthetic HYCOM, oblique view, " + gl + ")", "layers", "frames per second",
+  chart(out, "2_fps_layers", "Frame rate against layer count, synthetic HYCOM, oblique, " + size + ", " + gl, "layers", "frames per second",
         c2, "set logscale y\n");
   std::vector<Curve> c3;
   for (const Tf& tf : kTfs)
