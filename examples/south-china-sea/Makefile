@@ -6,42 +6,14 @@
 # tool, atomically, so an interrupted run is redone and nothing half-written looks up to date.
 #   make [OUT=out] [BIN=../../build/tools] [RBIN=../../build/renderer]
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
-BIN ?= $(HERE)/../../build/tools
-RBIN ?= $(HERE)/../../build/renderer
-DATA ?= /usr/share/ferret-vis/data
-LAND ?= /usr/local/share/oceancast/world-atlas/land-10m.json
-OUT ?= out
 REGION := 98.8,-9,130,28
 DEPTH := 300
-LEVITUS := $(DATA)/levitus_climatology.cdf
-RENDER = $(RBIN)/ocast-render $(OUT)/scene.json --stats-json $(basename $@).json --out $@
+include $(HERE)/../levitus.mk
 
 FIGURES := fig11-temp-linear fig11-temp-nonlinear fig11-salt-linear fig11-salt-nonlinear \
            fig12-temp-warm-pool fig12-temp-two-bands fig13-salt-middle fig13-salt-high \
            fig9-minimal-seabed fig9-shell-trilinear
 all: $(addprefix $(OUT)/,$(addsuffix .png,$(FIGURES))) $(OUT)/stats.md
-
-$(OUT)/.dir:
-	mkdir -p $(OUT) && touch $@
-
-$(OUT)/temp.png.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-pack $< --var TEMP --region $(REGION) --depth-max $(DEPTH) --out $(OUT)/temp.png
-$(OUT)/salt.png.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-pack $< --var SALT --region $(REGION) --depth-max $(DEPTH) --out $(OUT)/salt.png
-$(OUT)/depth.png.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-depthid $< --var TEMP --depth-max $(DEPTH) --out $(OUT)/depth.png
-$(OUT)/dem.png.json: $(DATA)/etopo5.cdf | $(OUT)/.dir
-	$(BIN)/ocast-dem $< --var ROSE --region $(REGION) --out $(OUT)/dem.png
-$(OUT)/temp.stats.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-stats $< --var TEMP --region $(REGION) --depth-max $(DEPTH) --out $@
-$(OUT)/salt.stats.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-stats $< --var SALT --region $(REGION) --depth-max $(DEPTH) --out $@
-$(OUT)/proxy.ply.json: $(LAND) $(OUT)/temp.png.json $(OUT)/dem.png.json
-	$(BIN)/ocast-proxy --land $< --region $(REGION) --pack $(OUT)/temp.png.json --dem $(OUT)/dem.png.json --out $(OUT)/proxy.ply
-
-DESCRIPTORS := temp.png.json salt.png.json depth.png.json dem.png.json temp.stats.json salt.stats.json proxy.ply.json
-$(OUT)/scene.json: $(addprefix $(OUT)/,$(DESCRIPTORS))
-	$(BIN)/ocast-manifest $^ --out $@
 
 # Fig 11: linear against skewness-driven nonlinear colour mapping (L from ocast-stats).
 $(OUT)/fig11-temp-linear.png: $(OUT)/scene.json
@@ -69,14 +41,8 @@ $(OUT)/fig9-minimal-seabed.png: $(OUT)/scene.json
 $(OUT)/fig9-shell-trilinear.png: $(OUT)/scene.json
 	$(RENDER) --var TEMP --camera $(CLOSE) --proxy shell --interp trilinear
 
-# The statistics next to the paper's (HYCOM 0.08 degrees: T -1.64, S -3.0; L 4.0 and 6.0).
-$(OUT)/stats.md: $(OUT)/temp.stats.json $(OUT)/salt.stats.json
-	python3 $(HERE)/../stats_table.py $^ > $@.tmp && mv $@.tmp $@
-
 # The README's picture (committed): make preview
 preview: $(OUT)/scene.json
 	$(RBIN)/ocast-render $< --var TEMP --camera 114,12,3300,350,38 --width 960 --height 540 --out $(HERE)/preview.png
 
-clean:
-	rm -rf $(OUT)
-.PHONY: all clean preview
+.PHONY: preview

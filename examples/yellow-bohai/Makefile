@@ -7,40 +7,12 @@
 # tool, atomically, so an interrupted run is redone and nothing half-written looks up to date.
 #   make [OUT=out] [BIN=../../build/tools] [RBIN=../../build/renderer]
 HERE := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
-BIN ?= $(HERE)/../../build/tools
-RBIN ?= $(HERE)/../../build/renderer
-DATA ?= /usr/share/ferret-vis/data
-LAND ?= /usr/local/share/oceancast/world-atlas/land-10m.json
-OUT ?= out
 REGION := 117.6,31.9,127.1,41
 DEPTH := 120
-LEVITUS := $(DATA)/levitus_climatology.cdf
-RENDER = $(RBIN)/ocast-render $(OUT)/scene.json --stats-json $(basename $@).json --out $@
+include $(HERE)/../levitus.mk
 
 FIGURES := render-temp render-salt render-temp-shelf-minimal-seabed render-temp-shelf-shell-trilinear render-salt-fresh-plumes
 all: $(addprefix $(OUT)/,$(addsuffix .png,$(FIGURES))) $(OUT)/stats.md
-
-$(OUT)/.dir:
-	mkdir -p $(OUT) && touch $@
-
-$(OUT)/temp.png.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-pack $< --var TEMP --region $(REGION) --depth-max $(DEPTH) --out $(OUT)/temp.png
-$(OUT)/salt.png.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-pack $< --var SALT --region $(REGION) --depth-max $(DEPTH) --out $(OUT)/salt.png
-$(OUT)/depth.png.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-depthid $< --var TEMP --depth-max $(DEPTH) --out $(OUT)/depth.png
-$(OUT)/dem.png.json: $(DATA)/etopo5.cdf | $(OUT)/.dir
-	$(BIN)/ocast-dem $< --var ROSE --region $(REGION) --out $(OUT)/dem.png
-$(OUT)/temp.stats.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-stats $< --var TEMP --region $(REGION) --depth-max $(DEPTH) --out $@
-$(OUT)/salt.stats.json: $(LEVITUS) | $(OUT)/.dir
-	$(BIN)/ocast-stats $< --var SALT --region $(REGION) --depth-max $(DEPTH) --out $@
-$(OUT)/proxy.ply.json: $(LAND) $(OUT)/temp.png.json $(OUT)/dem.png.json
-	$(BIN)/ocast-proxy --land $< --region $(REGION) --pack $(OUT)/temp.png.json --dem $(OUT)/dem.png.json --out $(OUT)/proxy.ply
-
-DESCRIPTORS := temp.png.json salt.png.json depth.png.json dem.png.json temp.stats.json salt.stats.json proxy.ply.json
-$(OUT)/scene.json: $(addprefix $(OUT)/,$(DESCRIPTORS))
-	$(BIN)/ocast-manifest $^ --out $@
 
 $(OUT)/render-temp.png: $(OUT)/scene.json
 	$(RENDER) --var TEMP
@@ -57,10 +29,3 @@ $(OUT)/render-temp-shelf-shell-trilinear.png: $(OUT)/scene.json
 $(OUT)/render-salt-fresh-plumes.png: $(OUT)/scene.json
 	$(RENDER) --var SALT --camera $(CLOSE) --opacity 0-0.4:0.5
 
-# The statistics (the paper gives none for this region; the table repeats its South China Sea values).
-$(OUT)/stats.md: $(OUT)/temp.stats.json $(OUT)/salt.stats.json
-	python3 $(HERE)/../stats_table.py $^ > $@.tmp && mv $@.tmp $@
-
-clean:
-	rm -rf $(OUT)
-.PHONY: all clean

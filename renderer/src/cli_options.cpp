@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "cli_options.hpp"
 
-#include <iostream>
+#include "ocast/cli.hpp"
 
 #include "ocast/error.hpp"
 
@@ -45,26 +45,7 @@ void finish_view_options(RenderOptions& o, const CliText& t) {
 }
 
 int cli_main(CLI::App& app, int argc, char** argv, const std::function<void()>& work) {
-  const std::string name = app.get_name();
-  app.set_version_flag("--version", name + " " + OCAST_VERSION);
-  try {
-    app.parse(argc, argv);
-    work();
-    return 0;
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << name << ": error: " << e.what() << " (see --help)\n";
-    return static_cast<int>(Exit::usage);
-  } catch (const Error& e) {
-    std::cerr << name << ": error: " << e.what() << "\n";
-    return static_cast<int>(e.code());
-  } catch (const std::exception& e) {
-    std::cerr << name << ": internal error: " << e.what() << "\n";
-    return static_cast<int>(Exit::internal);
-  }
+  return ocast::cli_main(app, argc, argv, OCAST_VERSION, work);
 }
 
 }  // namespace ocast::render

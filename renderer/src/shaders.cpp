@@ -55,21 +55,28 @@ std::vector<std::string> shader_files() {
 }
 
 namespace {
+
+// Throws Error(gl) with the info log when a shader or program failed its compile or link step.
+template <class GetIv, class GetLog, class Delete>
+void check_status(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, Delete del, const std::string& what) {
+  GLint ok = 0;
+  get_iv(object, status, &ok);
+  if (ok) return;
+  char log[4096];
+  get_log(object, sizeof log, nullptr, log);
+  del(object);
+  throw Error(Exit::gl, what + ": " + log);
+}
+
 GLuint compile(GLenum stage, const std::string& name, const std::string& source) {
   GLuint s = glCreateShader(stage);
   const char* src = source.c_str();
   glShaderSource(s, 1, &src, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw Error(Exit::gl, "compiling shader " + name + ": " + log);
-  }
+  check_status(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader, "compiling shader " + name);
   return s;
 }
+
 }  // namespace
 
 unsigned build_program(const std::string& vertex, const std::string& fragment, const std::vector<std::string>& defines) {
@@ -81,14 +88,7 @@ unsigned build_program(const std::string& vertex, const std::string& fragment, c
   glLinkProgram(p);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096];
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw Error(Exit::gl, "linking " + vertex + " + " + fragment + ": " + log);
-  }
+  check_status(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram, "linking " + vertex + " + " + fragment);
   return p;
 }
 

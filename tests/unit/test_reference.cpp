@@ -36,24 +36,23 @@ Scene column_scene(bool linear) {
   return s;
 }
 
-// The ray straight down through (113.02, 13.02), inside one cell, from 100 km above the surface.
-void vertical_ray(const Scene& s, dvec3& eye, dvec3& dir) {
-  eye = ecef(113.02, 13.02, s.earth_radius_m + 1e5);
-  dir = normalize(eye) * -1.0;
-}
-
-}  // namespace
-
-TEST(Reference, ConstantFieldGivesTheAnalyticTransmittance) {
-  const Scene s = column_scene(false);
+// The ray straight down through (113.02, 13.02), inside one cell, from 100 km above the surface,
+// with opacity 0.05 per reference length everywhere, viridis and linear colour mapping.
+RayResult vertical_ray(const Scene& s, double* ds_ref = nullptr) {
   RenderOptions o;
   o.opacity = {{0.0, 1.0, 0.05}};
   o.colormap = "viridis";
   o.nonlinear_L = 1.0;
   const Reference ref(s, o);
-  dvec3 eye, dir;
-  vertical_ray(s, eye, dir);
-  const RayResult r = ref.trace(eye, dir);
+  if (ds_ref) *ds_ref = ref.ds_ref();
+  const dvec3 eye = ecef(113.02, 13.02, s.earth_radius_m + 1e5);
+  return ref.trace(eye, normalize(eye) * -1.0);
+}
+
+}  // namespace
+
+TEST(Reference, ConstantFieldGivesTheAnalyticTransmittance) {
+  const RayResult r = vertical_ray(column_scene(false));
   // Path through the water: exaggeration x 300 m = 100 reference lengths (ds_ref = 1/100 of it).
   const double alpha = 1 - std::pow(0.95, 100.0);
   EXPECT_NEAR(r.alpha, alpha, 1e-10);
@@ -65,19 +64,12 @@ TEST(Reference, ConstantFieldGivesTheAnalyticTransmittance) {
 }
 
 TEST(Reference, LinearFieldGivesTheAnalyticIntegral) {
-  const Scene s = column_scene(true);
-  RenderOptions o;
-  o.opacity = {{0.0, 1.0, 0.05}};
-  o.colormap = "viridis";
-  o.nonlinear_L = 1.0;
-  const Reference ref(s, o);
-  dvec3 eye, dir;
-  vertical_ray(s, eye, dir);
-  const RayResult r = ref.trace(eye, dir);
+  double ds_ref = 0;
+  const RayResult r = vertical_ray(column_scene(true), &ds_ref);
   // v = depth, so V = s / Lr along the ray (s from the surface, Lr = 100 x 300 m); the colour
   // is the colormap's piecewise-linear table in V and the extinction sigma is constant:
   // C = sum over table segments of the integral of sigma e^(-sigma s) (p + q s) ds.
-  const double Lr = 100.0 * 300.0, sigma = -std::log(0.95) / ref.ds_ref();
+  const double Lr = 100.0 * 300.0, sigma = -std::log(0.95) / ds_ref;
   const auto table = colormap("viridis");
   double expected[3] = {0, 0, 0};
   for (int j = 0; j < 255; ++j) {

@@ -13,8 +13,9 @@ namespace ocast {
 
 // Parses argv with app, then calls work. Usage errors exit 2; ocast::Error exits with its
 // code; anything else exits 1. Errors go to stderr as one line "TOOL: error: MESSAGE".
-inline int tool_main(CLI::App& app, int argc, char** argv, const std::function<void()>& work) {
-  app.set_version_flag("--version", std::string(app.get_name()) + " " + kToolVersion);
+// Shared by the preprocessing tools and the renderer's programs.
+inline int cli_main(CLI::App& app, int argc, char** argv, const std::string& version, const std::function<void()>& work) {
+  app.set_version_flag("--version", std::string(app.get_name()) + " " + version);
   try {
     app.parse(argc, argv);
     work();
@@ -33,6 +34,10 @@ inline int tool_main(CLI::App& app, int argc, char** argv, const std::function<v
     std::cerr << app.get_name() << ": internal error: " << e.what() << "\n";
     return static_cast<int>(Exit::internal);
   }
+}
+
+inline int tool_main(CLI::App& app, int argc, char** argv, const std::function<void()>& work) {
+  return cli_main(app, argc, argv, kToolVersion, work);
 }
 
 // Adds the --region option with its parser.
