@@ -135,14 +135,15 @@ RayResult Reference::trace(const dvec3& eye, const dvec3& dir) const {
       const dvec3 p = eye + dir * t;
       const double r = length(p);
       const double depth = std::max((R - r) / K, 0.0);
-      // Sub-step: 1/16 of the local layer interval vertically and of the cell horizontally.
+      // Sub-step: 1/substeps (16) of the local layer interval vertically and of the cell horizontally.
       int k = static_cast<int>(std::upper_bound(z.begin(), z.end(), depth) - z.begin()) - 1;
       k = std::clamp(k, 0, static_cast<int>(z.size()) - 1);
       const double interval = z.size() > 1 ? (k + 1 < static_cast<int>(z.size()) ? z[k + 1] - z[k] : z[k] - z[k - 1]) : z[0] + 1;
       const double cos_a = std::fabs(dot(dir, p) / r), sin_a = std::sqrt(std::max(1 - cos_a * cos_a, 0.0));
       const double lat_p = std::asin(std::clamp(p.z / r, -1.0, 1.0));
       const double cell = r * std::min(dlon * std::cos(lat_p), dlat);
-      double h = std::min(K * interval / (16 * std::max(cos_a, 1e-9)), cell / (16 * std::max(sin_a, 1e-9)));
+      const double n = substeps_;
+      double h = std::min(K * interval / (n * std::max(cos_a, 1e-9)), cell / (n * std::max(sin_a, 1e-9)));
       h = std::min(std::max(h, 1e-3), end - t);
       const dvec3 m = eye + dir * (t + h / 2);  // midpoint rule
       const double rm = length(m);

@@ -38,6 +38,8 @@ class Reference {
   double nonlinear_L() const { return L_; }
   const Variable& variable() const { return var_; }
   double ds_ref() const { return ds_ref_; }
+  // Sub-steps per local layer interval and per cell (default 16), for convergence checks.
+  void set_substeps(int n) { substeps_ = n; }
 
  private:
   bool sample(double lon, double lat, double depth, double& value, long& voxel) const;
@@ -49,6 +51,7 @@ class Reference {
   RenderOptions options_;
   Colormap colors_{};
   double L_ = 1, ds_ref_ = 1;
+  int substeps_ = 16;
 };
 
 }  // namespace ocast::render

@@ -23,11 +23,14 @@ int main(int argc, char** argv) {
   add_view_options(app, o, text);
   app.add_option("--interp", interp, "seabed (default) or trilinear, as ocast-render")->check(CLI::IsMember({"seabed", "trilinear"}));
   app.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 256));
+  int substeps = 16;
+  app.add_option("--substeps", substeps, "Sub-steps per local layer interval and per cell (default 16)")->check(CLI::Range(1, 4096));
   return cli_main(app, argc, argv, [&] {
     finish_view_options(o, text);
     o.interp = interp == "trilinear" ? Interp::trilinear : Interp::seabed;
     const Scene scene = load_scene(o.scene);
     Reference ref(scene, o);
+    ref.set_substeps(substeps);
     Camera cam;
     if (o.camera) cam = *o.camera;
     else cam = default_camera(scene);
