@@ -31,7 +31,7 @@ done
 echo "killed mid-write $killed_mid_write times; never a partial file under a final name"
 
 # --- Two concurrent make -j2 runs into one folder, then a check of everything they left ---
-run_make() { make -s -C "$EX" -j2 OUT="$1" BIN="$OCAST_BIN" >"$2" 2>&1; }
+run_make() { make -s -C "$EX" -j2 OUT="$1" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" >"$2" 2>&1; }
 run_make "$T/ref" ref.log
 run_make "$T/shared" a.log & a=$!
 run_make "$T/shared" b.log & b=$!
@@ -40,7 +40,7 @@ wait $b || echo "second concurrent make failed: $(tail -1 b.log)"
 run_make "$T/shared" c.log  # a third, sequential run completes whatever a race left
 ocast-manifest "$T"/shared/{temp,salt,depth,dem}.png.json "$T"/shared/{temp,salt}.stats.json "$T/shared/proxy.ply.json" --out "$T/check.json" 2>/dev/null \
   || fail "outputs of the concurrent runs do not pass the manifest's checks"
-for f in temp.png salt.png depth.png dem.png proxy.ply scene.json temp.png.json proxy.ply.json temp.stats.json; do
+for f in temp.png salt.png depth.png dem.png proxy.ply scene.json temp.png.json proxy.ply.json temp.stats.json temperature.png salinity.png; do
   cmp -s "$T/ref/$f" "$T/shared/$f" || fail "$f differs after concurrent runs"
 done
 if ls -a "$T/shared" | grep -q '\.tmp[0-9]'; then fail "temporary files left by the concurrent runs"; fi
@@ -52,7 +52,18 @@ n=0
 for f in "$T"/ref/*; do
   b=$(basename "$f")
   [ "$b" = .dir ] && continue
-  cmp -s "$f" "$T/again/$b" || fail "$b differs between two clean runs"
+  case "$b" in
+    *.render.json)  # render statistics: equal but for the measured frame times
+      python3 - "$f" "$T/again/$b" <<'PY' || fail "$b differs between two clean runs (beyond frame times)"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+for d in (a, b):
+    d.pop("frame_ms"); d.pop("frame_ms_all")
+sys.exit(a != b)
+PY
+      ;;
+    *) cmp -s "$f" "$T/again/$b" || fail "$b differs between two clean runs" ;;
+  esac
   n=$((n + 1))
 done
 echo "two clean pipeline runs: $n files byte-identical"
