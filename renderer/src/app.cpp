@@ -110,7 +110,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: o.sf = std::max(o.sf / 2, 0.25); break;
     case GLFW_KEY_L: o.nonlinear_L = (mods & GLFW_MOD_SHIFT) ? std::max(L / 1.25, 1.0 / 32) : std::min(L * 1.25, 32.0); break;
     case GLFW_KEY_N: o.nonlinear_L = 1.0; break;
-    case GLFW_KEY_A: o.nonlinear_L.reset(); o.nonlinear_auto = true; break;
+    case GLFW_KEY_A: o.nonlinear_L.reset(); break;
     case GLFW_KEY_P:
       if (s->has_proxy) o.proxy = o.proxy == ProxyKind::minimal ? ProxyKind::shell : ProxyKind::minimal;
       break;

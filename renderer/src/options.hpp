@@ -25,8 +25,7 @@ struct RenderOptions {
   std::optional<double> step_m;  // uniform step along the ray (metres of the exaggerated scene)
   ProxyKind proxy = ProxyKind::minimal;
   Interp interp = Interp::seabed;
-  std::optional<double> nonlinear_L;  // unset: auto (from the statistics); 1: off
-  bool nonlinear_auto = true;
+  std::optional<double> nonlinear_L;  // unset: auto (from the statistics, else 1); 1: off
   std::vector<Interval> opacity;      // empty: the default 0-1:0.02
   double exaggeration = 100.0;
   bool opacity_correction = true, refine = true, terrain = true, globe = true, legend = true, window = false;

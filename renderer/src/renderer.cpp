@@ -92,8 +92,6 @@ Renderer::~Renderer() {
   glDeleteQueries(2, timers_);
 }
 
-void Renderer::options_changed() { var_ = find_variable(scene_, options_.var); upload_scene(); }
-
 void Renderer::upload_scene() {
   const Variable& v = scene_.variables[var_];
   const int nx = scene_.lon.count, ny = scene_.lat.count, nz = static_cast<int>(scene_.depths_m.size());
@@ -311,7 +309,7 @@ void Renderer::ensure_targets(int width, int height) {
 
 double Renderer::nonlinear_L() const {
   if (options_.nonlinear_L) return *options_.nonlinear_L;
-  if (options_.nonlinear_auto && variable().stats_L) return *variable().stats_L;
+  if (variable().stats_L) return *variable().stats_L;
   return 1.0;
 }
 

@@ -40,9 +40,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Changes that need new programs or buffers are applied lazily by draw().
+  // Changes that need new programs or buffers are applied lazily by draw(); the variable is fixed.
   RenderOptions& options() { return options_; }
-  void options_changed();
 
   // Draws one frame at width x height; returns the GPU time. Leaves the result in the framebuffer.
   double draw(const Camera& camera, int width, int height);
