@@ -19,4 +19,8 @@ if echo "$libs" | grep -E 'gdal|netcdf|CGAL|OpenImageIO|hdf5|ssl|crypto'; then f
 bytes=$(for l in $libs; do case "$(basename "$l")" in libc.so*|libm.so*|libdl.so*|libpthread.so*|librt.so*|libGL*|libEGL*) ;; *) stat -L -c %s "$l";; esac; done | awk '{s += $1} END {print s + 0}')
 total=$((bytes + $(stat -L -c %s "$bin")))
 echo "ocast-render closure beyond GL/libc: $((total / 1024)) KiB ($(echo "$libs" | wc -l) libraries)"
-[ "$total" -lt $((40 * 1024 * 1024)) ] || fail "closure $total bytes exceeds 40 MiB"
+if echo "$libs" | grep -q 'libasan\|libubsan'; then
+  echo "sanitizer build: its runtime and instrumentation are not what ships; the 40 MiB limit is checked in the plain build"
+else
+  [ "$total" -lt $((40 * 1024 * 1024)) ] || fail "closure $total bytes exceeds 40 MiB"
+fi
