@@ -54,7 +54,7 @@ endforeach()
 
 # Renderer tests: the real ocast-render under EGL (llvmpipe here).
 add_executable(ocast-test-imgdiff helpers/image_diff.cpp)
-target_link_libraries(ocast-test-imgdiff PRIVATE ocast_render)
+target_link_libraries(ocast-test-imgdiff PRIVATE ocast_render ocast_metrics)
 add_test(NAME cli.render_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_scenes.sh)
 set_tests_properties(cli.render_scenes PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}" FIXTURES_REQUIRED synth FIXTURES_SETUP render)
 foreach(t render_golden render_land render_opacity render_grazing render_precision render_errors render_window render_nonlinear)

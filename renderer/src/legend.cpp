@@ -29,6 +29,14 @@ std::string label(double v) {
 
 }  // namespace
 
+Colormap variable_colormap(const Variable& v, const RenderOptions& o) {
+  return colormap(o.colormap == "auto" ? default_colormap(v.name, v.long_name) : o.colormap);
+}
+
+double nonlinear_factor(const Variable& v, const RenderOptions& o) {
+  return o.nonlinear_L ? *o.nonlinear_L : v.stats_L.value_or(1.0);
+}
+
 LegendInfo legend_info(const Variable& v, const RenderOptions& o, double L, const std::string& subtitle) {
   LegendInfo info;
   info.title = (v.long_name.empty() ? v.name : v.long_name) + " (" + v.units + ")";
@@ -36,7 +44,7 @@ LegendInfo legend_info(const Variable& v, const RenderOptions& o, double L, cons
   info.vmin = v.range_min;
   info.vmax = v.range_max;
   info.L = L;
-  info.colors = colormap(o.colormap == "auto" ? default_colormap(v.name, v.long_name) : o.colormap);
+  info.colors = variable_colormap(v, o);
   info.opacity = effective_opacity(o);
   return info;
 }

@@ -20,6 +20,11 @@ struct LegendInfo {
   std::vector<Interval> opacity;
 };
 
+// The colormap options.colormap names for variable v ("auto": by the variable's name).
+Colormap variable_colormap(const Variable& v, const RenderOptions& o);
+// The nonlinear factor in effect: --nonlinear's value, else the statistics' L, else 1.
+double nonlinear_factor(const Variable& v, const RenderOptions& o);
+
 // The legend of variable v drawn with options o, nonlinear factor L and a method line.
 LegendInfo legend_info(const Variable& v, const RenderOptions& o, double L, const std::string& subtitle);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "legend.hpp"
 #include "renderer.hpp"
 
 namespace ocast::render {
@@ -22,8 +23,8 @@ double nonlinear(double v, double L) {
 
 Reference::Reference(const Scene& scene, const RenderOptions& options)
     : scene_(scene), var_(scene.variables[find_variable(scene, options.var)]), options_(options) {
-  colors_ = colormap(options.colormap == "auto" ? default_colormap(var_.name, var_.long_name) : options.colormap);
-  L_ = options.nonlinear_L ? *options.nonlinear_L : (var_.stats_L ? *var_.stats_L : 1.0);
+  colors_ = variable_colormap(var_, options);
+  L_ = nonlinear_factor(var_, options);
   ds_ref_ = options.exaggeration * scene.depth_max() / 100.0;
   if (options_.opacity.empty()) options_.opacity = {{0.0, 1.0, 0.02}};
 }

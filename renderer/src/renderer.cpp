@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "colormap.hpp"
+#include "legend.hpp"
 #include "ocast/error.hpp"
 #include "shaders.hpp"
 
@@ -100,11 +101,10 @@ void Renderer::upload_scene() {
     rg[2 * i] = v.values[i];
     rg[2 * i + 1] = v.valid[i];
   }
-  if (volume_tex_) glDeleteTextures(1, &volume_tex_);
   volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, rg.data());
 
-  if (!depthid_tex_) {
+  {
     const int n = static_cast<int>(scene_.depthid_layer.size());
     std::vector<float> d(2 * n);
     for (int t = 0; t < n; ++t) {
@@ -114,7 +114,7 @@ void Renderer::upload_scene() {
     depthid_tex_ = make_texture(GL_TEXTURE_1D, GL_RG32F, n, 1, 1, GL_NEAREST);
     glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RG, GL_FLOAT, d.data());
   }
-  if (!dem_tex_) {
+  {
     if (scene_.dem) {
       dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, scene_.dem->lon.count, scene_.dem->lat.count, 1, GL_LINEAR);
       glTextureSubImage2D(dem_tex_, 0, 0, 0, scene_.dem->lon.count, scene_.dem->lat.count, GL_RED, GL_FLOAT,
@@ -125,7 +125,14 @@ void Renderer::upload_scene() {
       glTextureSubImage2D(dem_tex_, 0, 0, 0, 1, 1, GL_RED, GL_FLOAT, &deep);
     }
   }
-  if (!lut_tex_) lut_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA8, 256, 1, 1, GL_LINEAR);
+  const Colormap cm = variable_colormap(v, options_);
+  std::vector<std::uint8_t> lut(256 * 4);
+  for (int i = 0; i < 256; ++i) {
+    std::memcpy(&lut[4 * i], cm[i].data(), 3);
+    lut[4 * i + 3] = 255;
+  }
+  lut_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA8, 256, 1, 1, GL_LINEAR);
+  glTextureSubImage1D(lut_tex_, 0, 0, 256, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
 }
 
 void Renderer::free_mesh(MeshBuffers& m) {
@@ -307,11 +314,7 @@ void Renderer::ensure_targets(int width, int height) {
   volume_fbo_ = fbo_with({color_tex_, aux_tex_}, 0);
 }
 
-double Renderer::nonlinear_L() const {
-  if (options_.nonlinear_L) return *options_.nonlinear_L;
-  if (variable().stats_L) return *variable().stats_L;
-  return 1.0;
-}
+double Renderer::nonlinear_L() const { return nonlinear_factor(variable(), options_); }
 
 std::string Renderer::method_line() const {
   char b[200];
@@ -335,15 +338,6 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   frame_ = camera_frame(camera, R, width, height);
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
   const Variable& var = variable();
-
-  // Transfer: the colormap table.
-  const Colormap cm = colormap(options_.colormap == "auto" ? default_colormap(var.name, var.long_name) : options_.colormap);
-  std::vector<std::uint8_t> lut(256 * 4);
-  for (int i = 0; i < 256; ++i) {
-    std::memcpy(&lut[4 * i], cm[i].data(), 3);
-    lut[4 * i + 3] = 255;
-  }
-  glTextureSubImage1D(lut_tex_, 0, 0, 256, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
 
   glQueryCounter(timers_[0], GL_TIMESTAMP);
   glViewport(0, 0, width, height);

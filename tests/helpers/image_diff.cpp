@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ocast/error.hpp"
+#include "ocast/metrics.hpp"
 #include "png_io.hpp"
 
 int main(int argc, char** argv) {
@@ -23,24 +24,11 @@ int main(int argc, char** argv) {
       return 3;
     }
     const int threshold = argc >= 4 ? std::atoi(argv[3]) : 1;
-    int maxd = 0;
-    long over1 = 0, n = 0;
-    double sq = 0;
-    for (int y = 0; y < a.height; ++y)
-      for (int x = 0; x < a.width; ++x) {
-        int pd = 0;
-        for (int c = 0; c < 3; ++c) {
-          const std::size_t i = (static_cast<std::size_t>(y) * a.width + x) * 4 + c;
-          const int d = std::abs(int(a.rgba[i]) - int(b.rgba[i]));
-          pd = std::max(pd, d);
-          sq += double(d) * d;
-        }
-        maxd = std::max(maxd, pd);
-        if (pd > threshold) ++over1;
-        ++n;
-      }
-    std::cout << "{\"max\": " << maxd << ", \"pixels_over\": " << over1 << ", \"rmse\": " << std::sqrt(sq / (3.0 * n))
-              << ", \"pixels\": " << n << "}\n";
+    // Half a level above the threshold: "differs by more than T levels" without float ties.
+    const auto m = ocast::image_metrics(a.rgba.data(), b.rgba.data(), a.width, a.height, 4, (threshold + 0.5) / 255.0);
+    const long n = static_cast<long>(a.width) * a.height;
+    std::cout << "{\"max\": " << std::lround(m.max_error * 255) << ", \"pixels_over\": " << std::lround(m.share_over * n)
+              << ", \"rmse\": " << m.rmse * 255 << ", \"pixels\": " << n << "}\n";
     return 0;
   } catch (const ocast::Error& e) {
     std::cerr << "ocast-test-imgdiff: error: " << e.what() << "\n";
