@@ -2,10 +2,15 @@
 // SPDX-License-Identifier: MIT
 // Ray casting between the proxy's entry and exit distances, composited over the surface pass.
 // Outside symbols: volume.glsl (field_sample, layer_index), transfer.glsl (value_color,
-// value_alpha), geo.glsl (lon_lat). Uniforms set by Renderer::draw_volume.
-// Defines: SAMPLING_UNIFORM | SAMPLING_PAPER | SAMPLING_ADAPTIVE; REFINE 0/1 (change-rate
-// refinement, adaptive only); OPACITY_CORRECTION 0/1; and volume.glsl's.
+// value_alpha), geo.glsl (lon_lat), defines.glsl. Uniforms set by Renderer::set_volume_uniforms
+// (renderer/gl/renderer.cpp). Defines (required): SAMPLING (SAMPLING_UNIFORM, _PAPER or
+// _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; and
+// volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
+#include "defines.glsl"
+#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION)
+#error "raycast.frag needs SAMPLING, REFINE and OPACITY_CORRECTION"
+#endif
 #include "geo.glsl"
 #include "volume.glsl"
 #include "transfer.glsl"
@@ -49,7 +54,7 @@ void main() {
   float tEntry = texelFetch(u_entry, pixel, 0).r;
   float tExit = texelFetch(u_exit, pixel, 0).r;
   out_aux = vec4(0.0, 0.0, 0.0, -1.0);
-#if defined(INTERP_SEABED)
+#if INTERP == INTERP_SEABED
   if (surface.a > 0.0) tExit = min(tExit, hit.r);  // composited by depth with the seabed and land
 #endif
   if (!(tEntry < tExit)) { out_color = vec4(under, 1.0); return; }
@@ -92,14 +97,14 @@ void main() {
     ++samples;
 
     float ds;
-#if defined(SAMPLING_UNIFORM)
+#if SAMPLING == SAMPLING_UNIFORM
     ds = u_step;
 #else
     float interval;
     layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), interval);
     float cosA = abs(dot(dir, positionEarth / r));
     ds = u_exaggeration * interval / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2)
-#if defined(SAMPLING_ADAPTIVE)
+#if SAMPLING == SAMPLING_ADAPTIVE
     // Clamp by the horizontal cell extent along the ray's horizontal component.
     float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
     float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y);
@@ -121,7 +126,7 @@ void main() {
 #endif
       color += (1.0 - alpha) * a * value_color(v);
       alpha += (1.0 - alpha) * a;
-#if defined(SAMPLING_ADAPTIVE) && REFINE
+#if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {
         float change = abs(v - previous);
         if (change > u_rateThreshold) level = min(level + 1, 2);

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Colour and opacity of a normalized value V in [0, 1]. Uniforms set by Renderer::set_transfer.
+// Colour and opacity of a normalized value V in [0, 1]: the GPU twin of nonlinear_map and
+// opacity_at (tools/format/include/ocast/colour_mapping.hpp; cli.render_nonlinear and the
+// golden images compare them). Outside symbols: none. Uniforms set by
+// Renderer::set_volume_uniforms (renderer/gl/renderer.cpp).
 #ifndef OCAST_TRANSFER_GLSL
 #define OCAST_TRANSFER_GLSL
 
-uniform sampler1D u_colormap;     // 256 RGB entries, linear filtering
+layout(binding = 7) uniform sampler1D u_colormap;  // 256 RGB entries, linear filtering
 uniform float u_L;                // nonlinear factor; 1 = linear
 const int kMaxIntervals = 16;
 uniform int u_intervalCount;

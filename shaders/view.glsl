@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The camera, shared by the mesh passes. Uniforms set by renderer.cpp (Renderer::set_camera).
+// The camera, shared by the mesh passes. Outside symbols: none. Uniforms set by
+// Renderer::draw_surfaces and Renderer::draw_proxy (renderer/gl/renderer.cpp).
 #ifndef OCAST_VIEW_GLSL
 #define OCAST_VIEW_GLSL
 

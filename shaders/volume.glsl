@@ -1,15 +1,20 @@
 // SPDX-License-Identifier: MIT
-// Reconstruction of the scalar field at (lon, lat, depth). Uniforms set by Renderer::set_volume.
-// Defines: INTERP_SEABED (bilinear over valid neighbours, linear between layers, seabed rule) or
-// INTERP_TRILINEAR (the paper's conventional baseline: plain weights, no-data cells read as the
-// texture minimum, no seabed test). HAS_DEM 0/1.
+// Reconstruction of the scalar field at (lon, lat, depth). Outside symbols: defines.glsl.
+// Uniforms set by Renderer::set_volume_uniforms (renderer/gl/renderer.cpp), samplers bound by
+// Renderer::draw_volume. Defines (required): INTERP (INTERP_SEABED: bilinear over valid
+// neighbours, linear between layers, seabed rule; INTERP_TRILINEAR: the paper's conventional
+// baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1.
 #ifndef OCAST_VOLUME_GLSL
 #define OCAST_VOLUME_GLSL
+#include "defines.glsl"
+#if !defined(INTERP) || !defined(HAS_DEM)
+#error "volume.glsl needs INTERP and HAS_DEM"
+#endif
 
-uniform sampler3D u_volume;       // RG32F: value, valid (texelFetch only)
-uniform sampler1D u_depthid;      // RG32F: layer index, interval to the next layer (m); texel = depth / resolution
+layout(binding = 4) uniform sampler3D u_volume;   // RG32F: value, valid (texelFetch only)
+layout(binding = 5) uniform sampler1D u_depthid;  // RG32F: layer index, interval to the next layer (m); texel = depth / resolution
 uniform float u_depthidResolution;
-uniform sampler2D u_dem;          // R32F elevation (m), linear filtering
+layout(binding = 6) uniform sampler2D u_dem;      // R32F elevation (m), linear filtering
 uniform vec4 u_demAxes;           // lon first, lon step, lat first, lat step
 uniform vec4 u_gridAxes;          // same for the data grid
 uniform ivec3 u_gridSize;         // lon count, lat count, layers
@@ -29,13 +34,13 @@ Layer layer_sample(vec2 xy, int k) {
     ivec2 ij = clamp(i0 + o, ivec2(0), size - 1);
     float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
     vec2 cell = texelFetch(u_volume, ivec3(ij, k), 0).rg;
-#if defined(INTERP_SEABED)
+#if INTERP == INTERP_SEABED
     w *= cell.g;
 #endif
     r.value += w * cell.r;
     r.weight += w;
   }
-#if defined(INTERP_SEABED)
+#if INTERP == INTERP_SEABED
   if (r.weight > 1e-6) r.value /= r.weight;
   else r.weight = 0.0;
 #endif
@@ -82,7 +87,7 @@ bool field_sample(vec2 ll, float depth, out float value) {
   if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
   Layer upper = layer_sample(xy, k);
   Layer lower = w > 0.0 ? layer_sample(xy, k + 1) : upper;
-#if defined(INTERP_SEABED)
+#if INTERP == INTERP_SEABED
   if (depth >= seabed_depth(ll)) return false;  // no sample below the seabed ever contributes
   if (upper.weight == 0.0 && lower.weight == 0.0) return false;
   if (upper.weight == 0.0) { value = lower.value; return true; }

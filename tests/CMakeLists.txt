@@ -4,11 +4,11 @@ include(GoogleTest)
 
 add_executable(ocast_unit_tests
   unit/test_region.cpp unit/test_cf.cpp unit/test_format.cpp unit/test_stats.cpp unit/test_metrics.cpp)
-target_link_libraries(ocast_unit_tests PRIVATE ocast_core GTest::gtest_main)
+target_link_libraries(ocast_unit_tests PRIVATE ocast_prep netCDF::netcdf ocast_metrics GTest::gtest_main)
 target_compile_definitions(ocast_unit_tests PRIVATE OCAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(ocast_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(ocast_render_unit_tests unit/test_reference.cpp)
-target_link_libraries(ocast_render_unit_tests PRIVATE ocast_render GTest::gtest_main)
+target_link_libraries(ocast_render_unit_tests PRIVATE ocast_render_cpu GTest::gtest_main)
 gtest_discover_tests(ocast_render_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(ocast-test-roundtrip helpers/roundtrip_check.cpp)
@@ -35,7 +35,7 @@ foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinis
   ocast_cli_test(${t} FIXTURES_REQUIRED synth)
 endforeach()
 add_executable(ocast-test-agree helpers/agree_check.cpp)
-target_link_libraries(ocast-test-agree PRIVATE ocast_core)
+target_link_libraries(ocast-test-agree PRIVATE ocast_prep netCDF::netcdf)
 add_executable(ocast-test-proxy helpers/proxy_check.cpp)
 target_link_libraries(ocast-test-proxy PRIVATE CGAL::CGAL GDAL::GDAL PkgConfig::OIIO nlohmann_json::nlohmann_json)
 
@@ -54,7 +54,7 @@ endforeach()
 
 # Renderer tests: the real ocast-render under EGL (llvmpipe here).
 add_executable(ocast-test-imgdiff helpers/image_diff.cpp)
-target_link_libraries(ocast-test-imgdiff PRIVATE ocast_render ocast_metrics)
+target_link_libraries(ocast-test-imgdiff PRIVATE ocast_format ocast_metrics)
 add_test(NAME cli.render_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_scenes.sh)
 set_tests_properties(cli.render_scenes PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}" FIXTURES_REQUIRED synth FIXTURES_SETUP render)
 foreach(t render_golden render_land render_opacity render_grazing render_precision render_errors render_window render_nonlinear)

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-# Writes renderer/src/font_fixed13.inc: printable ASCII (32..126) of the 8x13 console font
+# Writes renderer/cpu/font_fixed13.inc: printable ASCII (32..126) of the 8x13 console font
 # Lat15-Fixed13 from Debian's console-setup-linux (derived from the public-domain X11
 # misc-fixed fonts), one byte per glyph row, most significant bit leftmost.
 #   apt-get download console-setup-linux && dpkg-deb -x console-setup-linux_*.deb x
-#   tools/make-legend-font.py x/usr/share/consolefonts/Lat15-Fixed13.psf.gz > renderer/src/font_fixed13.inc
+#   tools/make-legend-font.py x/usr/share/consolefonts/Lat15-Fixed13.psf.gz > renderer/cpu/font_fixed13.inc
 import gzip, sys
 
 data = gzip.open(sys.argv[1]).read()

@@ -1,33 +1,67 @@
 # SPDX-License-Identifier: MIT
 # Every shader stage, in every define combination the renderer can ask for, compiles with
-# glslangValidator (Debian's glslang-tools), expanded exactly as the renderer expands it.
+# glslangValidator (Debian's glslang-tools), expanded exactly as the renderer expands it; every
+# vertex/fragment pair the renderer links (ocast-shader-source --programs) links; a stage
+# without its required defines fails with its #error.
 source "$(dirname "$0")/lib.sh"
 command -v glslangValidator >/dev/null || fail "glslangValidator not found (tools/install-deps.sh installs glslang-tools)"
 n=0
-check() {  # check STAGE DEFINES...
+expand() {  # expand STAGE DEFINES... : writes the expanded stage to $n.EXT and prints that name
   local stage=$1; shift
   local out="$n.${stage##*.}"
   ocast-shader-source "$stage" "$@" > "$out"
-  glslangValidator "$out" > log.txt 2>&1 || fail "$stage with [$*] does not compile: $(cat log.txt)"
   n=$((n + 1))
+  echo "$out"
+}
+check() {  # check STAGE DEFINES...
+  local f; f=$(expand "$@")
+  glslangValidator "$f" > log.txt 2>&1 || fail "$* does not compile: $(cat log.txt)"
+}
+link() {  # link VERTEX FRAGMENT DEFINES...
+  local v=$1 f=$2; shift 2
+  local vf ff; vf=$(expand "$v" "$@"); ff=$(expand "$f" "$@")
+  glslangValidator -l "$vf" "$ff" > log.txt 2>&1 || fail "$v + $f with [$*] does not link: $(cat log.txt)"
+  links=$((links + 1))
 }
 listed=$(ocast-shader-source --list | tr '\n' ' ')
-for f in fullscreen.vert geo.glsl mesh.vert proxy.frag raycast.frag surface.frag transfer.glsl view.glsl volume.glsl; do
+for f in defines.glsl fullscreen.vert geo.glsl mesh.vert proxy.frag raycast.frag surface.frag transfer.glsl view.glsl volume.glsl; do
   case " $listed " in *" $f "*) ;; *) fail "$f is not compiled into the renderer";; esac
 done
 check mesh.vert
 check fullscreen.vert
 check proxy.frag
-check surface.frag SURFACE_GLOBE
-check surface.frag SURFACE_TERRAIN
-for s in SAMPLING_UNIFORM SAMPLING_PAPER SAMPLING_ADAPTIVE; do
-  for i in INTERP_SEABED INTERP_TRILINEAR; do
-    for oc in 0 1; do for r in 0 1; do for dem in 0 1; do
-      check raycast.frag $s $i "OPACITY_CORRECTION $oc" "REFINE $r" "HAS_DEM $dem"
-    done; done; done
-  done
-done
-# A stage without its required define must fail, or this test could not catch anything.
-ocast-shader-source surface.frag > bad.frag
-if glslangValidator bad.frag > /dev/null 2>&1; then fail "surface.frag without a SURFACE_ define should not compile"; fi
+check surface.frag "SURFACE SURFACE_GLOBE"
+check surface.frag "SURFACE SURFACE_TERRAIN"
+raycast_combos=()
+for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do
+  check raycast.frag "SAMPLING $s" "INTERP $i" "OPACITY_CORRECTION $oc" "REFINE $r" "HAS_DEM $dem"
+  raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem")
+done; done; done; done; done
 echo "compiled $n stage/define combinations"
+
+# Link every program the renderer builds, in every define combination it can ask for.
+links=0
+programs=$(ocast-shader-source --programs)
+[ "$(echo "$programs" | wc -l)" -eq 3 ] || fail "expected 3 programs, got: $programs"
+while read -r vert frag; do
+  case "$frag" in
+    surface.frag) link "$vert" "$frag" "SURFACE SURFACE_GLOBE"; link "$vert" "$frag" "SURFACE SURFACE_TERRAIN" ;;
+    raycast.frag) for c in "${raycast_combos[@]}"; do IFS='|' read -r -a d <<<"$c"; link "$vert" "$frag" "${d[@]}"; done ;;
+    *) link "$vert" "$frag" ;;
+  esac
+done <<<"$programs"
+echo "linked $links programs"
+
+# A stage without its required define must fail with its #error, or this test could not catch anything.
+for stage in surface.frag raycast.frag; do
+  ocast-shader-source "$stage" > "bad.${stage##*.}"
+  if glslangValidator "bad.${stage##*.}" > log.txt 2>&1; then fail "$stage without its defines should not compile"; fi
+  grep -q "#error" log.txt || fail "$stage without its defines: no #error in $(cat log.txt)"
+done
+# Line directives: the #error of surface.frag is reported at its own file's source-string number and line.
+ocast-shader-source surface.frag > bad.frag
+glslangValidator bad.frag > log.txt 2>&1 || true
+num=$(( $(ocast-shader-source --list | grep -n '^surface.frag$' | cut -d: -f1) - 1 ))
+line=$(grep -n '^#error' "$OCAST_TESTS/../shaders/surface.frag" | head -1 | cut -d: -f1)
+grep -q "$num:$line:" log.txt || fail "surface.frag's #error is not reported at $num:$line: $(cat log.txt)"
+echo "required defines enforced"

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ocast/error.hpp"
-#include "ocast/format.hpp"
+#include "ocast/document.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ocast::json doc;

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "ocast/format.hpp"
+#include "ocast/rgb24.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 3 + 2 * sizeof(double) + sizeof(double)) return 0;

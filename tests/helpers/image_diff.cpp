@@ -9,7 +9,7 @@
 
 #include "ocast/error.hpp"
 #include "ocast/metrics.hpp"
-#include "png_io.hpp"
+#include "ocast/png.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const auto a = ocast::render::read_png_rgba(argv[1]);
-    const auto b = ocast::render::read_png_rgba(argv[2]);
+    const auto a = ocast::read_png_rgba(argv[1]);
+    const auto b = ocast::read_png_rgba(argv[2]);
     if (a.width != b.width || a.height != b.height) {
       std::cerr << "ocast-test-imgdiff: sizes differ\n";
       return 3;

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "ocast/error.hpp"
-#include "ocast/format.hpp"
+#include "ocast/document.hpp"
 
 int main(int argc, char** argv) {
   int failed = 0;

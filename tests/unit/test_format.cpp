@@ -9,7 +9,8 @@
 
 #include "nc_fixture.hpp"
 #include "ocast/error.hpp"
-#include "ocast/format.hpp"
+#include "ocast/document.hpp"
+#include "ocast/rgb24.hpp"
 
 using namespace ocast;
 

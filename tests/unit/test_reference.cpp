@@ -7,6 +7,7 @@
 
 #include "reference.hpp"
 
+using namespace ocast;
 using namespace ocast::render;
 
 namespace {
@@ -16,10 +17,7 @@ Scene column_scene(bool linear) {
   Scene s;
   s.lon = {112.65, 0.1, 8};
   s.lat = {12.65, 0.1, 8};
-  s.west = s.data_west = 112.6;
-  s.east = s.data_east = 113.4;
-  s.south = s.data_south = 12.6;
-  s.north = s.data_north = 13.4;
+  s.region = s.data = {112.6, 12.6, 113.4, 13.4};
   s.depths_m = {0, 2, 4, 6, 8, 10, 12, 15, 20, 25, 30, 35, 40, 45, 50, 60, 70, 80, 90, 100, 125, 150, 200, 250, 300};
   Variable v;
   v.name = "t";

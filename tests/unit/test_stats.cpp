@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <random>
 
-#include "ocast/tools.hpp"
+#include "ocast/colour_mapping.hpp"
+#include "ocast/depthid_texture.hpp"
+#include "ocast/stats.hpp"
 
 using namespace ocast;
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "ocast/cli.hpp"
+#include "ocast/compare.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Compare two images: RMSE, PSNR, maximum error, share of pixels above a threshold, SSIM", "ocast-compare"};
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--json", as_json, "Print the result as JSON");
   app.add_option("--json-out", o.json_out, "Also write the JSON to this file");
-  return ocast::tool_main(app, argc, argv, [&] {
+  return ocast::cli_main(app, argc, argv, [&] {
     const ocast::json r = ocast::run_compare(o);
     if (as_json) {
       std::cout << ocast::dump_json(r);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-dem: crops and resamples any GDAL elevation raster into an rgb24 PNG.
 #include "ocast/cli.hpp"
+#include "ocast/dem.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Crop, area-average and encode a GDAL elevation raster (GEBCO, ETOPO, GeoTIFF) as an rgb24 PNG",
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 16384));
   app.add_option("--var", o.variable, "Subdataset (variable) to read from a multi-variable file");
   ocast::add_memory_limit(app, o.memory_limit);
-  return ocast::tool_main(app, argc, argv, [&] {
+  return ocast::cli_main(app, argc, argv, [&] {
     o.region = *region;
     ocast::run_dem(o);
   });

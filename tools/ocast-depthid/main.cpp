@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-depthid: the depth-identification texture of a NetCDF file's vertical axis.
 #include "ocast/cli.hpp"
+#include "ocast/depthid.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Write the depth-identification texture (layer index and interval per depth) plus a JSON descriptor",
@@ -12,5 +13,5 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--resolution", o.resolution, "Metres per texel (default 1)")->check(CLI::PositiveNumber);
   app.add_option("--var", o.variable, "Use this variable's vertical axis (needed when the file has several)");
-  return ocast::tool_main(app, argc, argv, [&] { ocast::run_depthid(o); });
+  return ocast::cli_main(app, argc, argv, [&] { ocast::run_depthid(o); });
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-pack: packs a NetCDF variable's depth layers into one rgb24 RGBA8 PNG atlas.
 #include "ocast/cli.hpp"
+#include "ocast/pack.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Pack a NetCDF variable's depth layers into an rgb24 PNG atlas plus a JSON descriptor", "ocast-pack"};
@@ -14,7 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("--depth-max", depth_max, "Keep layers at or above this depth (m)")->check(CLI::NonNegativeNumber);
   app.add_option("--time", o.read.time, "Time index (default 0)");
   ocast::add_memory_limit(app, o.read.memory_limit);
-  return ocast::tool_main(app, argc, argv, [&] {
+  return ocast::cli_main(app, argc, argv, [&] {
     o.read.region = region;
     o.read.depth_max = depth_max;
     ocast::run_pack(o);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-proxy: the coastline-clipped minimal proxy volume (CGAL) for the ray caster.
 #include "ocast/cli.hpp"
+#include "ocast/proxy.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Mesh the coastline-clipped minimal proxy volume of a region (closed PLY mesh plus a JSON descriptor)",
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--tolerance", o.tolerance, "Largest departure of a top triangle from the sphere (m; default 100)")
       ->check(CLI::PositiveNumber);
-  return ocast::tool_main(app, argc, argv, [&] {
+  return ocast::cli_main(app, argc, argv, [&] {
     o.region = *region;
     ocast::run_proxy(o);
   });

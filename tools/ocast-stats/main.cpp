@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-stats: distribution statistics and the nonlinear color-mapping factor L.
 #include "ocast/cli.hpp"
+#include "ocast/stats.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Statistics (moments, skewness, percentiles, histogram) and the nonlinear factor L of a variable",
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--time", o.read.time, "Time index (default 0)");
   app.add_option("--bins", o.bins, "Histogram bins (default 64)")->check(CLI::Range(1, 100000));
   ocast::add_memory_limit(app, o.read.memory_limit);
-  return ocast::tool_main(app, argc, argv, [&] {
+  return ocast::cli_main(app, argc, argv, [&] {
     o.read.region = region;
     o.read.depth_max = depth_max;
     ocast::run_stats(o);

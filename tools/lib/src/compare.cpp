@@ -5,10 +5,11 @@
 
 #include <iostream>
 
+#include "ocast/compare.hpp"
+
+#include "ocast/document.hpp"
 #include "ocast/error.hpp"
-#include "ocast/format.hpp"
 #include "ocast/metrics.hpp"
-#include "ocast/tools.hpp"
 
 namespace ocast {
 namespace {
@@ -46,8 +47,8 @@ json run_compare(const CompareOptions& o) {
   // (r.error only says that some pixel exceeded the threshold.)
   const auto pa = rgb_pixels(a), pb = rgb_pixels(b);
   const double pixels = static_cast<double>(sa.width) * sa.height;
-  json out = {{"kind", "ocast-compare"},
-              {"a", o.a},
+  json out = document_head("ocast-compare", "ocast-compare");
+  out.update({{"a", o.a},
               {"b", o.b},
               {"width", sa.width},
               {"height", sa.height},
@@ -56,12 +57,9 @@ json run_compare(const CompareOptions& o) {
               {"max_error", r.maxerror},
               {"threshold", o.threshold},
               {"share_over_threshold", static_cast<double>(r.nfail) / pixels},
-              {"ssim", ssim(pa.data(), pb.data(), sa.width, sa.height, 3)}};
-  if (!o.json_out.empty()) {
-    AtomicFile f(o.json_out);
-    f.write(dump_json(out));
-    f.commit();
-  }
+              {"ssim", ssim(pa.data(), pb.data(), sa.width, sa.height, 3)}});
+  validate_document(out, o.json_out.empty() ? "ocast-compare" : o.json_out, "ocast-compare");
+  if (!o.json_out.empty()) write_text_atomic(o.json_out, dump_json(out));
   return out;
 }
 

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
-// ocast-dem: any GDAL raster of elevation, cropped, area-averaged and encoded as rgb24.
+// ocast-dem: any GDAL raster of elevation, cropped, area-averaged and encoded as rgb24
+// (ocast/dem_texture.hpp).
+#include "ocast/dem.hpp"
+
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
@@ -9,8 +12,12 @@
 #include <iostream>
 #include <memory>
 
+#include "ocast/cf.hpp"
+#include "ocast/dem_texture.hpp"
+#include "ocast/descriptor.hpp"
 #include "ocast/error.hpp"
-#include "ocast/tools.hpp"
+#include "ocast/png.hpp"
+#include "ocast/rgb24.hpp"
 
 namespace ocast {
 namespace {
@@ -80,56 +87,110 @@ Weights area_weights(std::size_t n, std::size_t m) {
   return w;
 }
 
-}  // namespace
 
-json run_dem(const DemOptions& o) {
-  if (o.max_size < 2) throw Error(Exit::usage, "--max-size must be at least 2");
-  const std::size_t limit = o.memory_limit ? o.memory_limit : default_memory_limit();
-  Dataset ds = open_raster(o.input, o.variable);
-  GDALRasterBand* band = ds->GetRasterBand(1);
+// The raster's pixels whose centres lie in the region, in output order (row 0 the first
+// latitude of the picked axis), physical values with nodata as NaN.
+struct Crop {
+  AxisPick px, py;
+  std::vector<double> values;  // [j * nx + i]
+  std::size_t nx() const { return px.source.size(); }
+  std::size_t ny() const { return py.source.size(); }
+};
+
+// Checks the georeferencing and picks the pixels in the region.
+Crop pick_crop(GDALDataset& ds, const DemOptions& o, std::size_t limit) {
   double gt[6];
-  if (ds->GetGeoTransform(gt) != CE_None)
+  if (ds.GetGeoTransform(gt) != CE_None)
     throw Error(Exit::input, o.input + ": raster has no georeferencing (geotransform)");
   if (gt[2] != 0 || gt[4] != 0) throw Error(Exit::input, o.input + ": rotated rasters are not supported");
-  if (const OGRSpatialReference* srs = ds->GetSpatialRef(); srs && srs->IsProjected())
+  if (const OGRSpatialReference* srs = ds.GetSpatialRef(); srs && srs->IsProjected())
     throw Error(Exit::input, o.input + ": raster is in a projected CRS; reproject to geographic lon/lat (gdalwarp -t_srs EPSG:4326)");
-  const int W = ds->GetRasterXSize(), H = ds->GetRasterYSize();
+  const int W = ds.GetRasterXSize(), H = ds.GetRasterYSize();
   std::vector<double> lons(static_cast<std::size_t>(W)), lats(static_cast<std::size_t>(H));
   for (int i = 0; i < W; ++i) lons[static_cast<std::size_t>(i)] = gt[0] + (i + 0.5) * gt[1];
   for (int j = 0; j < H; ++j) lats[static_cast<std::size_t>(j)] = gt[3] + (j + 0.5) * gt[5];
-  AxisPick px = pick_longitudes(lons, o.region, o.input + ": raster columns");
-  AxisPick py = pick_latitudes(lats, o.region, o.input + ": raster rows");
-  const std::size_t nx = px.source.size(), ny = py.source.size();
-  check_memory(static_cast<double>(nx) * static_cast<double>(ny) * sizeof(double) * 2, limit,
-               o.input + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " pixels)");
+  Crop c{pick_longitudes(lons, o.region, o.input + ": raster columns"), pick_latitudes(lats, o.region, o.input + ": raster rows"), {}};
+  check_memory(static_cast<double>(c.nx()) * static_cast<double>(c.ny()) * sizeof(double) * 2, limit,
+               o.input + " (" + std::to_string(c.nx()) + " x " + std::to_string(c.ny()) + " pixels)");
+  return c;
+}
 
+// Reads the crop's pixels in runs of contiguous columns.
+void read_crop(GDALRasterBand& band, Crop& c, const std::string& input) {
+  const std::size_t nx = c.nx(), ny = c.ny();
   int has_nodata = 0;
-  const double nodata = band->GetNoDataValue(&has_nodata);
-  const double scale = band->GetScale(), offset = band->GetOffset();
-  std::vector<double> src(nx * ny, NAN);
-  auto [jlo, jhi] = std::minmax_element(py.source.begin(), py.source.end());
+  const double nodata = band.GetNoDataValue(&has_nodata);
+  const double scale = band.GetScale(), offset = band.GetOffset();
+  c.values.assign(nx * ny, NAN);
+  auto [jlo, jhi] = std::minmax_element(c.py.source.begin(), c.py.source.end());
   const int j0 = static_cast<int>(*jlo), nj = static_cast<int>(*jhi - *jlo + 1);
   std::vector<std::ptrdiff_t> out_row(static_cast<std::size_t>(nj), -1);
-  for (std::size_t j = 0; j < ny; ++j) out_row[py.source[j] - *jlo] = static_cast<std::ptrdiff_t>(j);
+  for (std::size_t j = 0; j < ny; ++j) out_row[c.py.source[j] - *jlo] = static_cast<std::ptrdiff_t>(j);
   std::vector<double> buf;
-  for (std::size_t i = 0; i < nx;) {  // contiguous column runs
+  for (std::size_t i = 0; i < nx;) {
     std::size_t len = 1;
-    while (i + len < nx && px.source[i + len] == px.source[i] + len) ++len;
+    while (i + len < nx && c.px.source[i + len] == c.px.source[i] + len) ++len;
     buf.resize(len * static_cast<std::size_t>(nj));
-    if (band->RasterIO(GF_Read, static_cast<int>(px.source[i]), j0, static_cast<int>(len), nj, buf.data(),
-                       static_cast<int>(len), nj, GDT_Float64, 0, 0) != CE_None)
-      throw Error(Exit::input, o.input + ": read failed (" + last_gdal_error() + ")");
+    if (band.RasterIO(GF_Read, static_cast<int>(c.px.source[i]), j0, static_cast<int>(len), nj, buf.data(),
+                      static_cast<int>(len), nj, GDT_Float64, 0, 0) != CE_None)
+      throw Error(Exit::input, input + ": read failed (" + last_gdal_error() + ")");
     for (int jj = 0; jj < nj; ++jj) {
       std::ptrdiff_t j = out_row[static_cast<std::size_t>(jj)];
       if (j < 0) continue;
       for (std::size_t ii = 0; ii < len; ++ii) {
         double raw = buf[static_cast<std::size_t>(jj) * len + ii];
         double v = (has_nodata && raw == nodata) || !std::isfinite(raw) ? NAN : raw * scale + offset;
-        src[static_cast<std::size_t>(j) * nx + i + ii] = v;
+        c.values[static_cast<std::size_t>(j) * nx + i + ii] = v;
       }
     }
     i += len;
   }
+}
+
+// Exact area average of the valid pixels of src (nx x ny) onto ox x oy cells.
+std::vector<double> area_average(const std::vector<double>& src, std::size_t nx, std::size_t ny, std::size_t ox, std::size_t oy) {
+  std::vector<double> dem(ox * oy, NAN);
+  Weights wx = area_weights(nx, ox), wy = area_weights(ny, oy);
+  std::vector<double> sum(ox * ny, 0), wsum(ox * ny, 0);  // horizontal pass
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t o2 = 0; o2 < ox; ++o2)
+      for (std::size_t s = 0; s < wx.weight[o2].size(); ++s) {
+        double v = src[j * nx + wx.first[o2] + s];
+        if (std::isnan(v)) continue;
+        sum[j * ox + o2] += wx.weight[o2][s] * v;
+        wsum[j * ox + o2] += wx.weight[o2][s];
+      }
+  for (std::size_t o1 = 0; o1 < oy; ++o1)  // vertical pass
+    for (std::size_t i = 0; i < ox; ++i) {
+      double a = 0, w = 0;
+      for (std::size_t s = 0; s < wy.weight[o1].size(); ++s) {
+        a += wy.weight[o1][s] * sum[(wy.first[o1] + s) * ox + i];
+        w += wy.weight[o1][s] * wsum[(wy.first[o1] + s) * ox + i];
+      }
+      if (w > 0) dem[o1 * ox + i] = a / w;
+    }
+  return dem;
+}
+
+// The axis of m cells spanning the same extent as `a` (cell edges kept).
+RegularAxis coarsen(const RegularAxis& a, std::size_t m) {
+  if (m == a.count) return a;
+  RegularAxis r;
+  r.step = a.step * static_cast<double>(a.count) / static_cast<double>(m);
+  r.first = a.first - a.step / 2 + r.step / 2;
+  r.count = m;
+  return r;
+}
+
+}  // namespace
+
+json run_dem(const DemOptions& o) {
+  if (o.max_size < 2) throw Error(Exit::usage, "--max-size must be at least 2");
+  const std::size_t limit = o.memory_limit ? o.memory_limit : default_memory_limit();
+  Dataset ds = open_raster(o.input, o.variable);
+  Crop crop = pick_crop(*ds, o, limit);
+  read_crop(*ds->GetRasterBand(1), crop, o.input);
+  const std::size_t nx = crop.nx(), ny = crop.ny();
 
   // Reduce by exact area averaging of valid pixels when the crop exceeds --max-size.
   std::size_t ox = nx, oy = ny;
@@ -139,41 +200,8 @@ json run_dem(const DemOptions& o) {
     ox = std::clamp<std::size_t>(static_cast<std::size_t>(std::floor(static_cast<double>(nx) / f)), 1, nx);
     oy = std::clamp<std::size_t>(static_cast<std::size_t>(std::floor(static_cast<double>(ny) / f)), 1, ny);
   }
-  std::vector<double> dem(ox * oy, NAN);
-  if (ox == nx && oy == ny) {
-    dem = src;
-  } else {
-    Weights wx = area_weights(nx, ox), wy = area_weights(ny, oy);
-    std::vector<double> sum(ox * ny, 0), wsum(ox * ny, 0);  // horizontal pass
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t o2 = 0; o2 < ox; ++o2)
-        for (std::size_t s = 0; s < wx.weight[o2].size(); ++s) {
-          double v = src[j * nx + wx.first[o2] + s];
-          if (std::isnan(v)) continue;
-          sum[j * ox + o2] += wx.weight[o2][s] * v;
-          wsum[j * ox + o2] += wx.weight[o2][s];
-        }
-    for (std::size_t o1 = 0; o1 < oy; ++o1)  // vertical pass
-      for (std::size_t i = 0; i < ox; ++i) {
-        double a = 0, w = 0;
-        for (std::size_t s = 0; s < wy.weight[o1].size(); ++s) {
-          a += wy.weight[o1][s] * sum[(wy.first[o1] + s) * ox + i];
-          w += wy.weight[o1][s] * wsum[(wy.first[o1] + s) * ox + i];
-        }
-        if (w > 0) dem[o1 * ox + i] = a / w;
-      }
-  }
-  RegularAxis lon_axis = px.axis, lat_axis = py.axis;
-  if (ox != nx) {
-    lon_axis.step = px.axis.step * static_cast<double>(nx) / static_cast<double>(ox);
-    lon_axis.first = px.axis.first - px.axis.step / 2 + lon_axis.step / 2;
-    lon_axis.count = ox;
-  }
-  if (oy != ny) {
-    lat_axis.step = py.axis.step * static_cast<double>(ny) / static_cast<double>(oy);
-    lat_axis.first = py.axis.first - py.axis.step / 2 + lat_axis.step / 2;
-    lat_axis.count = oy;
-  }
+  const std::vector<double> dem = ox == nx && oy == ny ? crop.values : area_average(crop.values, nx, ny, ox, oy);
+  const RegularAxis lon_axis = coarsen(crop.px.axis, ox), lat_axis = coarsen(crop.py.axis, oy);
   double vmin = INFINITY, vmax = -INFINITY;
   std::size_t valid = 0;
   for (double v : dem)
@@ -190,28 +218,18 @@ json run_dem(const DemOptions& o) {
   std::filesystem::path out(o.out);
   AtomicFile png(out);
   write_png(png, static_cast<int>(ox), static_cast<int>(oy), 4, rgba);
-  json d = {
-      {"kind", "ocast-dem"},
-      {"format_version", kFormatVersion},
-      {"tool", tool_json("ocast-dem")},
+  json d = document_head("ocast-dem", "ocast-dem");
+  d.update({
       {"source", source_json(o.input)},
       {"region", region_json(o.region)},
       {"grid", {{"lon", axis_json(lon_axis)}, {"lat", axis_json(lat_axis)}}},
       {"resampling",
        {{"method", ox == nx && oy == ny ? "none" : "area-average"}, {"crop_width", nx}, {"crop_height", ny}}},
-      {"texture",
-       {{"path", out.filename().string()},
-        {"sha256", sha256_file(png.temp_path().string())},
-        {"width", ox},
-        {"height", oy},
-        {"encoding", "rgb24"},
-        {"units", "m"},
-        {"min", vmin},
-        {"max", vmax}}},
+      {"texture", dem_texture_json(out.filename().string(), sha256_file(png.temp_path().string()), ox, oy, vmin, vmax)},
       {"quantization", q.report(dem.size() - valid)},
-  };
-  d["source"]["width"] = W;
-  d["source"]["height"] = H;
+  });
+  d["source"]["width"] = ds->GetRasterXSize();
+  d["source"]["height"] = ds->GetRasterYSize();
   commit_with_descriptor(png, d, "ocast-dem");
   std::cerr << "ocast-dem: wrote " << o.out << " (" << ox << " x " << oy << " from a " << nx << " x " << ny
             << " crop, elevation " << vmin << " .. " << vmax << " m)\n";

@@ -12,12 +12,10 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
-#include <OpenImageIO/imageio.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
-#include <bit>
 #include <functional>
 #include <cmath>
 #include <cstring>
@@ -26,13 +24,18 @@
 #include <map>
 #include <memory>
 
+#include "ocast/proxy.hpp"
+
+#include "ocast/atlas.hpp"
+#include "ocast/dem_texture.hpp"
+#include "ocast/descriptor.hpp"
+#include "ocast/earth.hpp"
 #include "ocast/error.hpp"
-#include "ocast/tools.hpp"
+#include "ocast/proxy_mesh.hpp"
 
 namespace ocast {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 using EK = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -99,35 +102,18 @@ class SagittaCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
   double tol_, radius_;
 };
 
-struct Grid {  // a descriptor's regular lon/lat grid decoded from its PNG
-  json doc;  // the validated descriptor
-  RegularAxis lon, lat;
-  double vmin = 0, vmax = 0;
-  int width = 0, height = 0, channels = 0;
-  std::vector<std::uint8_t> px;
-};
-
-Grid load_grid(const std::string& desc_file, const std::string& kind) {
-  json d = read_json_file(desc_file);
-  validate_document(d, desc_file, kind);
-  Grid g;
-  g.doc = d;
-  auto axis = [](const json& a) { return RegularAxis{a["first"], a["step"], a["count"]}; };
-  g.lon = axis(d["grid"]["lon"]);
-  g.lat = axis(d["grid"]["lat"]);
-  g.vmin = d["texture"].value("min", 0.0);
-  g.vmax = d["texture"].value("max", 0.0);
-  std::string png = (std::filesystem::path(desc_file).parent_path() / d["texture"]["path"].get<std::string>()).string();
+// The data file a descriptor names must be the one it was written with.
+void check_hash(const json& d, const std::string& desc_file) {
+  const std::string png = (std::filesystem::path(desc_file).parent_path() / d["texture"]["path"].get<std::string>()).string();
   if (sha256_file(png) != d["texture"]["sha256"])
     throw Error(Exit::descriptor, desc_file + ": texture.sha256: " + png + " does not match its descriptor");
-  auto in = OIIO::ImageInput::open(png);
-  if (!in) throw Error(Exit::input, png + ": cannot read PNG");
-  g.width = in->spec().width;
-  g.height = in->spec().height;
-  g.channels = in->spec().nchannels;
-  g.px.resize(static_cast<std::size_t>(g.width) * g.height * g.channels);
-  in->read_image(0, 0, 0, -1, OIIO::TypeDesc::UINT8, g.px.data());
-  return g;
+}
+
+json load_descriptor(const std::string& desc_file, const std::string& kind) {
+  json d = read_json_file(desc_file);
+  validate_document(d, desc_file, kind);
+  check_hash(d, desc_file);
+  return d;
 }
 
 // Longitude shift (a multiple of 360) that brings a grid's first column into the frame.
@@ -326,97 +312,77 @@ void mark_domains(CDT& cdt) {
   }
 }
 
-void put_le(std::string& s, const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); }
 
-}  // namespace
-
-json run_proxy(const ProxyOptions& o) {
-  if (!(o.tolerance > 0)) throw Error(Exit::usage, "--tolerance must be positive");
-  const Region& rg = o.region;
-  const double R = kEarthRadius;
-  const double x0 = rg.west, x1 = rg.west + rg.width();
-  std::optional<Grid> pack, dem;
-  std::vector<double> deepest;  // per pack cell: depth of its deepest valid layer (-1: none)
-  json sources = {{"land", source_json(o.land)}};
-  double depth_max = o.depth_max.value_or(-1);
+// The pack's grid as the proxy needs it: which top-layer cells hold data, and the depth of each
+// cell's deepest valid layer (-1: none) down to depth_max.
+struct DataGrid {
+  RegularAxis lon, lat;
   std::vector<bool> valid_top;
-  if (!o.pack.empty()) {
-    pack = load_grid(o.pack, "ocast-pack");
-    const json& d = pack->doc;
-    const std::size_t nx = pack->lon.count, ny = pack->lat.count, cols = d["texture"]["columns"];
-    auto depths = d["grid"]["depths_m"].get<std::vector<double>>();
-    if (depth_max < 0) depth_max = depths.back();
-    std::vector<bool>& valid = valid_top;
-    valid.assign(nx * ny, false);
-    deepest.assign(nx * ny, -1);
-    for (std::size_t k = 0; k < depths.size(); ++k) {
-      if (depths[k] > depth_max + 1e-9) break;
-      for (std::size_t j = 0; j < ny; ++j)
-        for (std::size_t i = 0; i < nx; ++i) {
-          std::size_t x = (k % cols) * nx + i, y = (k / cols) * ny + j;
-          if (pack->px[(y * static_cast<std::size_t>(pack->width) + x) * 4 + 3] != 255) continue;
-          if (k == 0) valid[j * nx + i] = true;
-          deepest[j * nx + i] = depths[k];
-        }
+  std::vector<double> deepest;
+};
+
+// Reads the pack; sets depth_max to its deepest layer when unset (< 0).
+DataGrid read_data_grid(const std::string& pack_file, double& depth_max) {
+  const json d = load_descriptor(pack_file, "ocast-pack");
+  const PackVolume v = read_pack_volume(d, std::filesystem::path(pack_file).parent_path(), pack_file, 0.0f);
+  DataGrid g{v.lon, v.lat, {}, {}};
+  const std::size_t nx = v.lon.count, ny = v.lat.count, plane = nx * ny;
+  if (depth_max < 0) depth_max = v.depths_m.back();
+  g.valid_top.assign(plane, false);
+  g.deepest.assign(plane, -1);
+  for (std::size_t k = 0; k < v.depths_m.size(); ++k) {
+    if (v.depths_m[k] > depth_max + 1e-9) break;
+    for (std::size_t c = 0; c < plane; ++c) {
+      if (!v.valid[k * plane + c]) continue;
+      if (k == 0) g.valid_top[c] = true;
+      g.deepest[c] = v.depths_m[k];
     }
   }
-  // With a pack, the footprint reaches the edges of the cells whose centres lie in the region.
+  return g;
+}
+
+// The footprint's bounds in the region's longitude frame: with a pack, the edges of the cells
+// whose centres lie in the region.
+struct Bounds { double x0, x1, y0, y1; };
+
+Bounds footprint_bounds(const Region& rg, const std::optional<DataGrid>& pack) {
   const double mx = pack ? std::fabs(pack->lon.step) / 2 : 0, my = pack ? std::fabs(pack->lat.step) / 2 : 0;
-  const double fx0 = x0 - mx, fx1 = x1 + mx, fy0 = std::max(-90.0, rg.south - my), fy1 = std::min(90.0, rg.north + my);
+  return {rg.west - mx, rg.east_unwrapped() + mx, std::max(-90.0, rg.south - my), std::min(90.0, rg.north + my)};
+}
+
+OGRPolygon frame_polygon(const Bounds& b) {
   OGRPolygon frame;
-  {
-    OGRLinearRing ring;
-    ring.addPoint(fx0, fy0);
-    ring.addPoint(fx1, fy0);
-    ring.addPoint(fx1, fy1);
-    ring.addPoint(fx0, fy1);
-    ring.addPoint(fx0, fy0);
-    frame.addRing(&ring);
-  }
-  Land land = load_land(o.land, frame);
+  OGRLinearRing ring;
+  ring.addPoint(b.x0, b.y0);
+  ring.addPoint(b.x1, b.y0);
+  ring.addPoint(b.x1, b.y1);
+  ring.addPoint(b.x0, b.y1);
+  ring.addPoint(b.x0, b.y0);
+  frame.addRing(&ring);
+  return frame;
+}
 
-  // Footprint = region - land (exact), intersected with the data's valid top layer.
-  EPolygonSet footprint;
-  {
-    std::vector<EK::Point_2> rect = {{fx0, fy0}, {fx1, fy0}, {fx1, fy1}, {fx0, fy1}};
-    footprint.insert(EPolygon(rect.begin(), rect.end()));
+// The outline of the pack's valid top-layer cells as an exact polygon set.
+EPolygonSet data_outline(const DataGrid& g, const Region& rg) {
+  const std::size_t nx = g.lon.count, ny = g.lat.count;
+  const double west_edge = g.lon.first + frame_shift(g.lon.first, rg) - g.lon.step / 2;
+  const double south_edge = g.lat.last() + g.lat.step / 2;  // lat.step < 0
+  EPolygonSet data;
+  for (auto& loop : trace_mask(g.valid_top, static_cast<long>(nx), static_cast<long>(ny))) {
+    std::vector<EK::Point_2> pts;
+    for (auto [i, y] : loop)
+      pts.emplace_back(west_edge + static_cast<double>(i) * g.lon.step, south_edge - static_cast<double>(y) * g.lat.step);
+    EPolygon p(pts.begin(), pts.end());
+    if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+    data.symmetric_difference(p);
   }
-  footprint.difference(land.set);
+  return data;
+}
 
-  if (pack) {
-    const std::size_t nx = pack->lon.count, ny = pack->lat.count;
-    const std::vector<bool>& valid = valid_top;
-    const double shift = frame_shift(pack->lon.first, rg);
-    const double west_edge = pack->lon.first + shift - pack->lon.step / 2;
-    const double south_edge = pack->lat.value(ny - 1) + pack->lat.step / 2;  // lat.step < 0
-    EPolygonSet data;
-    for (auto& loop : trace_mask(valid, static_cast<long>(nx), static_cast<long>(ny))) {
-      std::vector<EK::Point_2> pts;
-      for (auto [i, y] : loop)
-        pts.emplace_back(west_edge + static_cast<double>(i) * pack->lon.step, south_edge - static_cast<double>(y) * pack->lat.step);
-      EPolygon p(pts.begin(), pts.end());
-      if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
-      data.symmetric_difference(p);
-    }
-    footprint.intersection(data);
-    sources["pack"] = source_json(o.pack);
-  }
-  if (!o.dem.empty()) {
-    dem = load_grid(o.dem, "ocast-dem");
-    sources["dem"] = source_json(o.dem);
-  }
-  if (depth_max < 0) {
-    if (!dem) throw Error(Exit::usage, "give --depth-max, or --pack or --dem to take it from");
-    depth_max = std::max(1.0, -dem->vmin);
-  }
-  if (footprint.is_empty())
-    throw Error(Exit::selection, o.land + ": region " + rg.str() + " is all land" + (pack ? " or has no data" : "") +
-                                     ": the proxy footprint is empty");
-
-  // Constrained Delaunay refinement of the footprint.
+// Constrained Delaunay refinement of the footprint until every triangle's sagitta is within tolerance.
+void triangulate(CDT& cdt, const EPolygonSet& footprint, double tolerance) {
   std::vector<EPolygonWithHoles> pwhs;
   footprint.polygons_with_holes(std::back_inserter(pwhs));
-  CDT cdt;
   auto insert_ring = [&](const EPolygon& ring) {
     std::vector<CDT::Vertex_handle> vs;
     for (auto it = ring.vertices_begin(); it != ring.vertices_end(); ++it)
@@ -429,13 +395,24 @@ json run_proxy(const ProxyOptions& o) {
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) insert_ring(*h);
   }
   mark_domains(cdt);
-  CGAL::Delaunay_mesher_2<CDT, SagittaCriteria> mesher(cdt, SagittaCriteria(o.tolerance, R));
+  CGAL::Delaunay_mesher_2<CDT, SagittaCriteria> mesher(cdt, SagittaCriteria(tolerance, kEarthRadius));
   mesher.init(true);
   mesher.refine_mesh();
+}
 
-  // Top vertices and triangles (in domain). A vertex where the footprint pinches (two boundary
-  // loops touching) gets one copy per fan of triangles around it, so the closed mesh stays
-  // 2-manifold: corners of faces that share a non-boundary edge belong to the same fan.
+// The top surface: vertices, triangles (in domain), boundary edges (interior on the left of
+// a -> b) and the largest sagitta reached.
+struct Top {
+  std::vector<IPoint> pts;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
+  double reached = 0;
+};
+
+// A vertex where the footprint pinches (two boundary loops touching) gets one copy per fan of
+// triangles around it, so the closed mesh stays 2-manifold: corners of faces that share a
+// non-boundary edge belong to the same fan.
+Top build_top(const CDT& cdt) {
   std::vector<CDT::Face_handle> in_domain;
   std::map<CDT::Face_handle, std::size_t> face_id;
   for (auto f : cdt.finite_face_handles())
@@ -446,171 +423,215 @@ json run_proxy(const ProxyOptions& o) {
   std::vector<std::size_t> parent(3 * in_domain.size());
   for (std::size_t c = 0; c < parent.size(); ++c) parent[c] = c;
   std::function<std::size_t(std::size_t)> find = [&](std::size_t c) { return parent[c] == c ? c : parent[c] = find(parent[c]); };
+  auto outside = [&](CDT::Face_handle n) { return cdt.is_infinite(n) || !n->is_in_domain(); };
   for (std::size_t id = 0; id < in_domain.size(); ++id) {
     CDT::Face_handle f = in_domain[id];
     for (int i = 0; i < 3; ++i) {
       CDT::Face_handle n = f->neighbor(i);
-      if (cdt.is_infinite(n) || !n->is_in_domain()) continue;
+      if (outside(n)) continue;
       const std::size_t nid = face_id.at(n);
       for (int end : {CDT::ccw(i), CDT::cw(i)})
         parent[find(3 * id + static_cast<std::size_t>(end))] = find(3 * nid + static_cast<std::size_t>(n->index(f->vertex(end))));
     }
   }
+  Top top;
   std::map<std::size_t, std::uint32_t> fan_index;  // corner root -> vertex index
-  std::vector<IPoint> pts;
-  std::vector<std::array<std::uint32_t, 3>> top;
   auto corner_index = [&](std::size_t id, int i) {
-    auto [it, fresh] = fan_index.emplace(find(3 * id + static_cast<std::size_t>(i)), static_cast<std::uint32_t>(pts.size()));
-    if (fresh) pts.push_back(in_domain[id]->vertex(i)->point());
+    auto [it, fresh] = fan_index.emplace(find(3 * id + static_cast<std::size_t>(i)), static_cast<std::uint32_t>(top.pts.size()));
+    if (fresh) top.pts.push_back(in_domain[id]->vertex(i)->point());
     return it->second;
   };
-  double reached = 0;
   for (std::size_t id = 0; id < in_domain.size(); ++id) {
     std::array<std::uint32_t, 3> t{corner_index(id, 0), corner_index(id, 1), corner_index(id, 2)};
-    reached = std::max(reached, sagitta(pts[t[0]], pts[t[1]], pts[t[2]], R));
-    top.push_back(t);
+    top.reached = std::max(top.reached, sagitta(top.pts[t[0]], top.pts[t[1]], top.pts[t[2]], kEarthRadius));
+    top.tris.push_back(t);
   }
-  const std::size_t nv = pts.size();
-  // Deepest seabed or data under each triangle (every DEM pixel / data cell meeting its bbox).
-  auto deepest_under = [&](const Grid& g, const std::array<std::uint32_t, 3>& t, auto depth_of) {
-    double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
-    for (auto v : t) {
-      lo_x = std::min(lo_x, pts[v].x());
-      hi_x = std::max(hi_x, pts[v].x());
-      lo_y = std::min(lo_y, pts[v].y());
-      hi_y = std::max(hi_y, pts[v].y());
-    }
-    const double shift = frame_shift(g.lon.first, rg);
-    auto col = [&](double x) { return (x - g.lon.first - shift) / g.lon.step; };
-    auto row = [&](double y) { return (y - g.lat.first) / g.lat.step; };
-    long i0 = std::max(0L, static_cast<long>(std::floor(col(lo_x) - 0.5))), i1 = std::min(static_cast<long>(g.lon.count) - 1, static_cast<long>(std::ceil(col(hi_x) + 0.5)));
-    long j0 = std::max(0L, static_cast<long>(std::floor(row(hi_y) - 0.5))), j1 = std::min(static_cast<long>(g.lat.count) - 1, static_cast<long>(std::ceil(row(lo_y) + 0.5)));
-    double best = 0;
-    for (long j = j0; j <= j1; ++j)
-      for (long i = i0; i <= i1; ++i) best = std::max(best, depth_of(static_cast<std::size_t>(j), static_cast<std::size_t>(i)));
-    return best;
-  };
-  std::vector<double> bottom(nv, dem || pack ? 0.0 : depth_max);
+  for (std::size_t id = 0; id < in_domain.size(); ++id)
+    for (int i = 0; i < 3; ++i)
+      if (outside(in_domain[id]->neighbor(i))) top.boundary.emplace_back(top.tris[id][CDT::ccw(i)], top.tris[id][CDT::cw(i)]);
+  return top;
+}
+
+// The deepest value depth_of(j, i) over the grid cells (pixels) meeting the triangle's bounding box.
+template <class DepthOf>
+double deepest_under(const RegularAxis& lon, const RegularAxis& lat, const Region& rg, const Top& top,
+                     const std::array<std::uint32_t, 3>& t, DepthOf depth_of) {
+  double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+  for (auto v : t) {
+    lo_x = std::min(lo_x, top.pts[v].x());
+    hi_x = std::max(hi_x, top.pts[v].x());
+    lo_y = std::min(lo_y, top.pts[v].y());
+    hi_y = std::max(hi_y, top.pts[v].y());
+  }
+  const double shift = frame_shift(lon.first, rg);
+  auto col = [&](double x) { return (x - lon.first - shift) / lon.step; };
+  auto row = [&](double y) { return (y - lat.first) / lat.step; };
+  long i0 = std::max(0L, static_cast<long>(std::floor(col(lo_x) - 0.5))), i1 = std::min(static_cast<long>(lon.count) - 1, static_cast<long>(std::ceil(col(hi_x) + 0.5)));
+  long j0 = std::max(0L, static_cast<long>(std::floor(row(hi_y) - 0.5))), j1 = std::min(static_cast<long>(lat.count) - 1, static_cast<long>(std::ceil(row(lo_y) + 0.5)));
+  double best = 0;
+  for (long j = j0; j <= j1; ++j)
+    for (long i = i0; i <= i1; ++i) best = std::max(best, depth_of(static_cast<std::size_t>(j), static_cast<std::size_t>(i)));
+  return best;
+}
+
+// Depth of each top vertex's bottom: the deepest seabed or data under its triangles, in [1, depth_max].
+std::vector<double> bottom_depths(const Top& top, const std::optional<DataGrid>& pack, const std::optional<Dem>& dem,
+                                  const Region& rg, double depth_max) {
+  std::vector<double> bottom(top.pts.size(), dem || pack ? 0.0 : depth_max);
   if (dem || pack)
-    for (const auto& t : top) {
+    for (const auto& t : top.tris) {
       double d = 0;
       if (dem)
-        d = std::max(d, deepest_under(*dem, t, [&](std::size_t j, std::size_t i) {
-              const std::uint8_t* p = &dem->px[(j * dem->lon.count + i) * 4];
-              if (p[3] != 255) return 0.0;
-              return -decode_rgb24(Rgb{p[0], p[1], p[2]}, dem->vmin, dem->vmax);
+        d = std::max(d, deepest_under(dem->lon, dem->lat, rg, top, t, [&](std::size_t j, std::size_t i) {
+              return dem->valid[j * dem->lon.count + i] ? -dem->at(j, i) : 0.0;
             }));
-      if (pack) d = std::max(d, deepest_under(*pack, t, [&](std::size_t j, std::size_t i) { return deepest[j * pack->lon.count + i]; }));
+      if (pack)
+        d = std::max(d, deepest_under(pack->lon, pack->lat, rg, top, t,
+                                      [&](std::size_t j, std::size_t i) { return pack->deepest[j * pack->lon.count + i]; }));
       for (auto v : t) bottom[v] = std::max(bottom[v], d);
     }
   for (double& b : bottom) b = std::clamp(b, 1.0, depth_max);
-  const double lift = reached;  // the top is pushed out by the largest sagitta: flat triangles stay above the surface
+  return bottom;
+}
 
-  // Walls along boundary edges (interior on the left of a -> b).
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
-  for (std::size_t id = 0; id < in_domain.size(); ++id) {
-    CDT::Face_handle f = in_domain[id];
-    for (int i = 0; i < 3; ++i) {
-      CDT::Face_handle n = f->neighbor(i);
-      if (cdt.is_infinite(n) || !n->is_in_domain()) boundary.emplace_back(top[id][CDT::ccw(i)], top[id][CDT::cw(i)]);
-    }
+// The closed mesh: top vertices lifted by `lift` above the surface, then their bottom copies;
+// top, bottom and wall triangles.
+Mesh assemble_mesh(const Top& top, const std::vector<double>& bottom, double lift) {
+  Mesh m;
+  const auto N = static_cast<std::uint32_t>(top.pts.size());
+  for (std::uint32_t v = 0; v < 2 * N; ++v) {
+    const IPoint& p = top.pts[v < N ? v : v - N];
+    m.lon.push_back(p.x());
+    m.lat.push_back(p.y());
+    m.depth.push_back(v < N ? -lift : bottom[v - N]);
   }
-  struct Tri {
-    std::uint32_t a, b, c;
-    std::uint8_t part;  // 0 top, 1 bottom, 2 wall
+  m.lift_m = lift;
+  auto face = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, MeshPart part) {
+    m.indices.insert(m.indices.end(), {a, b, c});
+    m.part.push_back(part);
   };
-  std::vector<Tri> faces;
-  const auto N = static_cast<std::uint32_t>(nv);
-  for (const auto& t : top) faces.push_back({t[0], t[1], t[2], 0});
-  for (const auto& t : top) faces.push_back({t[0] + N, t[2] + N, t[1] + N, 1});
-  for (auto [a, b] : boundary) {
-    faces.push_back({a, a + N, b + N, 2});
-    faces.push_back({a, b + N, b, 2});
+  for (const auto& t : top.tris) face(t[0], t[1], t[2], kTop);
+  for (const auto& t : top.tris) face(t[0] + N, t[2] + N, t[1] + N, kBottom);
+  for (auto [a, b] : top.boundary) {
+    face(a, a + N, b + N, kWall);
+    face(a, b + N, b, kWall);
   }
-  auto depth_of = [&](std::uint32_t v) { return v < N ? -lift : bottom[v - N]; };
-  auto lonlat = [&](std::uint32_t v) { return pts[v < N ? v : v - N]; };
+  return m;
+}
 
-  // Measures: enclosed volume (local origin, double), footprint area (spherical excess),
-  // the double shell's volume, and the mean top-down ray length through each.
-  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (rg.south + rg.north);
-  const V3 origin = unit(cx, cy);
+// Enclosed volume (local origin, double), footprint area (spherical excess), the double shell's
+// volume, and the mean top-down ray length through each.
+struct Measures {
+  double volume = 0, area = 0, shell_volume = 0, mean_ray = 0;
+};
+
+Measures measure(const Mesh& m, const Top& top, const std::vector<double>& bottom, const Region& rg, double depth_max) {
+  const double R = kEarthRadius, lift = m.lift_m;
+  const double x0 = rg.west, x1 = rg.east_unwrapped();
+  const V3 origin = unit(0.5 * (x0 + x1), 0.5 * (rg.south + rg.north));
   auto ecef = [&](std::uint32_t v) {
-    IPoint p = lonlat(v);
-    V3 u = unit(p.x(), p.y());
-    const double r = R - depth_of(v);
+    V3 u = unit(m.lon[v], m.lat[v]);
+    const double r = R - m.depth[v];
     return V3{r * u.x - R * origin.x, r * u.y - R * origin.y, r * u.z - R * origin.z};
   };
-  double volume = 0;
-  for (const Tri& t : faces) volume += dot(ecef(t.a), cross(ecef(t.b), ecef(t.c))) / 6.0;
-  double area = 0, ray_integral = 0;
-  for (const auto& t : top) {
-    V3 a = unit(pts[t[0]].x(), pts[t[0]].y()), b = unit(pts[t[1]].x(), pts[t[1]].y()), c = unit(pts[t[2]].x(), pts[t[2]].y());
+  Measures out;
+  for (std::size_t f = 0; f < m.triangles(); ++f)
+    out.volume += dot(ecef(m.indices[3 * f]), cross(ecef(m.indices[3 * f + 1]), ecef(m.indices[3 * f + 2]))) / 6.0;
+  double ray_integral = 0;
+  for (const auto& t : top.tris) {
+    V3 a = unit(top.pts[t[0]].x(), top.pts[t[0]].y()), b = unit(top.pts[t[1]].x(), top.pts[t[1]].y()),
+       c = unit(top.pts[t[2]].x(), top.pts[t[2]].y());
     double excess = 2 * std::atan2(std::fabs(dot(a, cross(b, c))), 1 + dot(a, b) + dot(b, c) + dot(c, a));
     double A = excess * R * R;
-    area += A;
+    out.area += A;
     ray_integral += A * (lift + (bottom[t[0]] + bottom[t[1]] + bottom[t[2]]) / 3.0);
   }
   const double dlon = (x1 - x0) * kDeg, band = std::sin(rg.north * kDeg) - std::sin(rg.south * kDeg);
-  const double region_area = R * R * dlon * band;
+  out.mean_ray = ray_integral / (R * R * dlon * band);
   // The double shell built to the same tolerance needs the same lift of its top.
-  const double shell_volume = (std::pow(R + lift, 3) - std::pow(R - depth_max, 3)) / 3.0 * dlon * band;
+  out.shell_volume = (std::pow(R + lift, 3) - std::pow(R - depth_max, 3)) / 3.0 * dlon * band;
+  return out;
+}
 
-  // PLY, binary little endian: double lon, lat, depth; uchar-counted uint indices; uchar part.
-  std::string ply = "ply\nformat binary_little_endian 1.0\n"
-                    "comment OceanCast proxy volume: lon and lat in degrees, depth in metres positive down\n"
-                    "element vertex " + std::to_string(2 * nv) + "\nproperty double lon\nproperty double lat\n"
-                    "property double depth\nelement face " + std::to_string(faces.size()) +
-                    "\nproperty list uchar uint vertex_indices\nproperty uchar part\nend_header\n";
-  for (std::uint32_t v = 0; v < 2 * N; ++v) {
-    double xyz[3] = {lonlat(v).x(), lonlat(v).y(), depth_of(v)};
-    put_le(ply, xyz, sizeof xyz);
+}  // namespace
+
+json run_proxy(const ProxyOptions& o) {
+  if (!(o.tolerance > 0)) throw Error(Exit::usage, "--tolerance must be positive");
+  const Region& rg = o.region;
+  json sources = {{"land", source_json(o.land)}};
+  double depth_max = o.depth_max.value_or(-1);
+  std::optional<DataGrid> pack;
+  if (!o.pack.empty()) pack = read_data_grid(o.pack, depth_max);
+  const Bounds b = footprint_bounds(rg, pack);
+  Land land = load_land(o.land, frame_polygon(b));
+
+  // Footprint = region - land (exact), intersected with the data's valid top layer.
+  EPolygonSet footprint;
+  {
+    std::vector<EK::Point_2> rect = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+    footprint.insert(EPolygon(rect.begin(), rect.end()));
   }
-  for (const Tri& t : faces) {
-    std::uint8_t three = 3;
-    std::uint32_t idx[3] = {t.a, t.b, t.c};
-    put_le(ply, &three, 1);
-    put_le(ply, idx, sizeof idx);
-    put_le(ply, &t.part, 1);
+  footprint.difference(land.set);
+  if (pack) {
+    footprint.intersection(data_outline(*pack, rg));
+    sources["pack"] = source_json(o.pack);
   }
-  static_assert(std::endian::native == std::endian::little, "PLY writer assumes a little-endian host");
+  std::optional<Dem> dem;
+  if (!o.dem.empty()) {
+    dem = read_dem(load_descriptor(o.dem, "ocast-dem"), std::filesystem::path(o.dem).parent_path(), o.dem);
+    sources["dem"] = source_json(o.dem);
+  }
+  if (depth_max < 0) {
+    if (!dem) throw Error(Exit::usage, "give --depth-max, or --pack or --dem to take it from");
+    depth_max = std::max(1.0, -dem->min);
+  }
+  if (footprint.is_empty())
+    throw Error(Exit::selection, o.land + ": region " + rg.str() + " is all land" + (pack ? " or has no data" : "") +
+                                     ": the proxy footprint is empty");
+  CDT cdt;
+  triangulate(cdt, footprint, o.tolerance);
+  const Top top = build_top(cdt);
+  const std::vector<double> bottom = bottom_depths(top, pack, dem, rg, depth_max);
+  // The top is pushed out by the largest sagitta: flat triangles stay above the surface.
+  const Mesh mesh = assemble_mesh(top, bottom, top.reached);
+  const Measures m = measure(mesh, top, bottom, rg, depth_max);
+
   std::filesystem::path out(o.out);
-  AtomicFile mesh(out);
-  mesh.write(ply);
-  std::size_t walls = 2 * boundary.size();
-  json d = {
-      {"kind", "ocast-proxy"},
-      {"format_version", kFormatVersion},
-      {"tool", tool_json("ocast-proxy")},
+  AtomicFile file(out);
+  file.write(encode_ply(mesh));
+  json d = document_head("ocast-proxy", "ocast-proxy");
+  d.update({
       {"sources", sources},
       {"region", region_json(rg)},
       {"mesh",
        {{"path", out.filename().string()},
-        {"sha256", sha256_file(mesh.temp_path().string())},
+        {"sha256", sha256_file(file.temp_path().string())},
         {"format", "ply-binary-little-endian"},
-        {"vertices", 2 * nv},
-        {"triangles", faces.size()},
-        {"top_triangles", top.size()},
-        {"bottom_triangles", top.size()},
-        {"wall_triangles", walls}}},
-      {"earth_radius_m", R},
+        {"vertices", mesh.vertices()},
+        {"triangles", mesh.triangles()},
+        {"top_triangles", top.tris.size()},
+        {"bottom_triangles", top.tris.size()},
+        {"wall_triangles", 2 * top.boundary.size()}}},
+      {"earth_radius_m", kEarthRadius},
       {"depth_max_m", depth_max},
-      {"tolerance_m", {{"requested", o.tolerance}, {"reached", reached}}},
-      {"lift_m", lift},
-      {"footprint_area_km2", area / 1e6},
-      {"volume_m3", volume},
-      {"shell_volume_m3", shell_volume},
-      {"volume_ratio", volume / shell_volume},
-      {"mean_ray_length_m", {{"proxy", ray_integral / region_area}, {"shell", depth_max + lift}}},
+      {"tolerance_m", {{"requested", o.tolerance}, {"reached", top.reached}}},
+      {"lift_m", mesh.lift_m},
+      {"footprint_area_km2", m.area / 1e6},
+      {"volume_m3", m.volume},
+      {"shell_volume_m3", m.shell_volume},
+      {"volume_ratio", m.volume / m.shell_volume},
+      {"mean_ray_length_m", {{"proxy", m.mean_ray}, {"shell", depth_max + mesh.lift_m}}},
       {"land",
        {{"features", land.features},
         {"polygons", land.polygons},
         {"repaired", land.repaired},
         {"dropped_zero_area", land.dropped}}},
-  };
-  commit_with_descriptor(mesh, d, "ocast-proxy");
-  std::cerr << "ocast-proxy: wrote " << o.out << " (" << faces.size() << " triangles, " << 2 * nv << " vertices; footprint "
-            << area / 1e6 << " km2; volume " << volume / shell_volume << " of the double shell; " << land.repaired
-            << " polygon(s) repaired, " << land.dropped << " zero-area part(s) dropped)\n";
+  });
+  commit_with_descriptor(file, d, "ocast-proxy");
+  std::cerr << "ocast-proxy: wrote " << o.out << " (" << mesh.triangles() << " triangles, " << mesh.vertices()
+            << " vertices; footprint " << m.area / 1e6 << " km2; volume " << m.volume / m.shell_volume
+            << " of the double shell; " << land.repaired << " polygon(s) repaired, " << land.dropped
+            << " zero-area part(s) dropped)\n";
   return d;
 }
 

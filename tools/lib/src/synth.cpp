@@ -6,6 +6,7 @@
 // eddies and river plumes. Data cells exist only where the seabed lies below the layer.
 #include <netcdf.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -13,13 +14,15 @@
 #include <iostream>
 #include <sstream>
 
+#include "ocast/synth.hpp"
+
+#include "ocast/document.hpp"
+#include "ocast/earth.hpp"
 #include "ocast/error.hpp"
-#include "ocast/tools.hpp"
 
 namespace ocast {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Blob {
   const char* name;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ocast/memory.hpp"
 #include "ocast/region.hpp"
 
 namespace ocast {
@@ -56,13 +57,5 @@ Field read_field(const std::string& file, const ReadRequest& request);
 // Depths (metres, positive down, as stored order-normalized to increasing) of the vertical
 // axis of `variable`, or of the only vertical axis in the file when variable is empty.
 std::vector<double> read_layer_depths(const std::string& file, const std::string& variable);
-
-// Default memory limit: half of physical memory.
-std::size_t default_memory_limit();
-// Parses "512M", "2G", "1.5GiB", "1000000" into bytes; Error(usage) on bad text.
-std::size_t parse_bytes(const std::string& text);
-// Throws Error(memory) when bytes > limit; `what` says what the memory is for.
-void check_memory(double bytes, std::size_t limit, const std::string& what);
-std::string human_bytes(double bytes);
 
 }  // namespace ocast

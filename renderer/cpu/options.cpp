@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#include "options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "ocast/error.hpp"
+
+namespace ocast::render {
+namespace {
+
+double number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw Error(Exit::usage, what + ": '" + text + "' is not a number");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(s);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (!s.empty() && s.back() == sep) parts.emplace_back();
+  return parts;
+}
+
+}  // namespace
+
+Camera parse_camera(const std::string& s) {
+  const auto p = split(s, ',');
+  if (p.size() != 5) throw Error(Exit::usage, "--camera " + s + ": expected LON,LAT,RANGE_KM,HEADING,PITCH");
+  Camera c;
+  c.lon = number(p[0], "--camera LON");
+  c.lat = number(p[1], "--camera LAT");
+  c.range_m = number(p[2], "--camera RANGE_KM") * 1000.0;
+  c.heading = number(p[3], "--camera HEADING");
+  c.pitch = number(p[4], "--camera PITCH");
+  if (c.lat < -90 || c.lat > 90) throw Error(Exit::usage, "--camera LAT " + p[1] + ": outside [-90, 90]");
+  if (c.range_m <= 0) throw Error(Exit::usage, "--camera RANGE_KM " + p[2] + ": must be positive");
+  if (c.pitch < 0 || c.pitch >= 90) throw Error(Exit::usage, "--camera PITCH " + p[4] + ": outside [0, 90) degrees from the vertical");
+  return c;
+}
+
+std::vector<Interval> parse_opacity(const std::string& s) {
+  std::vector<Interval> out;
+  for (const auto& item : split(s, ',')) {
+    const auto colon = item.find(':');
+    const auto dash = item.find('-', 1);
+    if (colon == std::string::npos || dash == std::string::npos || dash > colon)
+      throw Error(Exit::usage, "--opacity " + s + ": '" + item + "' is not A-B:ALPHA");
+    Interval iv{number(item.substr(0, dash), "--opacity " + item + ": A"), number(item.substr(dash + 1, colon - dash - 1), "--opacity " + item + ": B"),
+                number(item.substr(colon + 1), "--opacity " + item + ": ALPHA")};
+    if (iv.from < 0 || iv.to > 1 || iv.from > iv.to)
+      throw Error(Exit::usage, "--opacity " + item + ": the interval must lie in [0, 1] with A <= B");
+    if (iv.alpha < 0 || iv.alpha > 1) throw Error(Exit::usage, "--opacity " + item + ": ALPHA outside [0, 1]");
+    out.push_back(iv);
+  }
+  if (out.empty() || out.size() > 16) throw Error(Exit::usage, "--opacity " + s + ": give 1 to 16 intervals");
+  return out;
+}
+
+}  // namespace ocast::render

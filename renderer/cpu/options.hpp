@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// What one rendering is asked to do: the command line's options as values.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geo.hpp"
+#include "ocast/colour_mapping.hpp"
+
+namespace ocast::render {
+
+enum class Sampling { uniform, paper, adaptive };
+enum class ProxyKind { minimal, shell };
+enum class Interp { seabed, trilinear };
+
+
+struct RenderOptions {
+  std::string scene, out, var, stats_json, colormap = "auto", tf_file;
+  int width = 1280, height = 720, frames = 1, exit_after = 0;
+  std::optional<Camera> camera;  // default: the region seen from above at 30 degrees
+  Sampling sampling = Sampling::adaptive;
+  double sf = 4.0;
+  std::optional<double> step_m;  // uniform step along the ray (metres of the exaggerated scene)
+  ProxyKind proxy = ProxyKind::minimal;
+  Interp interp = Interp::seabed;
+  std::optional<double> nonlinear_L;  // unset: auto (from the statistics, else 1); 1: off
+  std::vector<Interval> opacity;      // empty: default_transfer_function()
+  double exaggeration = 100.0;
+  bool opacity_correction = true, refine = true, terrain = true, globe = true, legend = true, window = false;
+  double rate_threshold = 0.02;
+};
+
+// The transfer function in effect: the options' intervals, else the default one.
+inline std::vector<Interval> effective_opacity(const RenderOptions& o) {
+  return o.opacity.empty() ? default_transfer_function() : o.opacity;
+}
+
+// Colour behind everything (the GPU renderer's and the reference's).
+inline constexpr dvec3 kBackground{0.02, 0.025, 0.05};
+
+// "LON,LAT,RANGE_KM,HEADING,PITCH"; Error(usage) naming the option on a bad value.
+Camera parse_camera(const std::string& s);
+// "A-B:ALPHA,..." with 0 <= A <= B <= 1 and 0 <= ALPHA <= 1.
+std::vector<Interval> parse_opacity(const std::string& s);
+
+}  // namespace ocast::render

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: MIT
+#include "app.hpp"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "colormap.hpp"
+#include "gl_context.hpp"
+#include "legend.hpp"
+#include "ocast/document.hpp"
+#include "ocast/error.hpp"
+#include "ocast/scene.hpp"
+#include "renderer.hpp"
+#include "scene_geometry.hpp"
+
+namespace ocast::render {
+namespace {
+
+LegendInfo legend_info(Renderer& r) {
+  return ocast::render::legend_info(r.variable(), r.options(), r.nonlinear_L(), r.method_line());
+}
+
+const char* sampling_name(Sampling s) {
+  return s == Sampling::uniform ? "uniform" : s == Sampling::paper ? "paper" : "adaptive";
+}
+
+json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx, const FrameStats& st,
+                const std::vector<double>& times, const Camera& cam, const Scene& scene) {
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  json j = document_head("ocast-render-stats", "ocast-render");
+  j.update({
+      {"gl", ctx.description()},
+      {"platform", ctx.platform()},
+      {"width", o.width},
+      {"height", o.height},
+      {"variable", r.variable().name},
+      {"sampling", sampling_name(o.sampling)},
+      {"sf", o.sf},
+      {"proxy", o.proxy == ProxyKind::minimal ? "minimal" : "shell"},
+      {"interp", o.interp == Interp::seabed ? "seabed" : "trilinear"},
+      {"opacity_correction", o.opacity_correction},
+      {"refine", o.refine},
+      {"exaggeration", o.exaggeration},
+      {"L", r.nonlinear_L()},
+      {"camera", {cam.lon, cam.lat, cam.range_m / 1000.0, cam.heading, cam.pitch}},
+      {"frame_ms", sorted[sorted.size() / 2]},
+      {"frame_ms_all", times},
+      {"samples_per_ray", {{"mean", st.samples_mean}, {"max", st.samples_max}}},
+      {"covered_pixels", st.covered_pixels},
+      {"volume_pixels", st.volume_pixels},
+      {"opaque_pixels", st.opaque_pixels},
+      {"land", {{"pixels", st.land_pixels}, {"pixels_with_volume", st.land_pixels_with_volume}}},
+  });
+  if (st.depth_checked > 0)
+    j["depth_check"] = {{"samples", st.depth_checked},
+                        {"max_abs_error_m", st.depth_max_error_m},
+                        {"naive_float32_max_abs_error_m", st.depth_naive_float_max_error_m},
+                        {"min_layer_interval_m", scene.min_interval()}};
+  validate_document(j, o.stats_json, "ocast-render-stats");
+  return j;
+}
+
+}  // namespace
+
+void run_headless(const RenderOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  auto ctx = GlContext::headless();
+  Renderer r(scene, o);
+  const Camera cam = o.camera.value_or(default_camera(scene));
+  std::vector<double> times;
+  for (int f = 0; f < o.frames; ++f) times.push_back(r.draw(cam, o.width, o.height));
+  FrameStats st;
+  Image img = r.read_image(st);
+  if (o.legend) draw_legend(img, legend_info(r));
+  if (!o.stats_json.empty()) write_text_atomic(o.stats_json, dump_json(stats_json(o, r, *ctx, st, times, cam, scene)));
+  write_png_rgba(o.out, img);
+}
+
+namespace {
+
+struct WindowState {
+  Camera cam;
+  bool dirty = true, dragging = false, rotating = false, screenshot = false, has_proxy = false;
+  double last_x = 0, last_y = 0;
+  Renderer* renderer = nullptr;
+};
+
+void on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  auto* s = static_cast<WindowState*>(glfwGetWindowUserPointer(w));
+  RenderOptions& o = s->renderer->options();
+  const double L = s->renderer->nonlinear_L();
+  switch (key) {
+    case GLFW_KEY_ESCAPE: case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
+    case GLFW_KEY_1: o.sampling = Sampling::uniform; break;
+    case GLFW_KEY_2: o.sampling = Sampling::paper; break;
+    case GLFW_KEY_3: o.sampling = Sampling::adaptive; break;
+    case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: o.sf = std::min(o.sf * 2, 64.0); break;
+    case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: o.sf = std::max(o.sf / 2, 0.25); break;
+    case GLFW_KEY_L: o.nonlinear_L = (mods & GLFW_MOD_SHIFT) ? std::max(L / 1.25, 1.0 / 32) : std::min(L * 1.25, 32.0); break;
+    case GLFW_KEY_N: o.nonlinear_L = 1.0; break;
+    case GLFW_KEY_A: o.nonlinear_L.reset(); break;
+    case GLFW_KEY_P:
+      if (s->has_proxy) o.proxy = o.proxy == ProxyKind::minimal ? ProxyKind::shell : ProxyKind::minimal;
+      break;
+    case GLFW_KEY_I: o.interp = o.interp == Interp::seabed ? Interp::trilinear : Interp::seabed; break;
+    case GLFW_KEY_O: o.opacity_correction = !o.opacity_correction; break;
+    case GLFW_KEY_R: o.refine = !o.refine; break;
+    case GLFW_KEY_T: o.terrain = !o.terrain; break;
+    case GLFW_KEY_E: o.exaggeration = (mods & GLFW_MOD_SHIFT) ? std::max(o.exaggeration / 2, 1.0) : o.exaggeration * 2; break;
+    // Feature presets (the paper's Figs 12 and 13), 0 restores the default transfer function.
+    case GLFW_KEY_F1: o.opacity = {{0.9, 1.0, 1.0}}; break;
+    case GLFW_KEY_F2: o.opacity = {{0.2, 0.3, 0.5}, {0.6, 0.9, 0.5}}; break;
+    case GLFW_KEY_F3: o.opacity = {{0.4, 0.7, 0.5}}; break;
+    case GLFW_KEY_F4: o.opacity = {{0.95, 1.0, 1.0}}; break;
+    case GLFW_KEY_0: o.opacity.clear(); break;
+    case GLFW_KEY_S: s->screenshot = true; break;
+    default: return;
+  }
+  s->dirty = true;
+}
+
+void on_button(GLFWwindow* w, int button, int action, int) {
+  auto* s = static_cast<WindowState*>(glfwGetWindowUserPointer(w));
+  glfwGetCursorPos(w, &s->last_x, &s->last_y);
+  if (button == GLFW_MOUSE_BUTTON_LEFT) s->dragging = action == GLFW_PRESS;
+  if (button == GLFW_MOUSE_BUTTON_RIGHT) s->rotating = action == GLFW_PRESS;
+}
+
+void on_cursor(GLFWwindow* w, double x, double y) {
+  auto* s = static_cast<WindowState*>(glfwGetWindowUserPointer(w));
+  const double dx = x - s->last_x, dy = y - s->last_y;
+  s->last_x = x;
+  s->last_y = y;
+  if (s->dragging) {
+    // Orbit: move the target against the drag, scaled by the range.
+    const double deg = s->cam.range_m / kEarthRadius * 57.3 / 600.0;
+    const double h = radians(s->cam.heading);
+    s->cam.lon -= (dx * std::cos(h) + dy * std::sin(h)) * deg / std::max(std::cos(radians(s->cam.lat)), 0.1);
+    s->cam.lat = std::clamp(s->cam.lat + (dy * std::cos(h) - dx * std::sin(h)) * deg, -89.0, 89.0);
+    s->dirty = true;
+  } else if (s->rotating) {
+    s->cam.heading += dx * 0.3;
+    s->cam.pitch = std::clamp(s->cam.pitch + dy * 0.3, 0.0, 89.0);
+    s->dirty = true;
+  }
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) {
+  auto* s = static_cast<WindowState*>(glfwGetWindowUserPointer(w));
+  s->cam.range_m = std::clamp(s->cam.range_m * std::pow(0.85, dy), 1000.0, 4e7);
+  s->dirty = true;
+}
+
+}  // namespace
+
+void run_window(const RenderOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  auto ctx = GlContext::window(o.width, o.height, "ocast-render");
+  Renderer r(scene, o);
+  WindowState state;
+  state.cam = o.camera.value_or(default_camera(scene));
+  state.renderer = &r;
+  state.has_proxy = scene.proxy.has_value();
+  GLFWwindow* w = ctx->glfw_window();
+  glfwSetWindowUserPointer(w, &state);
+  glfwSetKeyCallback(w, on_key);
+  glfwSetMouseButtonCallback(w, on_button);
+  glfwSetCursorPosCallback(w, on_cursor);
+  glfwSetScrollCallback(w, on_scroll);
+  std::cerr << "ocast-render: " << ctx->description() << "\n"
+            << "  drag: orbit, right-drag: heading/pitch, wheel: zoom; 1/2/3 uniform/paper/adaptive, +/- sf,\n"
+            << "  l/L nonlinear L up/down, n linear, a auto L, p proxy, i interpolation, o opacity correction,\n"
+            << "  r refinement, t terrain, e/E exaggeration, F1-F4 feature presets, 0 default opacity, s screenshot, q quit\n";
+  int frames = 0, shots = 0;
+  while (!glfwWindowShouldClose(w)) {
+    if (state.dirty) {
+      int fw = 0, fh = 0;
+      glfwGetFramebufferSize(w, &fw, &fh);
+      if (fw > 0 && fh > 0) {
+        const double ms = r.draw(state.cam, fw, fh);
+        FrameStats st;
+        Image img = r.read_image(st);
+        draw_legend(img, legend_info(r));
+        // Back into the colour texture (row 0 at the bottom), then onto the window.
+        std::vector<std::uint8_t> flipped(img.rgba.size());
+        for (int y = 0; y < fh; ++y)
+          std::copy_n(&img.rgba[static_cast<std::size_t>(fh - 1 - y) * fw * 4], fw * 4, &flipped[static_cast<std::size_t>(y) * fw * 4]);
+        glTextureSubImage2D(r.color_texture(), 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+        GLuint read = 0;
+        glCreateFramebuffers(1, &read);
+        glNamedFramebufferTexture(read, GL_COLOR_ATTACHMENT0, r.color_texture(), 0);
+        glBlitNamedFramebuffer(read, 0, 0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glDeleteFramebuffers(1, &read);
+        glfwSwapBuffers(w);
+        char title[400];
+        std::snprintf(title, sizeof title, "ocast-render | %s | %.1f ms | %.1f samples/ray (max %.0f)",
+                      r.method_line().c_str(), ms, st.samples_mean, st.samples_max);
+        glfwSetWindowTitle(w, title);
+        if (state.screenshot || (o.exit_after > 0 && frames + 1 >= o.exit_after && !o.out.empty())) {
+          const std::string name = o.out.empty() ? "ocast-screenshot-" + std::to_string(++shots) + ".png" : o.out;
+          write_png_rgba(name, img);
+          std::cerr << "ocast-render: wrote " << name << "\n";
+          state.screenshot = false;
+        }
+        ++frames;
+      }
+      state.dirty = false;
+    }
+    if (o.exit_after > 0) {
+      if (frames >= o.exit_after) break;
+      state.dirty = true;  // scripted run: keep drawing
+      glfwPollEvents();
+      continue;
+    }
+    glfwWaitEventsTimeout(0.1);
+  }
+}
+
+}  // namespace ocast::render

@@ -1,0 +1,530 @@
+// SPDX-License-Identifier: MIT
+#include "renderer.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "colormap.hpp"
+#include "legend.hpp"
+#include "ocast/colour_mapping.hpp"
+#include "ocast/error.hpp"
+#include "scene_geometry.hpp"
+#include "shaders.hpp"
+
+namespace ocast::render {
+namespace {
+
+constexpr float kFar = 3.0e38f;
+constexpr int kMaxSamples = 65536;
+
+void check_gl(const char* where) {
+  const GLenum e = glGetError();
+  if (e != GL_NO_ERROR) throw Error(Exit::gl, std::string("OpenGL error 0x") + [&] {
+    char b[16];
+    std::snprintf(b, sizeof b, "%x", e);
+    return std::string(b);
+  }() + " in " + where);
+}
+
+void set1i(GLuint p, GLint at, int v) { glProgramUniform1i(p, at, v); }
+void set1f(GLuint p, GLint at, double v) { glProgramUniform1f(p, at, static_cast<float>(v)); }
+void set2f(GLuint p, GLint at, double a, double b) { glProgramUniform2f(p, at, float(a), float(b)); }
+void set3f(GLuint p, GLint at, const dvec3& v) { glProgramUniform3f(p, at, float(v.x), float(v.y), float(v.z)); }
+void set4f(GLuint p, GLint at, double a, double b, double c, double d) {
+  glProgramUniform4f(p, at, float(a), float(b), float(c), float(d));
+}
+void set3d(GLuint p, GLint at, const dvec3& v) { glProgramUniform3d(p, at, v.x, v.y, v.z); }
+void setmat(GLuint p, GLint at, const dmat4& m) {
+  const auto f = m.to_float();
+  glProgramUniformMatrix4fv(p, at, 1, GL_FALSE, f.data());
+}
+
+GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {
+  GLuint t = 0;
+  glCreateTextures(target, 1, &t);
+  if (target == GL_TEXTURE_1D) glTextureStorage1D(t, 1, internal, w);
+  else if (target == GL_TEXTURE_2D) glTextureStorage2D(t, 1, internal, w, h);
+  else glTextureStorage3D(t, 1, internal, w, h, d);
+  glTextureParameteri(t, GL_TEXTURE_MIN_FILTER, filter);
+  glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, filter);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+double continuous_lon(double lon, double centre) {
+  while (lon < centre - 180) lon += 360;
+  while (lon >= centre + 180) lon -= 360;
+  return lon;
+}
+
+void push_vertex(std::vector<float>& v, const dvec3& p, const dvec3& n, double value) {
+  v.insert(v.end(), {float(p.x), float(p.y), float(p.z), float(n.x), float(n.y), float(n.z), float(value)});
+}
+
+}  // namespace
+
+Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {
+  var_ = find_variable(scene_, options_.var);
+  if (options_.proxy == ProxyKind::minimal && !scene_.proxy)
+    throw Error(Exit::usage, "--proxy minimal: " + scene_.file.string() +
+                                 " has no proxy mesh (add one with ocast-proxy, or use --proxy shell)");
+  const Region& r = scene_.region;
+  origin_ = ecef((r.west + r.east_unwrapped()) / 2, (r.south + r.north) / 2, scene_.earth_radius_m);
+  glCreateVertexArrays(1, &empty_vao_);
+  glCreateQueries(GL_TIMESTAMP, 2, timers_);
+  upload_scene();
+  check_gl("uploading the scene");
+}
+
+Renderer::~Renderer() {
+  for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
+  for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
+    if (p) glDeleteProgram(p);
+  GLuint tex[] = {volume_tex_, depthid_tex_, dem_tex_, lut_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+                  entry_tex_, exit_tex_};
+  glDeleteTextures(sizeof tex / sizeof tex[0], tex);
+  glDeleteRenderbuffers(1, &depth_rb_);
+  GLuint fbo[] = {surface_fbo_, proxy_fbo_, volume_fbo_};
+  glDeleteFramebuffers(3, fbo);
+  glDeleteVertexArrays(1, &empty_vao_);
+  glDeleteQueries(2, timers_);
+}
+
+void Renderer::upload_scene() {
+  upload_volume();
+  upload_lookup_tables();
+}
+
+// The variable as RG32F (value, valid) on the grid's cells.
+void Renderer::upload_volume() {
+  const Variable& v = scene_.variables[var_];
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  std::vector<float> rg(static_cast<std::size_t>(nx) * ny * nz * 2);
+  for (std::size_t i = 0; i < v.values.size(); ++i) {
+    rg[2 * i] = v.values[i];
+    rg[2 * i + 1] = v.valid[i];
+  }
+  volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, rg.data());
+}
+
+// The depth-identification table, the DEM (or one deep texel) and the colormap.
+void Renderer::upload_lookup_tables() {
+  const DepthIdTable& did = scene_.depthid;
+  const int n = static_cast<int>(did.layer.size());
+  std::vector<float> d(2 * n);
+  for (int t = 0; t < n; ++t) {
+    d[2 * t] = did.layer[t];
+    d[2 * t + 1] = did.interval_m[t];
+  }
+  depthid_tex_ = make_texture(GL_TEXTURE_1D, GL_RG32F, n, 1, 1, GL_NEAREST);
+  glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RG, GL_FLOAT, d.data());
+  if (scene_.dem) {
+    const int w = scene_.dem->lon.size(), h = scene_.dem->lat.size();
+    dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, w, h, 1, GL_LINEAR);
+    const std::vector<float> elevation(scene_.dem->elevation_m.begin(), scene_.dem->elevation_m.end());
+    glTextureSubImage2D(dem_tex_, 0, 0, 0, w, h, GL_RED, GL_FLOAT, elevation.data());
+  } else {
+    const float deep = static_cast<float>(kNoDataElevation);
+    dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, 1, 1, 1, GL_LINEAR);
+    glTextureSubImage2D(dem_tex_, 0, 0, 0, 1, 1, GL_RED, GL_FLOAT, &deep);
+  }
+  const Colormap cm = variable_colormap(scene_.variables[var_], options_);
+  std::vector<std::uint8_t> lut(256 * 4);
+  for (int i = 0; i < 256; ++i) {
+    std::memcpy(&lut[4 * i], cm[i].data(), 3);
+    lut[4 * i + 3] = 255;
+  }
+  lut_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA8, 256, 1, 1, GL_LINEAR);
+  glTextureSubImage1D(lut_tex_, 0, 0, 256, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
+}
+
+void Renderer::free_mesh(MeshBuffers& m) {
+  if (m.vao) glDeleteVertexArrays(1, &m.vao);
+  if (m.vbo) glDeleteBuffers(1, &m.vbo);
+  if (m.ibo) glDeleteBuffers(1, &m.ibo);
+  m = {};
+}
+
+Renderer::MeshBuffers Renderer::upload_mesh(const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices) {
+  MeshBuffers m;
+  glCreateVertexArrays(1, &m.vao);
+  glCreateBuffers(1, &m.vbo);
+  glCreateBuffers(1, &m.ibo);
+  glNamedBufferStorage(m.vbo, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), 0);
+  glNamedBufferStorage(m.ibo, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+  glVertexArrayVertexBuffer(m.vao, 0, m.vbo, 0, 7 * sizeof(float));
+  glVertexArrayElementBuffer(m.vao, m.ibo);
+  const int sizes[3] = {3, 3, 1}, offsets[3] = {0, 3, 6};
+  for (int a = 0; a < 3; ++a) {
+    glEnableVertexArrayAttrib(m.vao, a);
+    glVertexArrayAttribFormat(m.vao, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a] * sizeof(float));
+    glVertexArrayAttribBinding(m.vao, a, 0);
+  }
+  m.count = static_cast<int>(indices.size());
+  return m;
+}
+
+// Proxy vertices: below the surface the depth is exaggerated, the lift above it is not.
+Renderer::MeshBuffers Renderer::proxy_mesh(const Mesh& mesh) const {
+  const double R = scene_.earth_radius_m, K = options_.exaggeration;
+  std::vector<float> v;
+  std::vector<dvec3> p(mesh.lon.size());
+  for (std::size_t i = 0; i < mesh.lon.size(); ++i) {
+    const double d = mesh.depth[i];
+    p[i] = ecef(mesh.lon[i], mesh.lat[i], d > 0 ? R - K * d : R - d);
+    push_vertex(v, p[i] - origin_, {0, 0, 0}, d);
+  }
+  double volume = 0;
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    volume += dot(p[mesh.indices[t]], cross(p[mesh.indices[t + 1]], p[mesh.indices[t + 2]]));
+  MeshBuffers m = upload_mesh(v, mesh.indices);
+  m.clockwise = volume < 0;
+  return m;
+}
+
+void Renderer::build_meshes() {
+  const double R = scene_.earth_radius_m;
+  if (!globe_.vao) {
+    std::vector<float> v;
+    std::vector<std::uint32_t> idx;
+    const int nlon = 180, nlat = 90;
+    for (int j = 0; j <= nlat; ++j)
+      for (int i = 0; i <= nlon; ++i) {
+        const double lon = -180.0 + 360.0 * i / nlon, lat = -90.0 + 180.0 * j / nlat;
+        push_vertex(v, ecef(lon, lat, R) - origin_, normalize(ecef(lon, lat, 1)), 0);
+      }
+    for (int j = 0; j < nlat; ++j)
+      for (int i = 0; i < nlon; ++i) {
+        const std::uint32_t a = j * (nlon + 1) + i, b = a + 1, c = a + nlon + 1, d = c + 1;
+        idx.insert(idx.end(), {a, b, d, a, d, c});
+      }
+    globe_ = upload_mesh(v, idx);
+  }
+  free_mesh(terrain_);
+  terrain_ = terrain_mesh();
+  free_mesh(proxy_);
+  proxy_ = proxy_mesh(options_.proxy == ProxyKind::minimal ? *scene_.proxy : shell_mesh(scene_, 64));
+  built_exaggeration_ = options_.exaggeration;
+  built_proxy_ = options_.proxy;
+}
+
+// The seabed and coast heightfield: the DEM (or a flat floor at the deepest layer), at most
+// 512 vertices a side, over the region plus one cell. Empty when fewer than 2x2 vertices fall inside.
+Renderer::MeshBuffers Renderer::terrain_mesh() const {
+  const double R = scene_.earth_radius_m, K = options_.exaggeration;
+  const Region& region = scene_.region;
+  const double west = region.west, east = region.east_unwrapped();
+  Dem flat;
+  const Dem* dem = scene_.dem ? &*scene_.dem : nullptr;
+  if (!dem) {
+    flat.lon = {west, (east - west) / 63, 64};
+    flat.lat = {region.south, (region.north - region.south) / 63, 64};
+    flat.elevation_m.assign(64 * 64, -scene_.depth_max());
+    dem = &flat;
+  }
+  const double centre = (west + east) / 2;
+  const int stride = std::max(1, static_cast<int>(std::ceil(std::max(dem->lon.count, dem->lat.count) / 512.0)));
+  std::vector<int> cols, rows;
+  const double mx = std::fabs(dem->lon.step) * stride, my = std::fabs(dem->lat.step) * stride;
+  for (int i = 0; i < dem->lon.size(); i += stride) {
+    const double lon = continuous_lon(dem->lon.value(i), centre);
+    if (lon >= west - mx && lon <= east + mx) cols.push_back(i);
+  }
+  for (int j = 0; j < dem->lat.size(); j += stride) {
+    const double lat = dem->lat.value(j);
+    if (lat >= region.south - my && lat <= region.north + my) rows.push_back(j);
+  }
+  const int w = static_cast<int>(cols.size()), h = static_cast<int>(rows.size());
+  if (w < 2 || h < 2) return {};
+  std::vector<dvec3> p(static_cast<std::size_t>(w) * h);
+  std::vector<double> e(p.size());
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      // In float, as the DEM texture the ray caster's seabed test samples holds it.
+      const double elev = static_cast<float>(dem->at(static_cast<std::size_t>(rows[r]), static_cast<std::size_t>(cols[c])));
+      e[r * w + c] = elev;
+      p[r * w + c] = ecef(continuous_lon(dem->lon.value(cols[c]), centre), dem->lat.value(rows[r]), R + K * elev);
+    }
+  std::vector<float> v;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const dvec3 dx = p[r * w + std::min(c + 1, w - 1)] - p[r * w + std::max(c - 1, 0)];
+      const dvec3 dy = p[std::min(r + 1, h - 1) * w + c] - p[std::max(r - 1, 0) * w + c];
+      dvec3 n = normalize(cross(dx, dy));
+      if (dot(n, p[r * w + c]) < 0) n = n * -1.0;
+      push_vertex(v, p[r * w + c] - origin_, n, e[r * w + c]);
+    }
+  std::vector<std::uint32_t> idx;
+  for (int r = 0; r + 1 < h; ++r)
+    for (int c = 0; c + 1 < w; ++c) {
+      const std::uint32_t a = r * w + c, b = a + 1, cc = a + w, d = cc + 1;
+      idx.insert(idx.end(), {a, b, d, a, d, cc});
+    }
+  return upload_mesh(v, idx);
+}
+
+// Feature defines as NAME VALUE (shaders/defines.glsl): the enums' values are the shaders' constants.
+void Renderer::build_programs() {
+  auto define = [](const char* name, int value) { return std::string(name) + " " + std::to_string(value); };
+  const std::vector<std::string> defines = {define("SAMPLING", static_cast<int>(options_.sampling)),
+                                            define("INTERP", static_cast<int>(options_.interp)),
+                                            define("OPACITY_CORRECTION", options_.opacity_correction),
+                                            define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value())};
+  std::string key;
+  for (const auto& d : defines) key += d + ";";
+  if (key == built_defines_) return;
+  if (!globe_prog_) {
+    globe_prog_ = build_program("mesh.vert", "surface.frag", {"SURFACE SURFACE_GLOBE"});
+    terrain_prog_ = build_program("mesh.vert", "surface.frag", {"SURFACE SURFACE_TERRAIN"});
+    proxy_prog_ = build_program("mesh.vert", "proxy.frag", {});
+    globe_u_ = SurfaceUniforms(globe_prog_);
+    terrain_u_ = SurfaceUniforms(terrain_prog_);
+    proxy_u_ = CameraUniforms(proxy_prog_);
+  }
+  if (raycast_prog_) glDeleteProgram(raycast_prog_);
+  raycast_prog_ = build_program("fullscreen.vert", "raycast.frag", defines);
+  raycast_u_ = RaycastUniforms(raycast_prog_);
+  built_defines_ = key;
+}
+
+void Renderer::ensure_targets(int width, int height) {
+  if (width == width_ && height == height_) return;
+  GLuint tex[] = {color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_, entry_tex_, exit_tex_};
+  glDeleteTextures(6, tex);
+  glDeleteRenderbuffers(1, &depth_rb_);
+  GLuint fbo[] = {surface_fbo_, proxy_fbo_, volume_fbo_};
+  glDeleteFramebuffers(3, fbo);
+  width_ = width;
+  height_ = height;
+  color_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
+  aux_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA32F, width, height, 1, GL_NEAREST);
+  surface_color_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
+  surface_hit_tex_ = make_texture(GL_TEXTURE_2D, GL_RG32F, width, height, 1, GL_NEAREST);
+  entry_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
+  exit_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
+  glCreateRenderbuffers(1, &depth_rb_);
+  glNamedRenderbufferStorage(depth_rb_, GL_DEPTH_COMPONENT32F, width, height);
+  auto fbo_with = [](std::initializer_list<GLuint> colors, GLuint depth) {
+    GLuint f = 0;
+    glCreateFramebuffers(1, &f);
+    std::vector<GLenum> bufs;
+    int i = 0;
+    for (GLuint c : colors) {
+      glNamedFramebufferTexture(f, GL_COLOR_ATTACHMENT0 + i, c, 0);
+      bufs.push_back(GL_COLOR_ATTACHMENT0 + i++);
+    }
+    if (depth) glNamedFramebufferRenderbuffer(f, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    glNamedFramebufferDrawBuffers(f, static_cast<GLsizei>(bufs.size()), bufs.data());
+    if (glCheckNamedFramebufferStatus(f, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error(Exit::gl, "framebuffer incomplete (float render targets unsupported?)");
+    return f;
+  };
+  surface_fbo_ = fbo_with({surface_color_tex_, surface_hit_tex_}, depth_rb_);
+  proxy_fbo_ = fbo_with({entry_tex_, exit_tex_}, 0);
+  volume_fbo_ = fbo_with({color_tex_, aux_tex_}, 0);
+}
+
+double Renderer::nonlinear_L() const { return nonlinear_factor(variable(), options_); }
+
+std::string Renderer::method_line() const {
+  char b[200];
+  const char* s = options_.sampling == Sampling::uniform ? "uniform" : options_.sampling == Sampling::paper ? "paper" : "adaptive";
+  if (options_.sampling == Sampling::uniform)
+    std::snprintf(b, sizeof b, "uniform step %.4g m", options_.step_m.value_or(options_.exaggeration * scene_.min_interval() / options_.sf));
+  else
+    std::snprintf(b, sizeof b, "%s sf %.4g", s, options_.sf);
+  char c[300];
+  std::snprintf(c, sizeof c, "%s | %s | %s | L %.3g | depth x%.4g", b,
+                options_.proxy == ProxyKind::minimal ? "minimal proxy" : "shell proxy",
+                options_.interp == Interp::seabed ? "seabed" : "trilinear", nonlinear_L(), options_.exaggeration);
+  return c;
+}
+
+double Renderer::draw(const Camera& camera, int width, int height) {
+  if (built_exaggeration_ != options_.exaggeration || built_proxy_ != options_.proxy || !proxy_.vao) build_meshes();
+  build_programs();
+  ensure_targets(width, height);
+  frame_ = camera_frame(camera, scene_.earth_radius_m, width, height);
+  const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
+  glQueryCounter(timers_[0], GL_TIMESTAMP);
+  glViewport(0, 0, width, height);
+  draw_surfaces(view, proj);
+  draw_proxy(view, proj);
+  draw_volume(width, height);
+  glQueryCounter(timers_[1], GL_TIMESTAMP);
+  GLuint64 start = 0, end = 0;
+  glGetQueryObjectui64v(timers_[0], GL_QUERY_RESULT, &start);
+  glGetQueryObjectui64v(timers_[1], GL_QUERY_RESULT, &end);
+  const double ns = static_cast<double>(end - start);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  check_gl("drawing a frame");
+  return ns / 1e6;
+}
+
+// (1) Globe and terrain: colour, distance from the eye and land flag, with a depth test.
+void Renderer::draw_surfaces(const dmat4& view, const dmat4& proj) {
+  glBindFramebuffer(GL_FRAMEBUFFER, surface_fbo_);
+  const float zero[4] = {0, 0, 0, 0}, far_hit[4] = {kFar, 0, 0, 0}, one = 1.0f;
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, far_hit);
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  const dvec3 vertical = normalize(origin_);
+  const dvec3 light = normalize(vertical * 0.8 + frame_.back * 0.4 - frame_.right * 0.35 + frame_.up * 0.35);
+  const Region& d = scene_.data;
+  for (auto [p, u] : {std::pair{globe_prog_, &globe_u_}, std::pair{terrain_prog_, &terrain_u_}}) {
+    setmat(p, u->camera.originToEye, view);
+    setmat(p, u->camera.eyeToClip, proj);
+    set3f(p, u->originEarth, origin_);
+    set3f(p, u->lightEarth, light);
+    set4f(p, u->region, d.west, d.south, d.east, d.north);
+  }
+  if (options_.globe) {
+    glUseProgram(globe_prog_);
+    glBindVertexArray(globe_.vao);
+    glDrawElements(GL_TRIANGLES, globe_.count, GL_UNSIGNED_INT, nullptr);
+  }
+  if (options_.terrain && terrain_.vao) {
+    glUseProgram(terrain_prog_);
+    glBindVertexArray(terrain_.vao);
+    glDrawElements(GL_TRIANGLES, terrain_.count, GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_DEPTH_TEST);
+}
+
+// (2) Ray entry (nearest front face) and exit (farthest back face) of the proxy.
+void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
+  glBindFramebuffer(GL_FRAMEBUFFER, proxy_fbo_);
+  const float entry_clear[4] = {kFar, 0, 0, 0}, exit_clear[4] = {-kFar, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, entry_clear);
+  glClearBufferfv(GL_COLOR, 1, exit_clear);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glBlendEquationi(0, GL_MIN);
+  glBlendEquationi(1, GL_MAX);
+  glFrontFace(proxy_.clockwise ? GL_CW : GL_CCW);
+  setmat(proxy_prog_, proxy_u_.originToEye, view);
+  setmat(proxy_prog_, proxy_u_.eyeToClip, proj);
+  glUseProgram(proxy_prog_);
+  glBindVertexArray(proxy_.vao);
+  glDrawElements(GL_TRIANGLES, proxy_.count, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_BLEND);
+  glFrontFace(GL_CCW);
+}
+
+// (3) Ray casting between entry and exit, composited over the surfaces.
+void Renderer::draw_volume(int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, volume_fbo_);
+  // Texture units as the shaders' layout(binding = N) declare them.
+  GLuint units[] = {entry_tex_, exit_tex_, surface_color_tex_, surface_hit_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_};
+  glBindTextures(0, 8, units);
+  set_volume_uniforms(width, height);
+  glUseProgram(raycast_prog_);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::set_volume_uniforms(int width, int height) {
+  const GLuint p = raycast_prog_;
+  const RaycastUniforms& u = raycast_u_;
+  const double K = options_.exaggeration;
+  const Variable& var = variable();
+  set3d(p, u.eyeEarth, frame_.eye);
+  set3d(p, u.right, frame_.right);
+  set3d(p, u.up, frame_.up);
+  set3d(p, u.back, frame_.back);
+  glProgramUniform2d(p, u.tanHalfFov, frame_.tan_half_fov_y * frame_.aspect, frame_.tan_half_fov_y);
+  set2f(p, u.viewport, width, height);
+  glProgramUniform1d(p, u.earthRadius, scene_.earth_radius_m);
+  set3d(p, u.originEarthD, origin_);
+  set3f(p, u.originEarth, origin_);
+  set1f(p, u.exaggeration, K);
+  set1f(p, u.west, scene_.longitude_seam());
+  set2f(p, u.valueRange, var.range_min, var.range_max);
+  set1f(p, u.sf, options_.sf);
+  set1f(p, u.step, options_.step_m.value_or(K * scene_.min_interval() / options_.sf));
+  set1f(p, u.dsRef, opacity_reference_length(K, scene_.depth_max()));
+  set1f(p, u.minStep, 1e-3 * K * scene_.min_interval());
+  set1i(p, u.maxSamples, kMaxSamples);
+  set1f(p, u.rateThreshold, options_.rate_threshold);
+  set2f(p, u.cellAngle, radians(std::fabs(scene_.lon.step)), radians(std::fabs(scene_.lat.step)));
+  set3f(p, u.background, kBackground);
+  set1f(p, u.depthidResolution, scene_.depthid.resolution_m);
+  const RegularAxis none{0, 1, 1};
+  const RegularAxis dlon = scene_.dem ? scene_.dem->lon : none, dlat = scene_.dem ? scene_.dem->lat : none;
+  set4f(p, u.demAxes, dlon.first, dlon.step, dlat.first, dlat.step);
+  set4f(p, u.gridAxes, scene_.lon.first, scene_.lon.step, scene_.lat.first, scene_.lat.step);
+  glProgramUniform3i(p, u.gridSize, scene_.lon.size(), scene_.lat.size(), static_cast<int>(scene_.depths_m.size()));
+  std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
+  glProgramUniform1fv(p, u.depths, static_cast<GLsizei>(depths.size()), depths.data());
+  set1f(p, u.L, nonlinear_L());
+  const auto tf = opacity();
+  std::vector<float> iv;
+  for (const auto& i : tf) iv.insert(iv.end(), {float(i.from), float(i.to), float(i.alpha)});
+  set1i(p, u.intervalCount, static_cast<int>(tf.size()));
+  glProgramUniform3fv(p, u.intervals, static_cast<GLsizei>(tf.size()), iv.data());
+}
+
+Image Renderer::read_image(FrameStats& st) {
+  const int w = width_, h = height_;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  Image img;
+  img.width = w;
+  img.height = h;
+  std::vector<std::uint8_t> flipped(n * 4);
+  glGetTextureImage(color_tex_, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(flipped.size()), flipped.data());
+  img.rgba.resize(n * 4);
+  for (int y = 0; y < h; ++y)
+    std::memcpy(&img.rgba[static_cast<std::size_t>(y) * w * 4], &flipped[static_cast<std::size_t>(h - 1 - y) * w * 4], w * 4);
+  std::vector<float> aux(n * 4), hit(n * 2), entry(n);
+  glGetTextureImage(aux_tex_, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(aux.size() * 4), aux.data());
+  glGetTextureImage(surface_hit_tex_, 0, GL_RG, GL_FLOAT, static_cast<GLsizei>(hit.size() * 4), hit.data());
+  glGetTextureImage(entry_tex_, 0, GL_RED, GL_FLOAT, static_cast<GLsizei>(entry.size() * 4), entry.data());
+  check_gl("reading the frame back");
+  st = FrameStats{};
+  double sum = 0;
+  const long double R = scene_.earth_radius_m, K = options_.exaggeration;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const float samples = aux[4 * i], alpha = aux[4 * i + 1];
+      if (samples > 0) {
+        ++st.covered_pixels;
+        sum += samples;
+        st.samples_max = std::max<double>(st.samples_max, samples);
+      }
+      if (alpha > 1.0f / 255.0f) ++st.volume_pixels;
+      if (alpha > 0.5f) ++st.opaque_pixels;
+      const bool land = hit[2 * i + 1] > 0.5f && hit[2 * i] < kFar;
+      if (land) {
+        ++st.land_pixels;
+        if (alpha > 1.0f / 255.0f) ++st.land_pixels_with_volume;
+      }
+      const float s = aux[4 * i + 3];
+      if (s >= 0 && options_.exaggeration == 1.0) {
+        // The same ray as the shader's, in long double.
+        const dvec3 d = pixel_ray(frame_, x + 0.5, y + 0.5, w, h);
+        const long double t = static_cast<long double>(entry[i]) + s;
+        const long double px = frame_.eye.x + t * d.x, py = frame_.eye.y + t * d.y, pz = frame_.eye.z + t * d.z;
+        const long double hexact = R - std::sqrt(px * px + py * py + pz * pz);
+        const long double exact = hexact > 0 ? hexact / K : hexact;
+        st.depth_max_error_m = std::max<double>(st.depth_max_error_m, std::fabs(static_cast<long double>(aux[4 * i + 2]) - exact));
+        const float fx = static_cast<float>(px), fy = static_cast<float>(py), fz = static_cast<float>(pz);
+        const float naive = static_cast<float>(R) - std::sqrt(fx * fx + fy * fy + fz * fz);
+        st.depth_naive_float_max_error_m = std::max<double>(st.depth_naive_float_max_error_m, std::fabs(naive - exact));
+        ++st.depth_checked;
+      }
+    }
+  st.samples_mean = st.covered_pixels ? sum / st.covered_pixels : 0;
+  return img;
+}
+
+}  // namespace ocast::render

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// The GPU renderer: uploads a Scene once, then draws frames for a camera and options.
+// Passes: (1) globe and terrain surface -> colour, distance, land flag; (2) proxy front and
+// back faces -> ray entry and exit distances; (3) ray casting between them, composited over
+// the surface by depth. Every pass draws into the renderer's own framebuffer.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geo.hpp"
+#include "options.hpp"
+#include "uniforms.hpp"
+#include "ocast/png.hpp"
+#include "ocast/scene.hpp"
+
+namespace ocast::render {
+
+struct FrameStats {
+  double samples_mean = 0;       // over covered pixels
+  double samples_max = 0;
+  long covered_pixels = 0;       // pixels whose ray meets the proxy (and, for seabed, water)
+  long volume_pixels = 0;        // volume opacity > 1/255
+  long opaque_pixels = 0;        // volume opacity > 0.5
+  long land_pixels = 0;          // pixels whose first surface hit is land
+  long land_pixels_with_volume = 0;  // ... that still get volume opacity > 1/255
+  // Precision: the shader's depth of each ray's last contributing sample against the exact
+  // depth recomputed on the host in long double from the same ray (exaggeration 1 only).
+  long depth_checked = 0;
+  double depth_max_error_m = 0;
+  double depth_naive_float_max_error_m = 0;  // the same samples through length(vec3) - R in float
+};
+
+class Renderer {
+ public:
+  Renderer(const Scene& scene, const RenderOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Changes that need new programs or buffers are applied lazily by draw(); the variable is fixed.
+  RenderOptions& options() { return options_; }
+
+  // Draws one frame at width x height; returns the GPU time. Leaves the result in the framebuffer.
+  double draw(const Camera& camera, int width, int height);
+  // Reads the last frame (colour, row 0 at the top) and computes its statistics.
+  Image read_image(FrameStats& stats);
+  unsigned color_texture() const { return color_tex_; }
+
+  double nonlinear_L() const;        // the L in use
+  const Variable& variable() const { return scene_.variables[var_]; }
+  std::vector<Interval> opacity() const { return effective_opacity(options_); }
+  std::string method_line() const;
+
+ private:
+  struct MeshBuffers { unsigned vao = 0, vbo = 0, ibo = 0; int count = 0; bool clockwise = false; };
+  void upload_scene();
+  void upload_volume();
+  void upload_lookup_tables();
+  void build_meshes();
+  MeshBuffers terrain_mesh() const;
+  void build_programs();
+  void ensure_targets(int width, int height);
+  static MeshBuffers upload_mesh(const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices);
+  static void free_mesh(MeshBuffers& m);
+  MeshBuffers proxy_mesh(const Mesh& mesh) const;
+  // The three passes of draw().
+  void draw_surfaces(const dmat4& view, const dmat4& proj);
+  void draw_proxy(const dmat4& view, const dmat4& proj);
+  void draw_volume(int width, int height);
+  void set_volume_uniforms(int width, int height);
+
+  const Scene& scene_;
+  RenderOptions options_;
+  std::size_t var_ = 0;
+  dvec3 origin_;                       // scene origin (region centre on the sphere)
+  CameraFrame frame_{};
+  int width_ = 0, height_ = 0;
+  double built_exaggeration_ = -1;
+  ProxyKind built_proxy_ = ProxyKind::minimal;
+  std::string built_defines_;
+  unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, lut_tex_ = 0;
+  unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,
+           depth_rb_ = 0;
+  unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0, timers_[2] = {0, 0};
+  unsigned globe_prog_ = 0, terrain_prog_ = 0, proxy_prog_ = 0, raycast_prog_ = 0;
+  // Uniform locations, looked up once per program link.
+  SurfaceUniforms globe_u_, terrain_u_;
+  CameraUniforms proxy_u_;
+  RaycastUniforms raycast_u_;
+  MeshBuffers globe_, terrain_, proxy_;
+};
+
+}  // namespace ocast::render

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#include "uniforms.hpp"
+
+#include <epoxy/gl.h>
+
+namespace ocast::render {
+
+CameraUniforms::CameraUniforms(unsigned p)
+    : originToEye(glGetUniformLocation(p, "u_originToEye")), eyeToClip(glGetUniformLocation(p, "u_eyeToClip")) {}
+
+SurfaceUniforms::SurfaceUniforms(unsigned p)
+    : camera(p),
+      originEarth(glGetUniformLocation(p, "u_originEarth")),
+      lightEarth(glGetUniformLocation(p, "u_lightEarth")),
+      region(glGetUniformLocation(p, "u_region")) {}
+
+RaycastUniforms::RaycastUniforms(unsigned p) {
+  auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
+  eyeEarth = at("u_eyeEarth");
+  right = at("u_right");
+  up = at("u_up");
+  back = at("u_back");
+  tanHalfFov = at("u_tanHalfFov");
+  viewport = at("u_viewport");
+  earthRadius = at("u_earthRadius");
+  originEarthD = at("u_originEarthD");
+  originEarth = at("u_originEarth");
+  exaggeration = at("u_exaggeration");
+  west = at("u_west");
+  valueRange = at("u_valueRange");
+  sf = at("u_sf");
+  step = at("u_step");
+  dsRef = at("u_dsRef");
+  minStep = at("u_minStep");
+  maxSamples = at("u_maxSamples");
+  rateThreshold = at("u_rateThreshold");
+  cellAngle = at("u_cellAngle");
+  background = at("u_background");
+  depthidResolution = at("u_depthidResolution");
+  demAxes = at("u_demAxes");
+  gridAxes = at("u_gridAxes");
+  gridSize = at("u_gridSize");
+  depths = at("u_depths");
+  L = at("u_L");
+  intervalCount = at("u_intervalCount");
+  intervals = at("u_intervals");
+}
+
+}  // namespace ocast::render

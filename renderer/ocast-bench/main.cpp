@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// ocast-bench: speed against accuracy for every sampling method (see bench.hpp).
+#include "bench.hpp"
+#include "ocast/cli.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ocast;
+  using namespace ocast::render;
+  CLI::App app{"Speed-accuracy benchmark of ocast-render against ocast-reference on synthetic scenes: CSV, charts, summary",
+               "ocast-bench"};
+  BenchOptions o;
+  app.add_option("--out", o.out, "Output folder (scenes are prepared and cached under OUT/scenes)")->required();
+  app.add_flag("--quick", o.quick, "Reduced sweep (one 12 x 12 degree scene, 3 cameras, 160 x 90), for CI");
+  app.add_option("--width", o.width, "Image width (default 320; --quick 160)")->check(CLI::Range(32, 4096));
+  app.add_option("--height", o.height, "Image height (default 180; --quick 90)")->check(CLI::Range(18, 4096));
+  app.add_option("--frames", o.frames, "Timed frames per configuration after one warm-up frame (default 3; --quick 1)")
+      ->check(CLI::Range(1, 100));
+  app.add_option("--threads", o.threads, "Reference renderer threads (default: all cores)")->check(CLI::Range(0, 256));
+  return ocast::cli_main(app, argc, argv, [&] {
+    if (o.quick) {
+      if (app.count("--width") == 0) o.width = 160;
+      if (app.count("--height") == 0) o.height = 90;
+      if (app.count("--frames") == 0) o.frames = 1;
+    }
+    run_bench(o);
+  });
+}

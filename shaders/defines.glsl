@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+// The values of the feature defines the host injects (renderer/gl/renderer.cpp,
+// Renderer::build_programs), each as NAME VALUE and tested with #if: SAMPLING, INTERP and
+// SURFACE take the constants below (their C++ enums mirror them), OPACITY_CORRECTION, REFINE
+// and HAS_DEM are 0 or 1. Outside symbols: none.
+#ifndef OCAST_DEFINES_GLSL
+#define OCAST_DEFINES_GLSL
+
+#define SAMPLING_UNIFORM 0   // render::Sampling::uniform
+#define SAMPLING_PAPER 1     // render::Sampling::paper
+#define SAMPLING_ADAPTIVE 2  // render::Sampling::adaptive
+#define INTERP_SEABED 0      // render::Interp::seabed
+#define INTERP_TRILINEAR 1   // render::Interp::trilinear
+#define SURFACE_GLOBE 0
+#define SURFACE_TERRAIN 1
+
+#endif

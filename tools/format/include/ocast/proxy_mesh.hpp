@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// The proxy artifact (ocast-proxy's output, kind "ocast-proxy"): a closed triangle mesh in
+// lon/lat/depth as binary little-endian PLY: double lon, lat (degrees) and depth (m, positive
+// down; negative = above the sea surface) per vertex, uchar-counted uint triangles with a uchar
+// part (0 top, 1 bottom, 2 wall). Written by ocast-proxy, read by the scene loader. The
+// renderers' double-shell baseline uses the same Mesh.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ocast {
+
+struct Mesh {
+  std::vector<double> lon, lat, depth;  // per vertex
+  std::vector<std::uint32_t> indices;   // 3 per triangle
+  std::vector<std::uint8_t> part;       // per triangle: 0 top, 1 bottom, 2 wall
+  double lift_m = 0;                    // how far the top is pushed above the sea surface
+  std::size_t vertices() const { return lon.size(); }
+  std::size_t triangles() const { return part.size(); }
+};
+
+enum MeshPart : std::uint8_t { kTop = 0, kBottom = 1, kWall = 2 };
+
+// The PLY bytes of a mesh (deterministic for equal meshes).
+std::string encode_ply(const Mesh& mesh);
+// Reads a PLY in exactly the layout encode_ply writes; any other layout, a truncated file or a
+// triangle indexing past the vertices is Error(input). `where` names it in messages.
+Mesh read_ply(const std::filesystem::path& file, const std::string& where);
+
+}  // namespace ocast

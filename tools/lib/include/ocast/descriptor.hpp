@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// What every preprocessing tool does with its outputs: hash its sources and data files, and
+// commit a data file with its validated descriptor (the descriptor last).
+#pragma once
+#include <string>
+
+#include "ocast/document.hpp"
+
+namespace ocast {
+
+// Lowercase hex SHA-256 of a file's bytes; Error(input) if unreadable.
+std::string sha256_file(const std::string& file);
+json source_json(const std::string& input);  // {file: basename, sha256}
+
+// Validates the descriptor `d` of kind, writes it to OUT.json under a temporary name, then
+// renames the data file and the descriptor into place (the descriptor last).
+void commit_with_descriptor(AtomicFile& data, const json& d, const std::string& kind);
+
+}  // namespace ocast

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// ocast-stats's work: a variable's distribution and the nonlinear factor L (ocast/stats_document.hpp).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ocast/cf.hpp"
+#include "ocast/stats_document.hpp"
+
+namespace ocast {
+
+struct StatsOptions {
+  std::string input, out;
+  ReadRequest read;
+  int bins = 64;
+};
+json run_stats(const StatsOptions& o);
+
+// One streaming pass with Terriberry's updates of the central moments (never raw moments).
+Summary summarize(const std::vector<double>& values);
+// Linear-interpolated percentile (p in [0, 100]) of sorted values.
+double percentile_sorted(const std::vector<double>& sorted, double p);
+
+}  // namespace ocast
