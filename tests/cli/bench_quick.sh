@@ -6,6 +6,7 @@ ocast-bench --quick --out . > summary.out
 for c in 1_speed_accuracy 1_speed_accuracy_warm-pool 1b_samples_accuracy 1b_samples_accuracy_warm-pool 2_fps_layers 3_error_angle 4_psnr_sf_correction; do
   [ "$(head -c 4 $c.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$c.png is not a PNG"
 done
+ocast-test-validate summary.json references/*.json > /dev/null || fail "bench documents: $(ocast-test-validate summary.json references/*.json | grep INVALID)"
 grep -q "## At equal accuracy (PSNR >= 40 dB), hycom25, default transfer function" summary.md || fail "summary"
 python3 - <<'PY'
 import csv

@@ -7,6 +7,7 @@ S="$OCAST_WORK/render_scenes"
 for run in "hycom 110,10,1900,0,0" "hycom 107,9,400,60,70" "hycom 112,12,150,250,85" "roms 122.35,36.45,1300,0,0"; do
   set -- $run
   ocast-render "$S/$1/scene.json" --exaggeration 1 --camera $2 --width 320 --height 180 --out p.png --stats-json p.json
+  ocast-test-validate p.json
   json_get p.json 'd["depth_check"]'
   python3 - p.json <<'PY'
 import json, sys

@@ -141,7 +141,8 @@ TEST(AtomicFile, LeavesNothingUnlessCommitted) {
     EXPECT_FALSE(std::filesystem::exists(target));
   }
   EXPECT_FALSE(std::filesystem::exists(target));
-  EXPECT_TRUE(std::filesystem::is_empty(dir) || !std::filesystem::exists(dir / ".out.json.tmp"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))  // the temporary is .out.json.tmpPID
+    EXPECT_EQ(e.path().filename().string().rfind(".out.json.tmp", 0), std::string::npos) << e.path();
   {
     AtomicFile f(target);
     f.write("whole");

@@ -55,35 +55,17 @@ TEST(Stats, MatchesIndependentTwoPassTo1e9) {
               s.mean, s.std, s.skewness, r.mean, r.std, r.skew);
 }
 
-TEST(Stats, Float32RawMomentsAreFarOff) {
-  // What the paper's formula (4) computes when done naively in float: E[X^3] - 3 mu E[X^2] + 2 mu^3.
+// Where the paper's raw-moment formula (4) loses everything (a mean 10^6 times the spread, so
+// E[X^3] and 3 mu E[X^2] cancel in all their digits), the streaming central moments still agree
+// with the two-pass result.
+TEST(Stats, StreamingMomentsSurviveALargeOffset) {
   auto v = salinity_like();
-  float s1 = 0, s2 = 0, s3 = 0;
-  for (double xd : v) {
-    float x = static_cast<float>(xd);
-    s1 += x;
-    s2 += x * x;
-    s3 += x * x * x;
-  }
-  const float n = static_cast<float>(v.size());
-  float mu = s1 / n, e2 = s2 / n, e3 = s3 / n;
-  float var = e2 - mu * mu;
-  float skew_f32 = (e3 - 3 * mu * e2 + 2 * mu * mu * mu) / std::pow(var, 1.5f);
+  for (double& x : v) x += 1e6;
+  Summary s = summarize(v);
   Reference r = two_pass(v);
-  double rel = std::fabs((skew_f32 - static_cast<double>(r.skew)) / static_cast<double>(r.skew));
-  std::printf("float32 raw moments: skewness %g (true %.6Lf), variance %g (true %.6Lf): relative skewness error %g\n",
-              static_cast<double>(skew_f32), r.skew, static_cast<double>(var), r.std * r.std, rel);
-  EXPECT_TRUE(!(rel < 0.5)) << "float32 raw moments should be badly off (or NaN)";
-  // Raw moments in double with the misprinted last term (2 mu^2 instead of 2 mu^3) are off too.
-  double d1 = 0, d2 = 0, d3 = 0;
-  for (double x : v) {
-    d1 += x;
-    d2 += x * x;
-    d3 += x * x * x;
-  }
-  double m = d1 / 1e6, E2 = d2 / 1e6, E3 = d3 / 1e6, sd = std::sqrt(E2 - m * m);
-  double misprint = (E3 - 3 * m * E2 + 2 * m * m) / (sd * sd * sd);
-  EXPECT_GT(std::fabs(misprint - static_cast<double>(r.skew)), 1e3);
+  EXPECT_NEAR(s.std, static_cast<double>(r.std), 1e-6 * static_cast<double>(r.std));
+  EXPECT_NEAR(s.skewness, static_cast<double>(r.skew), 1e-6 * std::fabs(static_cast<double>(r.skew)));
+  EXPECT_LT(s.skewness, -1.3);
 }
 
 TEST(Stats, PercentilesInterpolate) {
