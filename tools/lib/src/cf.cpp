@@ -104,7 +104,9 @@ std::optional<double> default_fill(nc_type t) {
 
 enum class AxisKind { none, x, y, z, t };
 
-struct Axis {
+// A dimension of the variable as the file declares it, with its coordinate values and what
+// kind of axis they make (a description of the file, not a grid axis: see RegularAxis).
+struct Dimension {
   AxisKind kind = AxisKind::none;
   int dimid = -1;
   int varid = -1;  // coordinate variable, -1 if none
@@ -153,7 +155,7 @@ std::vector<double> read_coord(const NcFile& f, int varid, std::size_t size, con
 }
 
 // Converts vertical coordinates to depths in metres, positive down.
-void to_depths(int ncid, Axis& a, const std::string& what) {
+void to_depths(int ncid, Dimension& a, const std::string& what) {
   std::string units = lower(text_att(ncid, a.varid, "units").value_or("m"));
   double scale = 1.0;
   if (one_of(units, {"m", "meter", "meters", "metre", "metres"})) scale = 1.0;
@@ -175,7 +177,7 @@ struct Layout {
   int varid = -1;
   std::string name;
   nc_type type = NC_NAT;
-  std::vector<Axis> dims;  // in the variable's dimension order
+  std::vector<Dimension> dims;  // in the variable's dimension order
   int x = -1, y = -1, z = -1, t = -1;  // positions in dims
 };
 
@@ -212,7 +214,7 @@ Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
   std::vector<int> dimids(static_cast<std::size_t>(ndims));
   nc_inq_vardimid(ncid, L.varid, dimids.data());
   for (int d = 0; d < ndims; ++d) {
-    Axis a;
+    Dimension a;
     a.dimid = dimids[static_cast<std::size_t>(d)];
     char dn[NC_MAX_NAME + 1];
     nc_inq_dim(ncid, a.dimid, dn, &a.size);
@@ -315,8 +317,8 @@ Field read_field(const std::string& file, const ReadRequest& req) {
   out.long_name = text_att(f.id(), L.varid, "long_name").value_or(L.name);
   out.standard_name = text_att(f.id(), L.varid, "standard_name").value_or("");
 
-  const Axis& ax = L.dims[L.x];
-  const Axis& ay = L.dims[L.y];
+  const Dimension& ax = L.dims[L.x];
+  const Dimension& ay = L.dims[L.y];
   Region region;
   if (req.region) {
     region = *req.region;
@@ -335,7 +337,7 @@ Field read_field(const std::string& file, const ReadRequest& req) {
   // Vertical selection, shallowest first.
   std::vector<std::size_t> zsrc;
   if (L.z >= 0) {
-    const Axis& az = L.dims[L.z];
+    const Dimension& az = L.dims[L.z];
     std::vector<std::size_t> order(az.size);
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return az.values[a] < az.values[b]; });
@@ -429,7 +431,7 @@ std::vector<double> read_layer_depths(const std::string& file, const std::string
   }
   int ndims = 0;
   nc_inq_ndims(f.id(), &ndims);
-  std::vector<Axis> found;
+  std::vector<Dimension> found;
   for (int d = 0; d < ndims; ++d) {
     char dn[NC_MAX_NAME + 1];
     size_t len;
@@ -439,7 +441,7 @@ std::vector<double> read_layer_depths(const std::string& file, const std::string
     int cnd = 0;
     nc_inq_varndims(f.id(), cv, &cnd);
     if (cnd != 1 || classify(f.id(), cv, dn) != AxisKind::z) continue;
-    Axis a;
+    Dimension a;
     a.varid = cv;
     a.name = dn;
     a.size = len;
@@ -450,7 +452,7 @@ std::vector<double> read_layer_depths(const std::string& file, const std::string
   if (found.size() > 1)
     throw Error(Exit::variable, file + ": several vertical axes ('" + found[0].name + "', '" + found[1].name +
                                     "'); choose one with --var");
-  Axis& a = found[0];
+  Dimension& a = found[0];
   require_monotonic(a.values, file + ": axis '" + a.name + "'");
   to_depths(f.id(), a, file + ": axis '" + a.name + "'");
   std::sort(a.values.begin(), a.values.end());
