@@ -24,6 +24,7 @@ set(OCAST_CLI_ENV
   "OCAST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work"
   "OCAST_LEVITUS=/usr/share/ferret-vis/data/levitus_climatology.cdf"
   "OCAST_ETOPO20=/usr/share/ferret-vis/data/etopo20.cdf"
+  "OCAST_ETOPO5=/usr/share/ferret-vis/data/etopo5.cdf"
   "OCAST_TESTS=${CMAKE_CURRENT_SOURCE_DIR}")
 function(ocast_cli_test name)
   add_test(NAME cli.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.sh)
@@ -31,7 +32,7 @@ function(ocast_cli_test name)
 endfunction()
 
 ocast_cli_test(synth FIXTURES_SETUP synth)
-foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults)
+foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults inputs)
   ocast_cli_test(${t} FIXTURES_REQUIRED synth)
 endforeach()
 add_executable(ocast-test-agree helpers/agree_check.cpp)

@@ -11,6 +11,7 @@
 #include "legend.hpp"
 #include "ocast/colour_mapping.hpp"
 #include "ocast/error.hpp"
+#include "ocast/memory.hpp"
 #include "scene_geometry.hpp"
 #include "shaders.hpp"
 
@@ -40,6 +41,30 @@ void set3d(GLuint p, GLint at, const dvec3& v) { glProgramUniform3d(p, at, v.x, 
 void setmat(GLuint p, GLint at, const dmat4& m) {
   const auto f = m.to_float();
   glProgramUniformMatrix4fv(p, at, 1, GL_FALSE, f.data());
+}
+
+// Error(gl) naming the GL limit and the sizes when a texture of w x h x d texels is larger
+// than this GL allows; checked before the allocation.
+void check_texture_fits(GLenum target, int w, int h, int d, const std::string& what) {
+  GLint max = 0;
+  glGetIntegerv(target == GL_TEXTURE_3D ? GL_MAX_3D_TEXTURE_SIZE : GL_MAX_TEXTURE_SIZE, &max);
+  const char* limit = target == GL_TEXTURE_3D ? "GL_MAX_3D_TEXTURE_SIZE" : "GL_MAX_TEXTURE_SIZE";
+  if (max > 0 && (w > max || h > max || d > max))
+    throw Error(Exit::gl, what + " (" + std::to_string(w) + " x " + std::to_string(h) + " x " + std::to_string(d) +
+                              " texels) exceeds this GL's largest texture side (" + limit + " = " + std::to_string(max) +
+                              "); choose a smaller --region or --depth-max when packing");
+}
+
+// Error(gl) naming the request when the GL ran out of memory allocating `what`.
+void check_allocation(double bytes, const std::string& what) {
+  const GLenum e = glGetError();
+  if (e == GL_OUT_OF_MEMORY)
+    throw Error(Exit::gl, what + ": the GL is out of memory for " + human_bytes(bytes) + " of texture");
+  if (e != GL_NO_ERROR) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%x", e);
+    throw Error(Exit::gl, std::string("OpenGL error 0x") + b + " in uploading " + what);
+  }
 }
 
 GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {
@@ -109,8 +134,12 @@ void Renderer::upload_volume() {
     rg[2 * i] = v.values[i];
     rg[2 * i + 1] = v.valid[i];
   }
+  const std::string what = "the volume of '" + v.name + "'";
+  const double bytes = static_cast<double>(rg.size()) * sizeof(float);
+  check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
   volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, rg.data());
+  check_allocation(bytes, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG32F)");
 }
 
 // The depth-identification table, the DEM (or one deep texel) and the colormap.
@@ -126,6 +155,7 @@ void Renderer::upload_lookup_tables() {
   glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RG, GL_FLOAT, d.data());
   if (scene_.dem) {
     const int w = scene_.dem->lon.size(), h = scene_.dem->lat.size();
+    check_texture_fits(GL_TEXTURE_2D, w, h, 1, "the DEM");
     dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, w, h, 1, GL_LINEAR);
     const std::vector<float> elevation(scene_.dem->elevation_m.begin(), scene_.dem->elevation_m.end());
     glTextureSubImage2D(dem_tex_, 0, 0, 0, w, h, GL_RED, GL_FLOAT, elevation.data());

@@ -28,4 +28,13 @@ ocast-test-validate etopo.png.json
 [ "$(json_get etopo.png.json 'd["texture"]["min"] < -5000 and d["texture"]["max"] > 2000')" = True ] || fail "etopo range"
 # Across the antimeridian (Fiji), from a 20.17..380.17 axis with a duplicated meridian.
 ocast-dem "$OCAST_ETOPO20" --region 175,-25,-175,-10 --out fiji.png
-[ "$(json_get fiji.png.json 'd["grid"]["lon"]["count"]')" = 30 ] || fail "fiji width"
+# The crop holds every pixel touching 175E..185E plus one neighbour: centres within 1.5 pixels
+# outside (30 pixels have their centres inside; ETOPO20's pixel is 0.3333333 degrees, so 33).
+python3 - fiji.png.json <<'PY'
+import json, sys
+g = json.load(open(sys.argv[1]))["grid"]["lon"]
+x0, dx = g["first"] % 360, g["step"]
+x1 = x0 + dx * (g["count"] - 1)
+assert 175 - 1.5 * dx < x0 < 175 - dx / 2 and 185 + dx / 2 < x1 < 185 + 1.5 * dx, (x0, x1, dx)
+assert g["count"] == 33, g
+PY

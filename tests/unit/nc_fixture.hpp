@@ -28,6 +28,7 @@ struct GridSpec {
   std::string depth_positive = "down";
   bool with_time = false;
   std::size_t ntime = 1;
+  nc_type coord_type = NC_DOUBLE;  // of lon and lat
 };
 
 template <class Attrs, class Data>
@@ -48,9 +49,9 @@ std::string write_grid(const std::string& name, const GridSpec& g, Attrs attrs, 
   }
   nc_ok(nc_def_dim(id, "lat", g.lat.size(), &dy));
   nc_ok(nc_def_dim(id, "lon", g.lon.size(), &dx));
-  nc_ok(nc_def_var(id, "lat", NC_DOUBLE, 1, &dy, &vy));
+  nc_ok(nc_def_var(id, "lat", g.coord_type, 1, &dy, &vy));
   nc_ok(nc_put_att_text(id, vy, "units", 13, "degrees_north"));
-  nc_ok(nc_def_var(id, "lon", NC_DOUBLE, 1, &dx, &vx));
+  nc_ok(nc_def_var(id, "lon", g.coord_type, 1, &dx, &vx));
   nc_ok(nc_put_att_text(id, vx, "units", 12, "degrees_east"));
   std::vector<int> dims;
   if (g.with_time) dims.push_back(dt);

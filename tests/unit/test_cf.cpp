@@ -154,6 +154,43 @@ TEST(CF, FindsVariableByStandardName) {
   EXPECT_NE(m.find("stdname.nc"), std::string::npos);
 }
 
+// A HYCOM-shaped 0.08 degree grid whose axes are float32 (as Copernicus Marine stores them):
+// the centres are off the regular axis by up to half a float32 unit, which a double tolerance refused.
+TEST(CF, Float32AxesFitWithinTheirPrecision) {
+  test::GridSpec g;
+  g.lon = test::range(98.8, 0.08, 391);
+  g.lat = test::range(-9.0, 0.08, 463);
+  g.coord_type = NC_FLOAT;
+  auto path = test::write_grid("float_axes.nc", g, [](int, int) {}, [&](int id, int v) {
+    std::vector<float> data(391 * 463, 1.5f);
+    test::nc_ok(nc_put_var_float(id, v, data.data()));
+  });
+  ReadRequest r;
+  r.variable = "v";
+  Field f = read_field(path, r);
+  EXPECT_EQ(f.lon.count, 391u);
+  EXPECT_NEAR(f.lon.first, 98.8, 1e-5);
+  EXPECT_NEAR(f.lon.step, 0.08, 1e-9);
+  EXPECT_NEAR(f.lat.step, -0.08, 1e-9);
+  EXPECT_EQ(f.lon_fit.stored_type, "float");
+  EXPECT_GT(f.lon_fit.max_deviation, 1e-7);     // float32 rounding is there
+  EXPECT_LT(f.lon_fit.max_deviation, 1.6e-5);   // and within two float32 units at 130
+  EXPECT_LT(f.lat_fit.max_deviation, 4e-6);
+  // The same centres with one off by 0.001 degree are still refused.
+  g.lon[200] += 0.001;
+  auto bad = test::write_grid("float_axes_bad.nc", g, [](int, int) {}, [&](int id, int v) {
+    std::vector<float> data(391 * 463, 1.5f);
+    test::nc_ok(nc_put_var_float(id, v, data.data()));
+  });
+  try {
+    read_field(bad, r);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Exit::variable);
+    EXPECT_NE(std::string(e.what()).find("not evenly spaced (value 114.801"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CF, SinglePointAxisIsRefused) {
   test::GridSpec g{test::range(0, 1, 3), {5.0}};
   auto path = test::write_grid("onepoint.nc", g, [](int, int) {}, [](int id, int v) {

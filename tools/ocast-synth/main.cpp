@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"hycom", "roms", "gebco", "land", "probe"}));
   app.add_option("--out", o.out, "Output file (NetCDF, or GeoJSON for land)")->required();
   app.add_option("--seed", o.seed, "Seed of the eddy and seamount field (default 1)");
+  app.add_flag("--float-axes", o.float_axes, "hycom, roms: store lon and lat as float32, as Copernicus Marine and most regridded products do");
   ocast::add_region(app, region, "Extent of the gebco raster (default: the HYCOM region 98.8,-9,130,28)");
   return ocast::cli_main(app, argc, argv, [&] {
     o.region = region;

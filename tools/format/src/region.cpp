@@ -18,21 +18,44 @@ double normalize180(double lon) {
   return x - 180.0;
 }
 
-// Builds the regular axis formed by values (already in output order); throws if uneven.
-RegularAxis regular(const std::vector<double>& values, double fallback_step, const std::string& what) {
-  RegularAxis a;
+// The regular axis formed by values (already in output order) and the largest deviation of a
+// value from it. Exactly stored centres (resolution 0) define it by their end points, as ever;
+// rounded ones (float32: `resolution` is one unit in the last place) by a least-squares fit in
+// double, which no single rounded value decides. Throws Error(variable) when a deviation exceeds
+// 1e-6 of the step plus twice the resolution.
+AxisPick regular(const std::vector<double>& values, double fallback_step, double resolution, const std::string& what) {
+  AxisPick p;
+  RegularAxis& a = p.axis;
   a.count = values.size();
   a.first = values.front();
-  a.step = values.size() > 1 ? (values.back() - values.front()) / static_cast<double>(values.size() - 1)
-                             : fallback_step;
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    double err = std::fabs(values[i] - a.value(i));
-    if (err > 1e-6 * std::fabs(a.step) + kEps)
+  a.step = fallback_step;
+  const std::size_t n = values.size();
+  if (n > 1 && resolution == 0) {
+    a.step = (values.back() - values.front()) / static_cast<double>(n - 1);
+  } else if (n > 1) {
+    const double mi = (static_cast<double>(n) - 1) / 2;
+    double mv = 0;
+    for (double v : values) mv += v;
+    mv /= static_cast<double>(n);
+    double sxy = 0, sxx = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double di = static_cast<double>(i) - mi;
+      sxy += di * (values[i] - mv);
+      sxx += di * di;
+    }
+    a.step = sxy / sxx;
+    a.first = mv - a.step * mi;
+  }
+  const double tolerance = 1e-6 * std::fabs(a.step) + kEps + 2 * resolution;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double err = std::fabs(values[i] - a.value(i));
+    p.max_deviation = std::max(p.max_deviation, err);
+    if (err > tolerance)
       throw Error(Exit::variable, what + ": cell centres are not evenly spaced (value " + num(values[i]) +
                                       " at index " + std::to_string(i) + ", expected " + num(a.value(i)) +
-                                      "); a regular grid is required");
+                                      " within " + num(tolerance) + "); a regular grid is required");
   }
-  return a;
+  return p;
 }
 
 double mean_spacing(const std::vector<double>& c) {
@@ -100,7 +123,7 @@ void require_monotonic(const std::vector<double>& v, const std::string& what) {
   }
 }
 
-AxisPick pick_longitudes(const std::vector<double>& c, const Region& region, const std::string& what) {
+AxisPick pick_longitudes(const std::vector<double>& c, const Region& region, const std::string& what, double resolution) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < c.size(); ++i)
     if (region.contains_lon(c[i])) idx.push_back(i);
@@ -119,11 +142,12 @@ AxisPick pick_longitudes(const std::vector<double>& c, const Region& region, con
                                      num(c.front()) + " .. " + num(c.back()) + ")");
   double shift = normalize180(out.front()) - out.front();
   for (double& x : out) x += shift;
-  p.axis = regular(out, mean_spacing(c), what);
-  return p;
+  AxisPick fit = regular(out, mean_spacing(c), resolution, what);
+  fit.source = std::move(p.source);
+  return fit;
 }
 
-AxisPick pick_latitudes(const std::vector<double>& c, const Region& region, const std::string& what) {
+AxisPick pick_latitudes(const std::vector<double>& c, const Region& region, const std::string& what, double resolution) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < c.size(); ++i)
     if (region.contains_lat(c[i])) idx.push_back(i);
@@ -131,12 +155,17 @@ AxisPick pick_latitudes(const std::vector<double>& c, const Region& region, cons
   if (idx.empty())
     throw Error(Exit::selection, what + ": region " + region.str() + " contains no latitude cell centre (axis " +
                                      num(c.front()) + " .. " + num(c.back()) + ")");
-  AxisPick p;
-  p.source = idx;
   std::vector<double> out;
   for (std::size_t i : idx) out.push_back(c[i]);
-  p.axis = regular(out, -mean_spacing(c), what);
-  return p;
+  AxisPick fit = regular(out, -mean_spacing(c), resolution, what);
+  fit.source = idx;
+  return fit;
+}
+
+double float32_resolution(const std::vector<double>& values) {
+  double m = 0;
+  for (double v : values) m = std::max(m, std::fabs(v));
+  return m > 0 ? std::ldexp(1.0, std::ilogb(m) - 23) : 0.0;
 }
 
 }  // namespace ocast

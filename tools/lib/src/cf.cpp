@@ -113,8 +113,23 @@ struct Dimension {
   std::string name;
   std::size_t size = 0;
   std::vector<double> values;
-  bool down = true;  // for Z: depth positive down
+  nc_type type = NC_NAT;  // of the coordinate variable
+  bool down = true;       // for Z: depth positive down
 };
+
+// The precision the coordinate values were stored with (float32: one unit in the last place).
+double stored_resolution(const Dimension& d) { return d.type == NC_FLOAT ? float32_resolution(d.values) : 0.0; }
+
+std::string type_name(nc_type t) {
+  switch (t) {
+    case NC_FLOAT: return "float";
+    case NC_DOUBLE: return "double";
+    case NC_SHORT: return "short";
+    case NC_INT: return "int";
+    case NC_BYTE: return "byte";
+    default: return "type " + std::to_string(t);
+  }
+}
 
 bool one_of(const std::string& s, std::initializer_list<const char*> list) {
   for (const char* x : list)
@@ -243,8 +258,10 @@ Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
                                           ") is not a recognised longitude, latitude, vertical or time axis");
     }
     if (a.size == 0) throw Error(Exit::variable, what + ": dimension '" + a.name + "' has length 0");
-    if (a.kind != AxisKind::none && a.kind != AxisKind::t)
+    if (a.kind != AxisKind::none && a.kind != AxisKind::t) {
       a.values = read_coord(f, a.varid, a.size, f.path() + ": axis '" + a.name + "'", limit);
+      nc_inq_vartype(ncid, a.varid, &a.type);
+    }
     L.dims.push_back(std::move(a));
   }
   if (L.x < 0 || L.y < 0)
@@ -329,10 +346,12 @@ Field read_field(const std::string& file, const ReadRequest& req) {
     if (*hi - *lo >= 360.0) region.east = region.west + 359.999999999;
   }
   out.region = region;
-  AxisPick px = pick_longitudes(ax.values, region, file + ": axis '" + ax.name + "'");
-  AxisPick py = pick_latitudes(ay.values, region, file + ": axis '" + ay.name + "'");
+  AxisPick px = pick_longitudes(ax.values, region, file + ": axis '" + ax.name + "'", stored_resolution(ax));
+  AxisPick py = pick_latitudes(ay.values, region, file + ": axis '" + ay.name + "'", stored_resolution(ay));
   out.lon = px.axis;
   out.lat = py.axis;
+  out.lon_fit = {type_name(ax.type), px.max_deviation};
+  out.lat_fit = {type_name(ay.type), py.max_deviation};
 
   // Vertical selection, shallowest first.
   std::vector<std::size_t> zsrc;

@@ -109,7 +109,28 @@ Crop pick_crop(GDALDataset& ds, const DemOptions& o, std::size_t limit) {
   std::vector<double> lons(static_cast<std::size_t>(W)), lats(static_cast<std::size_t>(H));
   for (int i = 0; i < W; ++i) lons[static_cast<std::size_t>(i)] = gt[0] + (i + 0.5) * gt[1];
   for (int j = 0; j < H; ++j) lats[static_cast<std::size_t>(j)] = gt[3] + (j + 0.5) * gt[5];
-  Crop c{pick_longitudes(lons, o.region, o.input + ": raster columns"), pick_latitudes(lats, o.region, o.input + ": raster rows"), {}};
+  // Every pixel that touches the region (centre less than half a pixel outside), plus the
+  // neighbour bilinear filtering at the region's edge needs: centres less than 1.5 pixels outside.
+  const double mx = 1.5 * std::fabs(gt[1]) * (1 - 1e-9), my = 1.5 * std::fabs(gt[5]) * (1 - 1e-9);
+  Region crop = o.region;
+  if (crop.width() + 2 * mx < 360) {
+    crop.west -= mx;
+    crop.east += mx;
+  } else {
+    crop.east = crop.west + 360;
+  }
+  crop.south = std::max(-90.0, crop.south - my);
+  crop.north = std::min(90.0, crop.north + my);
+  Crop c;
+  try {
+    c.px = pick_longitudes(lons, crop, o.input + ": raster columns");
+    c.py = pick_latitudes(lats, crop, o.input + ": raster rows");
+  } catch (const Error& e) {
+    if (e.code() != Exit::selection) throw;
+    throw Error(Exit::selection, o.input + ": region " + o.region.str() + " touches no pixel of the raster (pixel centres " +
+                                     num(lons.front()) + ".." + num(lons.back()) + " E, " + num(lats.front()) + ".." +
+                                     num(lats.back()) + " N)");
+  }
   check_memory(static_cast<double>(c.nx()) * static_cast<double>(c.ny()) * sizeof(double) * 2, limit,
                o.input + " (" + std::to_string(c.nx()) + " x " + std::to_string(c.ny()) + " pixels)");
   return c;

@@ -17,6 +17,8 @@ namespace ocast {
 namespace {
 constexpr std::size_t kMaxTexture = 16384;  // GL_MAX_TEXTURE_SIZE of current desktop GPUs and llvmpipe
 
+json axis_fit_json(const AxisFit& a) { return {{"stored_type", a.stored_type}, {"max_deviation_deg", a.max_deviation}}; }
+
 }  // namespace
 
 json run_pack(const PackOptions& o) {
@@ -52,6 +54,7 @@ json run_pack(const PackOptions& o) {
       {"grid", {{"lon", axis_json(f.lon)}, {"lat", axis_json(f.lat)}, {"depths_m", f.depths}}},
       {"texture", atlas_texture_json(layout, out.filename().string(), sha256_file(png.temp_path().string()), vmin, vmax)},
       {"quantization", q.report(f.values.size() - valid)},
+      {"grid_fit", {{"lon", axis_fit_json(f.lon_fit)}, {"lat", axis_fit_json(f.lat_fit)}}},
   });
   d["source"]["time_index"] = f.time;
   commit_with_descriptor(png, d, "ocast-pack");

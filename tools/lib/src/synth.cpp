@@ -174,9 +174,10 @@ class NcOut {
   void text(int var, const char* name, const std::string& v) const {
     check(nc_put_att_text(id_, var, name, v.size(), v.c_str()));
   }
-  int coord(const char* name, int dim, const char* units, const char* axis, const char* standard_name) {
+  int coord(const char* name, int dim, const char* units, const char* axis, const char* standard_name,
+            nc_type type = NC_DOUBLE) {
     int v;
-    check(nc_def_var(id_, name, NC_DOUBLE, 1, &dim, &v));
+    check(nc_def_var(id_, name, type, 1, &dim, &v));
     text(v, "units", units);
     text(v, "axis", axis);
     text(v, "standard_name", standard_name);
@@ -221,8 +222,9 @@ void write_ocean(const SynthOptions& o, bool hycom) {
   int vt = nc.coord(hycom ? "time" : "ocean_time", dt, hycom ? "hours since 2000-01-01 00:00:00" : "seconds since 2020-01-01 00:00:00", "T", "time");
   int vz = nc.coord(hycom ? "depth" : "z_level", dz, "m", "Z", hycom ? "depth" : "height");
   nc.text(vz, "positive", hycom ? "down" : "up");
-  int vy = nc.coord("lat", dy, "degrees_north", "Y", "latitude");
-  int vx = nc.coord("lon", dx, "degrees_east", "X", "longitude");
+  const nc_type axis_type = o.float_axes ? NC_FLOAT : NC_DOUBLE;
+  int vy = nc.coord("lat", dy, "degrees_north", "Y", "latitude", axis_type);
+  int vx = nc.coord("lon", dx, "degrees_east", "X", "longitude", axis_type);
   int dims[4] = {dt, dz, dy, dx};
   int vT, vS;
   const char* tname = hycom ? "water_temp" : "temp";

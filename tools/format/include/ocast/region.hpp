@@ -42,19 +42,25 @@ struct RegularAxis {
 // Selected source indices in output order plus the regular axis they form.
 struct AxisPick {
   std::vector<std::size_t> source;
-  RegularAxis axis;
+  RegularAxis axis;             // end points (exact centres) or least squares (rounded ones)
+  double max_deviation = 0;     // largest |centre - axis.value(i)| over the picked centres
 };
 
 // Longitudes whose centres lie in the region, ordered west to east starting at the
 // region's west edge; duplicates modulo 360 are dropped. Output longitudes are
 // continuous (they may pass 180) and the first is normalized to [-180, 180).
-// Throws Error(selection) when empty and Error(variable) when the picked
-// centres are not evenly spaced. `what` names the file and axis in messages.
+// Throws Error(selection) when empty and Error(variable) when a picked centre departs from
+// the fitted axis by more than 1e-6 of the step plus twice `resolution`, the precision the
+// centres were stored with (0: exact, e.g. double; float32_resolution() for float32 axes).
+// `what` names the file and axis in messages.
 AxisPick pick_longitudes(const std::vector<double>& centres, const Region& region,
-                         const std::string& what);
+                         const std::string& what, double resolution = 0);
 // Latitudes in [south, north], ordered north to south (step < 0).
 AxisPick pick_latitudes(const std::vector<double>& centres, const Region& region,
-                        const std::string& what);
+                        const std::string& what, double resolution = 0);
+// One float32 unit in the last place at the largest magnitude of values: the resolution of a
+// coordinate axis stored as float32.
+double float32_resolution(const std::vector<double>& values);
 
 // Checks that values are finite and strictly monotonic; throws Error(variable) naming what.
 void require_monotonic(const std::vector<double>& values, const std::string& what);

@@ -39,10 +39,17 @@ struct ReadRequest {
 
 // One variable on the selected regular grid. Row 0 is the northernmost latitude,
 // column 0 the westernmost longitude, layer 0 the shallowest depth.
+// How a stored coordinate axis fits the regular axis made of it.
+struct AxisFit {
+  std::string stored_type;   // "double", "float", ...
+  double max_deviation = 0;  // largest |stored centre - fitted centre| (degrees)
+};
+
 struct Field {
   std::string file, variable, units, long_name, standard_name;
   Region region;                 // the region asked for (or the data's extent)
-  RegularAxis lon, lat;          // lat.step < 0
+  RegularAxis lon, lat;          // lat.step < 0; float32 axes fitted by least squares in double
+  AxisFit lon_fit, lat_fit;
   std::vector<double> depths;    // metres, positive down, increasing
   std::size_t time = 0;
   std::vector<double> values;    // NaN = missing; index (k * lat.count + j) * lon.count + i

@@ -1,0 +1,68 @@
+# SPDX-License-Identifier: MIT
+# Inputs users bring that the toolchain was not built with (issue 14, items 1, 7 and 8):
+# float32 coordinate axes, a DEM from real 1/12 degree relief (ETOPO5, NOAA) covering the region
+# it was asked for (also across the antimeridian), and a volume wider than the GL's largest 3D
+# texture, refused with the limit named.
+source "$(dirname "$0")/lib.sh"
+: "${OCAST_ETOPO5:?}"
+
+# float32 axes: a HYCOM-shaped 0.08 degree grid packs like the same grid in double.
+ocast-synth --kind hycom --float-axes --out hycom_f32.nc 2>/dev/null
+ocast-pack hycom_f32.nc --var water_temp --depth-max 100 --out f32.png
+ocast-pack "$SYNTH/hycom.nc" --var water_temp --depth-max 100 --out f64.png
+ocast-test-validate f32.png.json f64.png.json
+PYTHONPATH="$OCAST_TESTS/cli" python3 - <<'PY'
+import json
+from png import read_png
+f, d = json.load(open("f32.png.json")), json.load(open("f64.png.json"))
+lon, lat = f["grid_fit"]["lon"], f["grid_fit"]["lat"]
+assert lon["stored_type"] == "float" and lat["stored_type"] == "float", f["grid_fit"]
+assert 1e-7 < lon["max_deviation_deg"] < 1.6e-5, lon  # float32 rounding, within two units at 130 E
+assert d["grid_fit"]["lon"]["stored_type"] == "double" and d["grid_fit"]["lon"]["max_deviation_deg"] < 1e-9, d["grid_fit"]
+for ax in ("lon", "lat"):
+    a, b = f["grid"][ax], d["grid"][ax]
+    assert a["count"] == b["count"] and abs(a["first"] - b["first"]) < 1e-5 and abs(a["step"] - b["step"]) < 1e-9, (a, b)
+assert read_png("f32.png") == read_png("f64.png"), "the float32-axis file packs to other values"
+print("float32 axes: max deviation", lon["max_deviation_deg"], "deg (lon),", lat["max_deviation_deg"], "deg (lat)")
+PY
+
+# The DEM covers its own region: ETOPO5 over the HYCOM region, then one region for pack, dem and manifest.
+ocast-dem "$OCAST_ETOPO5" --region 98.8,-9,130,28 --max-size 4096 --out e5.png
+ocast-depthid "$SYNTH/hycom.nc" --depth-max 100 --out d.png
+ocast-manifest f64.png.json d.png.json e5.png.json --out scene.json
+ocast-dem "$OCAST_ETOPO5" --region 175,-25,-175,-10 --out fiji.png
+python3 - <<'PY'
+import json
+for f, w, s, e, n in (("e5.png.json", 98.8, -9, 130, 28), ("fiji.png.json", 175, -25, 185, -10)):
+    g = json.load(open(f))["grid"]
+    lon, lat = g["lon"], g["lat"]
+    x0, x1 = lon["first"] % 360, (lon["first"] + lon["step"] * (lon["count"] - 1)) % 360
+    if x1 < x0: x1 += 360
+    if x0 > w: x0 -= 360; x1 -= 360
+    y = sorted([lat["first"], lat["first"] + lat["step"] * (lat["count"] - 1)])
+    dx, dy = abs(lon["step"]), abs(lat["step"])
+    # pixel extents reach past every edge, with one neighbour for bilinear filtering
+    assert x0 <= w - dx / 2 and x1 >= e + dx / 2 and y[0] <= s - dy / 2 and y[1] >= n + dy / 2, (f, x0, x1, y)
+    assert x0 > w - 1.5 * dx - 1e-9 and x1 < e + 1.5 * dx + 1e-9, (f, x0, x1)  # and no further
+    print(f, "covers", round(x0, 4), "..", round(x1, 4), "E,", round(y[0], 4), "..", round(y[1], 4), "N")
+PY
+
+# A volume wider than the GL's largest 3D texture: the limit and the sizes are named.
+ocast-pack "$OCAST_ETOPO5" --var ROSE --region 0,0,180,1 --out wide.png
+ocast-synth --kind probe --out probe.nc
+ocast-depthid probe.nc --depth-max 0 --out d0.png
+ocast-manifest wide.png.json d0.png.json --out wide.json
+rc=0
+ocast-render wide.json --proxy shell --width 64 --height 36 --out wide_render.png --stats-json wide_stats.json 2> err.txt || rc=$?
+if [ "$rc" -eq 0 ]; then
+  # A GL whose 3D textures take 2161 texels a side (NVIDIA: 16384) draws it.
+  ! grep -q llvmpipe wide_stats.json || fail "llvmpipe (largest 3D texture 2048) drew a $(json_get wide.png.json 'd["grid"]["lon"]["count"]')-wide volume"
+else
+  [ "$rc" -eq 10 ] || fail "exit $rc, expected 10: $(cat err.txt)"
+  nx=$(json_get wide.png.json 'd["grid"]["lon"]["count"]')
+  grep -q "($nx x 13 x 1 texels) exceeds this GL's largest texture side (GL_MAX_3D_TEXTURE_SIZE = 2048)" err.txt ||
+    fail "the message does not name the limit: $(cat err.txt)"
+  [ "$(wc -l < err.txt)" -eq 1 ] || fail "more than one line: $(cat err.txt)"
+  [ ! -e wide_render.png ] || fail "left wide_render.png"
+  echo "ok: $(cat err.txt)"
+fi
