@@ -31,6 +31,22 @@ ocast-dem "$OCAST_ETOPO5" --region 98.8,-9,130,28 --max-size 4096 --out e5.png
 ocast-depthid "$SYNTH/hycom.nc" --depth-max 100 --out d.png
 ocast-manifest f64.png.json d.png.json e5.png.json --out scene.json
 ocast-dem "$OCAST_ETOPO5" --region 175,-25,-175,-10 --out fiji.png
+# A proxy from that DEM alone follows the seabed (its first column lies west of the region: the
+# proxy once read it 360 degrees away and fell back to a 1 m floor).
+ocast-dem "$OCAST_ETOPO5" --region 117.6,31.9,127.1,41 --out yb.png
+ocast-proxy --land "$SYNTH/land.geojson" --region 117.6,31.9,127.1,41 --dem yb.png.json --depth-max 100 --out yb.ply
+python3 - <<'PY'
+import json, struct
+d = json.load(open("yb.ply.json"))
+data = open("yb.ply", "rb").read()
+start = data.index(b"end_header\n") + len(b"end_header\n")
+nv = d["mesh"]["vertices"]
+depth = [struct.unpack_from("<3d", data, start + 24 * v)[2] for v in range(nv // 2, nv)]  # the bottom copies
+depth.sort()
+median = depth[len(depth) // 2]
+assert 20 < median < 100, median  # the Yellow Sea and Bohai shelf: tens of metres, not a 1 m floor
+print("Yellow/Bohai proxy from the ETOPO5 DEM alone: median bottom", median, "m over", len(depth), "vertices")
+PY
 python3 - <<'PY'
 import json
 for f, w, s, e, n in (("e5.png.json", 98.8, -9, 130, 28), ("fiji.png.json", 175, -25, 185, -10)):

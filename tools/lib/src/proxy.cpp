@@ -117,7 +117,8 @@ json load_descriptor(const std::string& desc_file, const std::string& kind) {
 }
 
 // Longitude shift (a multiple of 360) that brings a grid's first column into the frame.
-double frame_shift(double lon, const Region& r) { return r.west + r.offset(lon) - lon; }
+// The nearest: a DEM's first column may lie up to 1.5 pixels west of the region's west edge.
+double frame_shift(double lon, const Region& r) { return 360.0 * std::round((r.west - lon) / 360.0); }
 
 // Boundary loops (CCW around valid cells) of a binary mask, in corner coordinates with y north.
 std::vector<std::vector<std::pair<long, long>>> trace_mask(const std::vector<bool>& valid, long nx, long ny) {
