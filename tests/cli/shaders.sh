@@ -6,22 +6,20 @@
 source "$(dirname "$0")/lib.sh"
 command -v glslangValidator >/dev/null || fail "glslangValidator not found (tools/install-deps.sh installs glslang-tools)"
 n=0
-expand() {  # expand STAGE DEFINES... : writes the expanded stage to $n.EXT and prints that name
-  local stage=$1; shift
-  local out="$n.${stage##*.}"
-  ocast-shader-source "$stage" "$@" > "$out"
+links=0
+check() {  # check STAGE DEFINES...: the stage as the renderer expands it compiles
+  local out="$n.${1##*.}"
   n=$((n + 1))
-  echo "$out"
+  ocast-shader-source "$@" > "$out"
+  glslangValidator "$out" > log.txt 2>&1 || fail "$* does not compile: $(cat log.txt)"
 }
-check() {  # check STAGE DEFINES...
-  local f; f=$(expand "$@")
-  glslangValidator "$f" > log.txt 2>&1 || fail "$* does not compile: $(cat log.txt)"
-}
-link() {  # link VERTEX FRAGMENT DEFINES...
+link() {  # link VERTEX FRAGMENT DEFINES...: the two stages link into one program
   local v=$1 f=$2; shift 2
-  local vf ff; vf=$(expand "$v" "$@"); ff=$(expand "$f" "$@")
-  glslangValidator -l "$vf" "$ff" > log.txt 2>&1 || fail "$v + $f with [$*] does not link: $(cat log.txt)"
+  local vf="p$links.${v##*.}" ff="p$links.${f##*.}"
   links=$((links + 1))
+  ocast-shader-source "$v" "$@" > "$vf"
+  ocast-shader-source "$f" "$@" > "$ff"
+  glslangValidator -l "$vf" "$ff" > log.txt 2>&1 || fail "$v + $f with [$*] does not link: $(cat log.txt)"
 }
 listed=$(ocast-shader-source --list | tr '\n' ' ')
 for f in defines.glsl fullscreen.vert geo.glsl mesh.vert proxy.frag raycast.frag surface.frag transfer.glsl view.glsl volume.glsl; do
@@ -37,10 +35,10 @@ for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem i
   check raycast.frag "SAMPLING $s" "INTERP $i" "OPACITY_CORRECTION $oc" "REFINE $r" "HAS_DEM $dem"
   raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem")
 done; done; done; done; done
+[ "$n" -eq 53 ] || fail "compiled $n stage/define combinations, expected 5 + 48"
 echo "compiled $n stage/define combinations"
 
 # Link every program the renderer builds, in every define combination it can ask for.
-links=0
 programs=$(ocast-shader-source --programs)
 [ "$(echo "$programs" | wc -l)" -eq 3 ] || fail "expected 3 programs, got: $programs"
 while read -r vert frag; do
@@ -50,6 +48,7 @@ while read -r vert frag; do
     *) link "$vert" "$frag" ;;
   esac
 done <<<"$programs"
+[ "$links" -eq 51 ] || fail "linked $links programs, expected 2 + 1 + 48"
 echo "linked $links programs"
 
 # A stage without its required define must fail with its #error, or this test could not catch anything.
