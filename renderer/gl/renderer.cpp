@@ -21,13 +21,15 @@ namespace {
 constexpr float kFar = 3.0e38f;
 constexpr int kMaxSamples = 65536;
 
+// Error(gl) "OpenGL error 0xCODE in WHERE".
+Error gl_error(GLenum e, const std::string& where) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%x", e);
+  return Error(Exit::gl, std::string("OpenGL error 0x") + b + " in " + where);
+}
+
 void check_gl(const char* where) {
-  const GLenum e = glGetError();
-  if (e != GL_NO_ERROR) throw Error(Exit::gl, std::string("OpenGL error 0x") + [&] {
-    char b[16];
-    std::snprintf(b, sizeof b, "%x", e);
-    return std::string(b);
-  }() + " in " + where);
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) throw gl_error(e, where);
 }
 
 void set1i(GLuint p, GLint at, int v) { glProgramUniform1i(p, at, v); }
@@ -60,11 +62,7 @@ void check_allocation(double bytes, const std::string& what) {
   const GLenum e = glGetError();
   if (e == GL_OUT_OF_MEMORY)
     throw Error(Exit::gl, what + ": the GL is out of memory for " + human_bytes(bytes) + " of texture");
-  if (e != GL_NO_ERROR) {
-    char b[16];
-    std::snprintf(b, sizeof b, "%x", e);
-    throw Error(Exit::gl, std::string("OpenGL error 0x") + b + " in uploading " + what);
-  }
+  if (e != GL_NO_ERROR) throw gl_error(e, "uploading " + what);
 }
 
 GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {
