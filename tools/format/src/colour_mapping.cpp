@@ -38,17 +38,29 @@ double opacity_at(const std::vector<Interval>& intervals, double v) {
   return a;
 }
 
-std::vector<Interval> read_transfer_function(const std::string& file) {
+ColourRange checked_range(double min, double max, const std::string& what) {
+  if (!std::isfinite(min) || !std::isfinite(max) || !(min < max))
+    throw Error(Exit::usage, what + ": MIN " + json(min).dump() + " must be below MAX " + json(max).dump());
+  return {min, max};
+}
+
+TransferFunction read_transfer_function(const std::string& file) {
   const json doc = read_json_file(file);
   validate_document(doc, file, "ocast-tf");
-  std::vector<Interval> out;
+  TransferFunction tf;
+  if (doc.contains("range")) {
+    const double lo = doc["range"][0].get<double>(), hi = doc["range"][1].get<double>();
+    if (!(lo < hi)) throw Error(Exit::descriptor, file + ": range: MIN " + json(lo).dump() + " must be below MAX " + json(hi).dump());
+    tf.range = ColourRange{lo, hi};
+  }
+  std::vector<Interval>& out = tf.intervals;
   const auto& list = doc.at("intervals");
   for (std::size_t i = 0; i < list.size(); ++i) {
     Interval iv{list[i].at("from").get<double>(), list[i].at("to").get<double>(), list[i].at("alpha").get<double>()};
     if (iv.from > iv.to) throw Error(Exit::descriptor, file + ": intervals[" + std::to_string(i) + "]: from > to");
     out.push_back(iv);
   }
-  return out;
+  return tf;
 }
 
 double opacity_reference_length(double exaggeration, double depth_max_m) { return exaggeration * depth_max_m / 100.0; }

@@ -5,6 +5,7 @@
 // (kind "ocast-tf"), and the reference length opacities are given for. shaders/transfer.glsl
 // mirrors nonlinear_map and opacity_at on the GPU; tests compare the two.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,19 @@ struct Interval { double from, to, alpha; };
 std::vector<Interval> default_transfer_function();
 // The opacity of V: the alpha of the last interval holding V (the later wins), else 0.
 double opacity_at(const std::vector<Interval>& intervals, double v);
+
+// The data values (variable's units) that V = 0 and V = 1 stand for; min < max. Values outside clamp.
+struct ColourRange { double min = 0, max = 1; };
+// Error(usage) naming `what` unless min < max and both are finite.
+ColourRange checked_range(double min, double max, const std::string& what);
+
+// An ocast-tf document: the intervals and, optionally, the colour range they are given on.
+struct TransferFunction {
+  std::vector<Interval> intervals;
+  std::optional<ColourRange> range;
+};
 // Reads an ocast-tf JSON document (schemas/tf.schema.json). Error(descriptor) naming the JSON path.
-std::vector<Interval> read_transfer_function(const std::string& file);
+TransferFunction read_transfer_function(const std::string& file);
 
 // The length (render metres) the transfer function's opacities are given for: 1/100 of the
 // exaggerated thickness of the volume. Opacity correction scales alpha to a step ds by
