@@ -66,4 +66,26 @@ std::vector<Interval> parse_opacity(const std::string& s) {
   return out;
 }
 
+ColourRange parse_range(const std::string& s) {
+  const auto p = split(s, ',');
+  if (p.size() != 2) throw Error(Exit::usage, "--range " + s + ": expected MIN,MAX");
+  return checked_range(number(p[0], "--range MIN"), number(p[1], "--range MAX"), "--range " + s);
+}
+
+namespace {
+const char* const kLegendPlaces[] = {"bottom-left", "bottom-right", "top-left", "top-right", "outside-right", "off"};
+}
+
+LegendPlace parse_legend_place(const std::string& s) {
+  for (int i = 0; i < 6; ++i)
+    if (s == kLegendPlaces[i]) return static_cast<LegendPlace>(i);
+  throw Error(Exit::usage, "--legend " + s + ": expected bottom-left, bottom-right, top-left, top-right, outside-right or off");
+}
+
+const char* legend_place_name(LegendPlace p) { return kLegendPlaces[static_cast<int>(p)]; }
+
+const char* sampling_name(Sampling s) {
+  return s == Sampling::uniform ? "uniform" : s == Sampling::paper ? "paper" : "adaptive";
+}
+
 }  // namespace ocast::render

@@ -13,10 +13,11 @@ namespace ocast::render {
 enum class Sampling { uniform, paper, adaptive };
 enum class ProxyKind { minimal, shell };
 enum class Interp { seabed, trilinear };
-
+// Where the legend goes: a corner over the image, a strip right of the data, or nowhere.
+enum class LegendPlace { bottom_left, bottom_right, top_left, top_right, outside_right, off };
 
 struct RenderOptions {
-  std::string scene, out, var, stats_json, colormap = "auto", tf_file;
+  std::string scene, out, var, stats_json, colormap = "auto", tf_file, save_view;
   int width = 1280, height = 720, frames = 1, exit_after = 0;
   std::optional<Camera> camera;  // default: the region seen from above at 30 degrees
   Sampling sampling = Sampling::adaptive;
@@ -26,8 +27,12 @@ struct RenderOptions {
   Interp interp = Interp::seabed;
   std::optional<double> nonlinear_L;  // unset: auto (from the statistics, else 1); 1: off
   std::vector<Interval> opacity;      // empty: default_transfer_function()
+  std::optional<ColourRange> range;   // unset: the variable's statistics (else its texture) min..max
   double exaggeration = 100.0;
-  bool opacity_correction = true, refine = true, terrain = true, globe = true, legend = true, window = false;
+  bool opacity_correction = true, refine = true, terrain = true, globe = true, window = false;
+  LegendPlace legend = LegendPlace::bottom_left;
+  std::string title;        // drawn top-left when set
+  bool scale_note = false;  // region, depth range and exaggeration in the top-right corner
   double rate_threshold = 0.02;
 };
 
@@ -43,5 +48,11 @@ inline constexpr dvec3 kBackground{0.02, 0.025, 0.05};
 Camera parse_camera(const std::string& s);
 // "A-B:ALPHA,..." with 0 <= A <= B <= 1 and 0 <= ALPHA <= 1.
 std::vector<Interval> parse_opacity(const std::string& s);
+// "MIN,MAX" with MIN < MAX (--range); Error(usage).
+ColourRange parse_range(const std::string& s);
+// bottom-left, bottom-right, top-left, top-right, outside-right, off; and back.
+LegendPlace parse_legend_place(const std::string& s);
+const char* legend_place_name(LegendPlace p);
+const char* sampling_name(Sampling s);
 
 }  // namespace ocast::render

@@ -27,6 +27,7 @@ Reference::Reference(const Scene& scene, const RenderOptions& options)
     : scene_(scene), var_(scene.variables[find_variable(scene, options.var)]), options_(options) {
   colors_ = variable_colormap(var_, options);
   L_ = nonlinear_factor(var_, options);
+  range_ = colour_range(var_, options);
   ds_ref_ = opacity_reference_length(options.exaggeration, scene.depth_max());
   options_.opacity = effective_opacity(options);
 }
@@ -129,7 +130,7 @@ int Reference::shell_segments(const dvec3& eye, const dvec3& dir, double segment
 }
 
 void Reference::composite(double value, double h, RayResult& out, double& transmittance) const {
-  const double v = std::clamp((value - var_.range_min) / (var_.range_max - var_.range_min), 0.0, 1.0);
+  const double v = std::clamp((value - range_.min) / (range_.max - range_.min), 0.0, 1.0);
   const double alpha = opacity_at(options_.opacity, v);
   if (alpha <= 0) return;
   const double a = options_.opacity_correction ? 1 - std::pow(1 - std::min(alpha, 0.9999), h / ds_ref_) : alpha;

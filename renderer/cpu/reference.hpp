@@ -58,6 +58,7 @@ class Reference {
   RenderOptions options_;
   Colormap colors_{};
   double L_ = 1, ds_ref_ = 1;
+  ColourRange range_;  // colour range in effect (options, else the statistics)
   int substeps_ = 16;
 };
 

@@ -18,16 +18,15 @@
 #include "ocast/scene.hpp"
 #include "renderer.hpp"
 #include "scene_geometry.hpp"
+#include "view.hpp"
 
 namespace ocast::render {
 namespace {
 
-LegendInfo legend_info(Renderer& r) {
-  return ocast::render::legend_info(r.variable(), r.options(), r.nonlinear_L(), r.method_line());
-}
-
-const char* sampling_name(Sampling s) {
-  return s == Sampling::uniform ? "uniform" : s == Sampling::paper ? "paper" : "adaptive";
+// The figure of the frame r drew last: legend (as r's options place it), title, scale note.
+Image figure(Renderer& r, const Scene& scene, Image frame) {
+  const RenderOptions& o = r.options();
+  return compose_figure(std::move(frame), o, legend_info(r.variable(), o, r.nonlinear_L(), r.method_line()), scale_note(scene, o));
 }
 
 json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx, const FrameStats& st,
@@ -67,6 +66,15 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
   return j;
 }
 
+// Writes the view of r's options with camera cam at a w x h image and says where.
+void write_view(const std::string& name, const Renderer& r, const Camera& cam, int w, int h) {
+  RenderOptions o = r.options();
+  o.width = w;
+  o.height = h;
+  write_text_atomic(name, dump_json(view_document(o, cam, r.variable().name, colour_range(r.variable(), o), r.nonlinear_L())));
+  std::cerr << "ocast-render: wrote " << name << " (reuse it with --view " << name << ")\n";
+}
+
 }  // namespace
 
 void run_headless(const RenderOptions& o) {
@@ -75,10 +83,11 @@ void run_headless(const RenderOptions& o) {
   Renderer r(scene, o);
   const Camera cam = o.camera.value_or(default_camera(scene));
   std::vector<double> times;
-  for (int f = 0; f < o.frames; ++f) times.push_back(r.draw(cam, o.width, o.height));
+  const int w = scene_width(o, o.width);
+  for (int f = 0; f < o.frames; ++f) times.push_back(r.draw(cam, w, o.height));
   FrameStats st;
-  Image img = r.read_image(st);
-  if (o.legend) draw_legend(img, legend_info(r));
+  const Image img = figure(r, scene, r.read_image(st));
+  if (!o.save_view.empty()) write_view(o.save_view, r, cam, o.width, o.height);
   if (!o.stats_json.empty()) write_text_atomic(o.stats_json, dump_json(stats_json(o, r, *ctx, st, times, cam, scene)));
   write_png_rgba(o.out, img);
 }
@@ -87,7 +96,7 @@ namespace {
 
 struct WindowState {
   Camera cam;
-  bool dirty = true, dragging = false, rotating = false, screenshot = false, has_proxy = false;
+  bool dirty = true, dragging = false, rotating = false, screenshot = false, save_view = false, has_proxy = false;
   double last_x = 0, last_y = 0;
   Renderer* renderer = nullptr;
 };
@@ -122,6 +131,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_F4: o.opacity = {{0.95, 1.0, 1.0}}; break;
     case GLFW_KEY_0: o.opacity.clear(); break;
     case GLFW_KEY_S: s->screenshot = true; break;
+    case GLFW_KEY_V: s->save_view = true; break;
     default: return;
   }
   s->dirty = true;
@@ -161,6 +171,36 @@ void on_scroll(GLFWwindow* w, double, double dy) {
 
 }  // namespace
 
+// The texture a composed figure goes through onto the window (its size follows the window's).
+struct ShownTexture {
+  GLuint tex = 0, fbo = 0;
+  int width = 0, height = 0;
+  ~ShownTexture() {
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(1, &tex);
+  }
+};
+
+// Uploads img (row 0 at the top) and blits it onto the default framebuffer.
+void show(const Image& img, ShownTexture& t) {
+  const int w = img.width, h = img.height;
+  if (t.width != w || t.height != h) {
+    glDeleteFramebuffers(1, &t.fbo);
+    glDeleteTextures(1, &t.tex);
+    glCreateTextures(GL_TEXTURE_2D, 1, &t.tex);
+    glTextureStorage2D(t.tex, 1, GL_RGBA8, w, h);
+    glCreateFramebuffers(1, &t.fbo);
+    glNamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, t.tex, 0);
+    t.width = w;
+    t.height = h;
+  }
+  std::vector<std::uint8_t> flipped(img.rgba.size());
+  for (int y = 0; y < h; ++y)
+    std::copy_n(&img.rgba[static_cast<std::size_t>(h - 1 - y) * w * 4], w * 4, &flipped[static_cast<std::size_t>(y) * w * 4]);
+  glTextureSubImage2D(t.tex, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+  glBlitNamedFramebuffer(t.fbo, 0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 void run_window(const RenderOptions& o) {
   const Scene scene = load_scene(o.scene);
   auto ctx = GlContext::window(o.width, o.height, "ocast-render");
@@ -178,33 +218,35 @@ void run_window(const RenderOptions& o) {
   std::cerr << "ocast-render: " << ctx->description() << "\n"
             << "  drag: orbit, right-drag: heading/pitch, wheel: zoom; 1/2/3 uniform/paper/adaptive, +/- sf,\n"
             << "  l/L nonlinear L up/down, n linear, a auto L, p proxy, i interpolation, o opacity correction,\n"
-            << "  r refinement, t terrain, e/E exaggeration, F1-F4 feature presets, 0 default opacity, s screenshot, q quit\n";
-  int frames = 0, shots = 0;
+            << "  r refinement, t terrain, e/E exaggeration, F1-F4 feature presets, 0 default opacity, s screenshot,\n"
+            << "  v save the view (camera, range, L, transfer function, method) as JSON, q quit\n";
+  int frames = 0, shots = 0, views = 0;
+  ShownTexture shown;
   while (!glfwWindowShouldClose(w)) {
     if (state.dirty) {
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(w, &fw, &fh);
       if (fw > 0 && fh > 0) {
-        const double ms = r.draw(state.cam, fw, fh);
+        RenderOptions& ro = r.options();
+        const LegendPlace place = ro.legend;
+        if (place == LegendPlace::outside_right && !legend_strip_fits(fw)) ro.legend = LegendPlace::bottom_left;  // window too narrow
+        const double ms = r.draw(state.cam, scene_width(ro, fw), fh);
         FrameStats st;
-        Image img = r.read_image(st);
-        draw_legend(img, legend_info(r));
-        // Back into the colour texture (row 0 at the bottom), then onto the window.
-        std::vector<std::uint8_t> flipped(img.rgba.size());
-        for (int y = 0; y < fh; ++y)
-          std::copy_n(&img.rgba[static_cast<std::size_t>(fh - 1 - y) * fw * 4], fw * 4, &flipped[static_cast<std::size_t>(y) * fw * 4]);
-        glTextureSubImage2D(r.color_texture(), 0, 0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
-        GLuint read = 0;
-        glCreateFramebuffers(1, &read);
-        glNamedFramebufferTexture(read, GL_COLOR_ATTACHMENT0, r.color_texture(), 0);
-        glBlitNamedFramebuffer(read, 0, 0, 0, fw, fh, 0, 0, fw, fh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        glDeleteFramebuffers(1, &read);
+        Image img = figure(r, scene, r.read_image(st));
+        ro.legend = place;
+        show(img, shown);
+        if (state.save_view) {
+          write_view("ocast-view-" + std::to_string(++views) + ".json", r, state.cam, fw, fh);
+          state.save_view = false;
+        }
         glfwSwapBuffers(w);
         char title[400];
         std::snprintf(title, sizeof title, "ocast-render | %s | %.1f ms | %.1f samples/ray (max %.0f)",
                       r.method_line().c_str(), ms, st.samples_mean, st.samples_max);
         glfwSetWindowTitle(w, title);
-        if (state.screenshot || (o.exit_after > 0 && frames + 1 >= o.exit_after && !o.out.empty())) {
+        const bool last = o.exit_after > 0 && frames + 1 >= o.exit_after;
+        if (last && !o.save_view.empty()) write_view(o.save_view, r, state.cam, fw, fh);
+        if (state.screenshot || (last && !o.out.empty())) {
           const std::string name = o.out.empty() ? "ocast-screenshot-" + std::to_string(++shots) + ".png" : o.out;
           write_png_rgba(name, img);
           std::cerr << "ocast-render: wrote " << name << "\n";

@@ -476,7 +476,8 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set3f(p, u.originEarth, origin_);
   set1f(p, u.exaggeration, K);
   set1f(p, u.west, scene_.longitude_seam());
-  set2f(p, u.valueRange, var.range_min, var.range_max);
+  const ColourRange range = colour_range(var, options_);
+  set2f(p, u.valueRange, range.min, range.max);
   set1f(p, u.sf, options_.sf);
   set1f(p, u.step, options_.step_m.value_or(K * scene_.min_interval() / options_.sf));
   set1f(p, u.dsRef, opacity_reference_length(K, scene_.depth_max()));

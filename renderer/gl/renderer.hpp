@@ -39,6 +39,7 @@ class Renderer {
 
   // Changes that need new programs or buffers are applied lazily by draw(); the variable is fixed.
   RenderOptions& options() { return options_; }
+  const RenderOptions& options() const { return options_; }
 
   // Draws one frame at width x height; returns the GPU time. Leaves the result in the framebuffer.
   double draw(const Camera& camera, int width, int height);

@@ -25,6 +25,7 @@
 #include "reference.hpp"
 #include "renderer.hpp"
 #include "scene_geometry.hpp"
+#include "view.hpp"
 
 namespace ocast::render {
 namespace {
@@ -170,6 +171,9 @@ struct Sweep {
   std::vector<SceneSpec> specs;
   std::vector<double> sfs, uniform_sfs, angle_pitches;
   std::vector<View> views;
+  std::vector<Tf> tfs = kTfs;
+  RenderOptions base;  // colour range, L, colormap, exaggeration, interpolation (defaults, or --view's)
+  std::string reference_key;  // "" or "_view" + a hash of the view: cached references follow the view
 };
 
 Sweep sweep_of(bool quick) {
@@ -217,6 +221,29 @@ std::vector<Config> configs_for(const Sweep& w, const SceneSpec& spec, const Vie
   }
   if (view.name == "oblique") configs.push_back({"uniform-fine", Sampling::uniform, 0, K * scene.min_interval() / 2});
   return configs;
+}
+
+// --view: the view's colour range, L, colormap, exaggeration, interpolation and opacity
+// correction become the sweep's base options; its transfer function is swept as "view" besides
+// the two built-in ones, and its camera's pitch and heading as a camera "view" (aimed, like the
+// others, at each scene's centre). Its method options are ignored: the sweep varies them.
+void apply_bench_view(const std::string& file, Sweep& w) {
+  const json v = read_view(file);
+  apply_view(v, file, w.base, [](const char*) { return false; });
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the document as parsed
+  for (const char c : v.dump()) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char key[32];
+  std::snprintf(key, sizeof key, "_view%016llx", static_cast<unsigned long long>(h));
+  w.reference_key = key;
+  if (v.contains("intervals")) w.tfs.push_back({"view", w.base.opacity});
+  if (v.contains("camera")) w.views.push_back({"view", w.base.camera->pitch, w.base.camera->heading});
+  w.base.opacity.clear();
+  w.base.camera.reset();
+  w.base.sampling = Sampling::adaptive;
+  w.base.sf = 4;
+  w.base.step_m.reset();
+  w.base.refine = true;
+  w.base.proxy = ProxyKind::minimal;
 }
 
 // The reference image of a view, cached as PNG + ocast-reference-stats under refs.
@@ -269,11 +296,11 @@ void measure_scene(const Sweep& w, const SceneSpec& spec, const fs::path& scenes
                    const fs::path& refs, const BenchOptions& o, int threads, std::vector<Row>& rows) {
   const fs::path manifest = prepare_scene(scenes_dir, src, spec);
   const Scene scene = load_scene(manifest);
-  RenderOptions base;
+  RenderOptions base = w.base;
   base.scene = manifest.string();
   base.terrain = false;
   base.globe = false;
-  base.legend = false;
+  base.legend = LegendPlace::off;
   base.width = o.width;
   base.height = o.height;
   Renderer gpu(scene, base);
@@ -284,7 +311,7 @@ void measure_scene(const Sweep& w, const SceneSpec& spec, const fs::path& scenes
       if (std::none_of(scene_views.begin(), scene_views.end(), [&](const View& v) { return v.pitch == p; }))
         scene_views.push_back({"pitch" + fmt(p), p, 20});
   for (const View& view : scene_views)
-    for (const Tf& tf : kTfs) {
+    for (const Tf& tf : w.tfs) {
       if (!spec.main && tf.name != "default") continue;
       base.opacity = tf.intervals;
       gpu.options().opacity = tf.intervals;
@@ -292,7 +319,7 @@ void measure_scene(const Sweep& w, const SceneSpec& spec, const fs::path& scenes
       cam.pitch = view.pitch;
       cam.heading = view.heading;
       ReferenceStats rst;
-      const Image ref_img = reference_image(refs, spec.name + "_" + view.name + "_" + tf.name, scene, base, cam, o, threads, rst);
+      const Image ref_img = reference_image(refs, spec.name + "_" + view.name + "_" + tf.name + w.reference_key, scene, base, cam, o, threads, rst);
       measure_view(gpu, configs_for(w, spec, view, scene, base.exaggeration), cam, ref_img, rst, spec, view, tf, layers, o, rows);
     }
 }
@@ -308,7 +335,7 @@ void write_csv(const fs::path& out, const std::vector<Row>& rows) {
   write_file(out / "bench.csv", csv);
 }
 
-void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::string& main, const std::string& gl,
+void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::string& main, const Sweep& w, const std::string& gl,
                   const BenchOptions& o) {
   auto is = [&](const std::string& scene, const std::string& view, const std::string& tf, const std::string& method) {
     return [=](const Row& r) { return r.scene == scene && r.view == view && r.tf == tf && r.method == method; };
@@ -317,7 +344,7 @@ void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::
   auto samples = [](const Row& r) { return r.samples_mean; };
   auto psnr = [](const Row& r) { return r.psnr; };
   const std::string size = std::to_string(o.width) + "x" + std::to_string(o.height);
-  for (const Tf& tf : kTfs) {
+  for (const Tf& tf : w.tfs) {
     std::vector<Curve> c1, c1b;
     for (const char* m : {"uniform", "paper", "adaptive", "adaptive-norefine"}) {
       c1.push_back({m, series(rows, is(main, "oblique", tf.name, m), frame, psnr)});
@@ -340,7 +367,7 @@ void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::
   chart(out, "2_fps_layers", "Frame rate against layer count, synthetic HYCOM, oblique, " + size + ", " + gl, "layers", "frames per second",
         c2, "set logscale y\n");
   std::vector<Curve> c3;
-  for (const Tf& tf : kTfs)
+  for (const Tf& tf : w.tfs)
     for (const char* m : {"uniform", "paper", "adaptive"})
       c3.push_back({std::string(m) + " sf 4, " + tf.name,
                     series(rows, [&, m](const Row& r) { return r.scene == main && r.tf == tf.name && r.method == m && r.sf == 4; },
@@ -348,7 +375,7 @@ void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::
   chart(out, "3_error_angle", main + ": accuracy against view angle (sf 4)", "camera pitch from the vertical (degrees)", "PSNR (dB)", c3);
   std::vector<Curve> c4;
   auto sfx = [](const Row& r) { return r.sf; };
-  for (const Tf& tf : kTfs) {
+  for (const Tf& tf : w.tfs) {
     c4.push_back({"opacity correction, " + tf.name, series(rows, is(main, "oblique", tf.name, "adaptive"), sfx, psnr)});
     c4.push_back({"no opacity correction, " + tf.name, series(rows, is(main, "oblique", tf.name, "adaptive-nocorrection"), sfx, psnr)});
   }
@@ -391,7 +418,7 @@ void write_summary(const fs::path& out, const std::vector<Row>& rows, const std:
      << " frame(s) after one warm-up.\n";
   json summary = document_head("ocast-bench-summary", "ocast-bench");
   summary.update({{"gl", gl_description}, {"width", o.width}, {"height", o.height}, {"equal_psnr", json::array()}, {"defaults", json::array()}});
-  for (const Tf& tf : kTfs)
+  for (const Tf& tf : w.tfs)
     for (double target : {40.0, 45.0, 50.0}) equal_psnr_rows(rows, main, w, tf, target, md, summary);
   md << "\n## Default settings (adaptive, sf 4, refinement and opacity correction on)\n\n| scene | view | tf | PSNR dB | SSIM | samples/ray | x Nyquist | ms |\n|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows)
@@ -415,7 +442,8 @@ void run_bench(const BenchOptions& o) {
   const fs::path out(o.out), scenes_dir = out / "scenes", src = scenes_dir / "src", refs = out / "references";
   fs::create_directories(refs);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const Sweep w = sweep_of(o.quick);
+  Sweep w = sweep_of(o.quick);
+  if (!o.view.empty()) apply_bench_view(o.view, w);
   std::cerr << "ocast-bench: preparing scenes in " << scenes_dir.string() << "\n";
   prepare_sources(src);
   auto ctx = GlContext::headless();
@@ -427,7 +455,7 @@ void run_bench(const BenchOptions& o) {
   std::string gl = ctx->description().substr(ctx->description().find('|') + 2);
   gl = gl.substr(0, gl.find(" |"));
   const std::string main = w.specs.front().name;
-  write_charts(out, rows, main, gl, o);
+  write_charts(out, rows, main, w, gl, o);
   write_summary(out, rows, main, w, ctx->description(), o);
 }
 

@@ -10,7 +10,7 @@
 namespace ocast::render {
 
 struct BenchOptions {
-  std::string out;
+  std::string out, view;  // view: an ocast-view file (see apply_bench_view)
   bool quick = false;
   int width = 320, height = 180, frames = 3, threads = 0;
 };

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height, "Image height (default 180; --quick 90)")->check(CLI::Range(18, 4096));
   app.add_option("--frames", o.frames, "Timed frames per configuration after one warm-up frame (default 3; --quick 1)")
       ->check(CLI::Range(1, 100));
+  app.add_option("--view", o.view, "Saved view JSON: its colour range, L, colormap, exaggeration and interpolation for every scene, "
+                                  "its transfer function and camera angles swept besides the built-in ones");
   app.add_option("--threads", o.threads, "Reference renderer threads (default: all cores)")->check(CLI::Range(0, 256));
   return ocast::cli_main(app, argc, argv, [&] {
     if (o.quick) {

@@ -19,17 +19,15 @@ int main(int argc, char** argv) {
   RenderOptions o;
   CliText text;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::string interp = "seabed";
   app.add_option("SCENE", o.scene, "Scene manifest")->required();
   app.add_option("--out", o.out, "Output PNG")->required();
   add_view_options(app, o, text);
-  app.add_option("--interp", interp, "seabed (default) or trilinear, as ocast-render")->check(CLI::IsMember({"seabed", "trilinear"}));
+  add_method_options(app, o, text, false);
   app.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 256));
   int substeps = 16;
   app.add_option("--substeps", substeps, "Sub-steps per local layer interval and per cell (default 16)")->check(CLI::Range(1, 4096));
   return ocast::cli_main(app, argc, argv, [&] {
-    finish_view_options(o, text);
-    o.interp = interp == "trilinear" ? Interp::trilinear : Interp::seabed;
+    finish_view_options(app, o, text);
     const Scene scene = load_scene(o.scene);
     Reference ref(scene, o);
     ref.set_substeps(substeps);
@@ -37,8 +35,8 @@ int main(int argc, char** argv) {
     if (o.camera) cam = *o.camera;
     else cam = default_camera(scene);
     ReferenceStats st;
-    Image img = ref.render(cam, o.width, o.height, threads, st);
-    if (o.legend) draw_legend(img, legend_info(ref.variable(), o, ref.nonlinear_L(), "reference: CPU double, 1/16 cell and layer sub-steps"));
+    const LegendInfo legend = legend_info(ref.variable(), o, ref.nonlinear_L(), "reference: CPU double, 1/16 cell and layer sub-steps");
+    const Image img = compose_figure(ref.render(cam, scene_width(o, o.width), o.height, threads, st), o, legend, scale_note(scene, o));
     if (!o.stats_json.empty()) write_reference_stats(o.stats_json, st, threads);
     write_png_rgba(o.out, img);
     std::cerr << "ocast-reference: wrote " << o.out << " (" << o.width << "x" << o.height << ", " << st.seconds << " s, "
