@@ -11,7 +11,8 @@ OUT ?= out
 LEVITUS := $(DATA)/levitus_climatology.cdf
 # The including Makefile's first rule, all, stays the default goal.
 .DEFAULT_GOAL := all
-RENDER = $(RBIN)/ocast-render $(OUT)/scene.json --stats-json $(basename $@).json --out $@
+# The legend goes right of the data, with round ticks; the scale note names region, depths and exaggeration.
+RENDER = $(RBIN)/ocast-render $(OUT)/scene.json --legend outside-right --scale-note --stats-json $(basename $@).json --out $@
 
 $(OUT)/.dir:
 	mkdir -p $(OUT) && touch $@

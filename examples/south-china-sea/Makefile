@@ -11,7 +11,7 @@ DEPTH := 300
 include $(HERE)/../levitus.mk
 
 FIGURES := fig11-temp-linear fig11-temp-nonlinear fig11-salt-linear fig11-salt-nonlinear \
-           fig12-temp-warm-pool fig12-temp-two-bands fig13-salt-middle fig13-salt-high \
+           fig12-temp-warm-pool fig12-temp-two-bands fig13-salt-middle fig13-salt-high fig13-salt-narrow-range \
            fig9-minimal-seabed fig9-shell-trilinear
 all: $(addprefix $(OUT)/,$(addsuffix .png,$(FIGURES))) $(OUT)/stats.md
 
@@ -34,6 +34,10 @@ $(OUT)/fig13-salt-middle.png: $(OUT)/scene.json
 	$(RENDER) --var SALT --opacity 0.4-0.7:0.3
 $(OUT)/fig13-salt-high.png: $(OUT)/scene.json
 	$(RENDER) --var SALT --opacity 0.95-1:1
+# Fig 13d: the salinity range narrowed to 33.8-34.8 psu (the 30th to 92nd percentiles) to show
+# the fresher shelf water against the basin; a saved view (camera, range, L, transfer function).
+$(OUT)/fig13-salt-narrow-range.png: $(OUT)/scene.json $(HERE)/salt-narrow.view.json
+	$(RENDER) --view $(HERE)/salt-narrow.view.json
 # Fig 9: minimal proxy with the seabed rule against the double shell with plain trilinear.
 CLOSE := 109,20,1100,330,55
 $(OUT)/fig9-minimal-seabed.png: $(OUT)/scene.json
@@ -43,6 +47,6 @@ $(OUT)/fig9-shell-trilinear.png: $(OUT)/scene.json
 
 # The README's picture (committed): make preview
 preview: $(OUT)/scene.json
-	$(RBIN)/ocast-render $< --var TEMP --camera 114,12,3300,350,38 --width 960 --height 540 --out $(HERE)/preview.png
+	$(RBIN)/ocast-render $< --var TEMP --camera 114,12,3300,350,38 --width 960 --height 540 --legend outside-right --title "South China Sea, Levitus annual mean" --scale-note --out $(HERE)/preview.png
 
 .PHONY: preview

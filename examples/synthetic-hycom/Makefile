@@ -43,9 +43,9 @@ $(OUT)/scene.json: $(addprefix $(OUT)/,$(DESCRIPTORS))
 
 # The benchmark's view: the whole region from above at 30 degrees, adaptive sampling, sf 4.
 $(OUT)/temperature.png: $(OUT)/scene.json
-	$(RBIN)/ocast-render $< --var water_temp --frames 3 --stats-json $(OUT)/temperature.render.json --out $@
+	$(RBIN)/ocast-render $< --var water_temp --legend outside-right --scale-note --frames 3 --stats-json $(OUT)/temperature.render.json --out $@
 $(OUT)/salinity.png: $(OUT)/scene.json
-	$(RBIN)/ocast-render $< --var salinity --frames 3 --stats-json $(OUT)/salinity.render.json --out $@
+	$(RBIN)/ocast-render $< --var salinity --legend outside-right --scale-note --frames 3 --stats-json $(OUT)/salinity.render.json --out $@
 
 clean:
 	rm -rf $(OUT)
