@@ -26,3 +26,19 @@ for r in get(method="adaptive", sf="4", tf="default"):
     assert float(r["nyquist_samples_per_ray"]) > 0, r
 print("bench.csv:", len(rows), "rows")
 PY
+# --view: its range applies to every scene (new reference keys), its transfer function and
+# camera angles are swept besides the built-in ones.
+cat > v.json <<'JSON'
+{"kind": "ocast-view", "format_version": "1.0.0", "camera": {"lon": 0, "lat": 0, "range_km": 1000, "heading": 40, "pitch": 60},
+ "range": [14, 30], "intervals": [{"from": 0.5, "to": 0.8, "alpha": 0.4}]}
+JSON
+mkdir -p viewed && ocast-bench --quick --out viewed --view v.json > viewed/summary.out 2>viewed/err.log
+[ "$(head -c 4 viewed/1_speed_accuracy_view.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "no chart for the view's transfer function"
+python3 - <<'PY'
+import csv
+rows = list(csv.DictReader(open("viewed/bench.csv")))
+pairs = {(r["view"], r["tf"]) for r in rows}
+assert ("oblique", "view") in pairs and ("view", "default") in pairs, sorted(pairs)
+print("bench --view:", len(rows), "rows, views and transfer functions", sorted(pairs))
+PY
+ls viewed/references | grep -q '_view[0-9a-f]\{16\}\.png$' || fail "references of a view are not keyed by it"

@@ -10,6 +10,15 @@ ocast-render "$S" --width 320 --height 180 --out headless.png
 d=$(ocast-test-imgdiff window.png headless.png 0)
 echo "window vs headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window draws a different image"
+# The view the window saves (what its v key writes) reproduces its frame headless, with the
+# legend outside the data.
+xvfb-run -a -s "-screen 0 640x480x24" ocast-render "$S" --window --exit-after 2 --width 400 --height 180 --legend outside-right \
+  --range 22,29 --save-view window.view.json --out window_fig.png 2>/dev/null
+ocast-test-validate window.view.json >/dev/null || fail "the window's view fails its schema"
+ocast-render "$S" --view window.view.json --out view_fig.png
+d=$(ocast-test-imgdiff window_fig.png view_fig.png 0)
+echo "window figure vs its saved view headless: $d"
+[ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the saved view does not reproduce the window's figure"
 # No display: a clear error, not a crash.
 expect_fail 10 "no OpenGL 4.5 context: glfwInit failed" w.png -- env -u DISPLAY -u WAYLAND_DISPLAY ocast-render "$S" --window --out w.png
 
