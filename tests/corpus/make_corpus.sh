@@ -64,6 +64,12 @@ feature '{"type":"Polygon","coordinates":[[[110,10],[112,10],[114,10],[110,10]]]
 feature '{"type":"Polygon","coordinates":[[[110,10],[112,12],[112,10],[110,12],[110,10]]]}' > self_intersecting.geojson
 feature '{"type":"Polygon","coordinates":[[[110,10],[112,10],[112,10],[112,12],[110,12],[110,12],[110,10]]]}' > duplicate_points.geojson
 feature '{"type":"Polygon","coordinates":[[[100,0],[130,0],[130,20],[100,20],[100,0]]]}' > all_land.geojson
+# Two features: an island and a degenerate 4-point islet (zero area), as in GMT's DCW.
+features() { printf '{"type":"FeatureCollection","features":[%s]}\n' "$1"; }
+f() { printf '{"type":"Feature","properties":{},"geometry":%s}' "$1"; }
+features "$(f '{"type":"Polygon","coordinates":[[[108,8],[111,8],[111,11],[108,11],[108,8]]]}'),$(f '{"type":"Polygon","coordinates":[[[112,12],[113,12],[114,12],[112,12]]]}')" > islet.geojson
+# The island as a closed LineString (GMT -M) with a lake ring inside it, and an open line (a coast clipped at the edge).
+features "$(f '{"type":"LineString","coordinates":[[108,8],[111,8],[111,11],[108,11],[108,8]]}'),$(f '{"type":"LineString","coordinates":[[109,9],[110,9],[110,10],[109,10],[109,9]]}'),$(f '{"type":"LineString","coordinates":[[112,5],[114,7],[112,9]]}')" > lines.geojson
 
 # --- Descriptors and manifests ---
 ocast-pack "$S/roms.nc" --var temp --out t.png 2>/dev/null

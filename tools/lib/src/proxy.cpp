@@ -185,45 +185,61 @@ struct Land {
   EPolygonSet set;
   std::vector<EPolygonWithHoles> pieces;  // joined at once: one aggregated sweep, not one per polygon
   std::vector<std::unique_ptr<OGRGeometry>> parts;  // clipped, valid, in the frame (for the checks)
-  std::size_t features = 0, polygons = 0, repaired = 0, dropped = 0;
+  std::size_t features = 0, polygons = 0, repaired = 0, usable = 0;
+  std::vector<std::string> dropped;       // zero-area polygons near the region, by name
+  std::size_t closed_lines = 0;           // closed LineStrings used as rings
+  std::vector<std::string> open_lines;    // open LineStrings skipped, by name
+  double open_lines_area_deg2 = 0;        // the land they would bound in the region, closed
 };
 
-void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, const std::string& what, bool only_part) {
+// The geometry shifted by `shift` degrees of longitude.
+std::unique_ptr<OGRGeometry> shifted(const OGRGeometry& g, double shift) {
+  std::unique_ptr<OGRGeometry> c(g.clone());
+  if (shift == 0) return c;
+  OGRPolygon* p = c->toPolygon();
+  for (int r = -1; r < p->getNumInteriorRings(); ++r) {
+    OGRLinearRing* ring = r < 0 ? p->getExteriorRing() : p->getInteriorRing(r);
+    for (int k = 0; k < ring->getNumPoints(); ++k) ring->setPoint(k, ring->getX(k) + shift, ring->getY(k));
+  }
+  return c;
+}
+
+// Longitude shifts (-360, 0, 360) under which the envelope env meets the frame's.
+std::vector<double> frame_shifts(const OGREnvelope& env, const OGRPolygon& frame) {
+  OGREnvelope f;
+  frame.getEnvelope(&f);
+  std::vector<double> out;
+  for (double shift : {-360.0, 0.0, 360.0})
+    if (!(env.MaxX + shift < f.MinX || env.MinX + shift > f.MaxX || env.MaxY < f.MinY || env.MinY > f.MaxY)) out.push_back(shift);
+  return out;
+}
+
+void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, const std::string& what) {
   const OGRLinearRing* ext = poly.getExteriorRing();
   if (!ext || ext->getNumPoints() == 0) return;
-  OGREnvelope env, fenv;
+  OGREnvelope env;
   poly.getEnvelope(&env);
-  frame.getEnvelope(&fenv);
-  for (double shift : {-360.0, 0.0, 360.0}) {
-    if (env.MaxX + shift < fenv.MinX || env.MinX + shift > fenv.MaxX || env.MaxY < fenv.MinY || env.MinY > fenv.MaxY)
-      continue;
+  const std::vector<double> shifts = frame_shifts(env, frame);
+  if (shifts.empty()) ++land.usable;  // elsewhere on the globe: valid land, not this region's
+  for (double shift : shifts) {
     for (int r = -1; r < poly.getNumInteriorRings(); ++r) {
       const OGRLinearRing* ring = r < 0 ? ext : poly.getInteriorRing(r);
       if (ring->getNumPoints() < 4 || !ring->get_IsClosed())
         throw Error(Exit::geometry, what + ": " + (r < 0 ? std::string("exterior ring") : "interior ring " + std::to_string(r)) + " is not closed (" +
                                         std::to_string(ring->getNumPoints()) + " points)");
     }
-    std::unique_ptr<OGRGeometry> g(poly.clone());
-    if (shift != 0) {
-      OGRPolygon* p = g->toPolygon();
-      for (int r = -1; r < p->getNumInteriorRings(); ++r) {
-        OGRLinearRing* ring = r < 0 ? p->getExteriorRing() : p->getInteriorRing(r);
-        for (int k = 0; k < ring->getNumPoints(); ++k) ring->setPoint(k, ring->getX(k) + shift, ring->getY(k));
-      }
-    }
+    std::unique_ptr<OGRGeometry> g = shifted(poly, shift);
     if (!g->IsValid()) {
       std::unique_ptr<OGRGeometry> fixed(g->MakeValid());
       if (!fixed) throw Error(Exit::geometry, what + ": invalid polygon that GEOS cannot repair");
       g = std::move(fixed);
       ++land.repaired;
     }
-    if (OGR_G_Area(OGRGeometry::ToHandle(g.get())) == 0) {
-      // A degenerate sliver inside a multipolygon holds no land: dropped and counted. As the
-      // whole feature it is bad input.
-      if (only_part) throw Error(Exit::geometry, what + ": exterior ring has zero area");
-      ++land.dropped;
+    if (OGR_G_Area(OGRGeometry::ToHandle(g.get())) == 0) {  // a degenerate islet or sliver holds no land
+      land.dropped.push_back(what);
       return;
     }
+    ++land.usable;
     std::unique_ptr<OGRGeometry> clipped(g->Intersection(&frame));
     if (!clipped) throw Error(Exit::geometry, what + ": clipping to the region failed");
     std::vector<const OGRPolygon*> polys;
@@ -250,6 +266,82 @@ void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, co
   }
 }
 
+// The polygons and line strings of a feature's geometry (through multi-geometries and collections).
+void collect_parts(const OGRGeometry* g, std::vector<const OGRPolygon*>& polys, std::vector<const OGRLineString*>& lines) {
+  const auto t = wkbFlatten(g->getGeometryType());
+  if (t == wkbPolygon) polys.push_back(g->toPolygon());
+  else if (t == wkbLineString) lines.push_back(g->toLineString());
+  else if (t == wkbMultiPolygon || t == wkbMultiLineString || t == wkbGeometryCollection)
+    for (const OGRGeometry* c : *g->toGeometryCollection()) collect_parts(c, polys, lines);
+}
+
+// The land an open line would bound in the region if it were closed (square degrees).
+double area_if_closed(const OGRLineString& line, const OGRPolygon& frame) {
+  OGRLinearRing ring;
+  ring.addSubLineString(&line);
+  ring.closeRings();
+  if (ring.getNumPoints() < 4) return 0;
+  OGRPolygon poly;
+  poly.addRing(&ring);
+  OGREnvelope env;
+  poly.getEnvelope(&env);
+  double area = 0;
+  for (double shift : frame_shifts(env, frame)) {
+    std::unique_ptr<OGRGeometry> g = shifted(poly, shift);
+    if (!g->IsValid()) g.reset(g->MakeValid());
+    if (!g) continue;
+    std::unique_ptr<OGRGeometry> in(g->Intersection(&frame));
+    if (in) area += OGR_G_Area(OGRGeometry::ToHandle(in.get()));
+  }
+  return area;
+}
+
+// Closed line strings near the region (GMT's -M output, coastlines stored as lines) become rings,
+// organized into polygons by containment (a ring inside another is its hole); open ones are
+// counted and named, with the land they would bound if closed.
+void add_line_rings(Land& land, const std::vector<std::pair<const OGRLineString*, std::string>>& lines, const OGRPolygon& frame,
+                    const std::string& what) {
+  std::vector<OGRGeometry*> rings;
+  for (const auto& [line, name] : lines) {
+    if (line->getNumPoints() >= 4 && line->get_IsClosed()) {
+      OGREnvelope env;
+      line->getEnvelope(&env);
+      ++land.closed_lines;
+      if (frame_shifts(env, frame).empty()) {
+        ++land.usable;
+        continue;
+      }
+      auto* poly = new OGRPolygon;
+      OGRLinearRing ring;
+      ring.addSubLineString(line);
+      poly->addRing(&ring);
+      rings.push_back(poly);
+    } else if (line->getNumPoints() > 0) {
+      land.open_lines.push_back(name);
+      land.open_lines_area_deg2 += area_if_closed(*line, frame);
+    }
+  }
+  if (rings.empty()) return;
+  int valid = 0;
+  std::unique_ptr<OGRGeometry> organized(OGRGeometryFactory::organizePolygons(rings.data(), static_cast<int>(rings.size()), &valid, nullptr));
+  std::vector<const OGRPolygon*> polys;
+  std::vector<const OGRLineString*> none;
+  collect_parts(organized.get(), polys, none);
+  for (std::size_t k = 0; k < polys.size(); ++k) add_polygon(land, *polys[k], frame, what + " ring polygon " + std::to_string(k));
+}
+
+std::string names(const std::vector<std::string>& list, std::size_t shown = 3) {
+  std::string s;
+  for (std::size_t i = 0; i < std::min(shown, list.size()); ++i) s += (i ? "; " : "") + list[i];
+  if (list.size() > shown) s += "; and " + std::to_string(list.size() - shown) + " more";
+  return s;
+}
+
+// At most the first 20 names, for the descriptor (the count is beside it).
+json first_names(const std::vector<std::string>& list) {
+  return json(std::vector<std::string>(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(20, list.size()))));
+}
+
 Land load_land(const std::string& file, const OGRPolygon& frame) {
   GDALAllRegister();
   CPLSetErrorHandler(CPLQuietErrorHandler);
@@ -263,26 +355,36 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
   std::size_t polygon_features = 0;
   for (OGRLayer* layer : ds->GetLayers()) {
     layer->ResetReading();
+    std::vector<std::pair<const OGRLineString*, std::string>> lines;
+    std::vector<OGRFeatureUniquePtr> line_features;  // own the lines until they are used
     for (auto& feature : *layer) {
       ++land.features;
       const OGRGeometry* g = feature->GetGeometryRef();
       if (!g || g->IsEmpty()) continue;
       const std::string what = file + ": layer '" + layer->GetName() + "' feature " + std::to_string(feature->GetFID());
-      auto t = wkbFlatten(g->getGeometryType());
       std::vector<const OGRPolygon*> polys;
-      if (t == wkbPolygon) polys.push_back(g->toPolygon());
-      else if (t == wkbMultiPolygon)
-        for (const OGRGeometry* c : *g->toMultiPolygon()) polys.push_back(c->toPolygon());
-      else if (t == wkbGeometryCollection)
-        for (const OGRGeometry* c : *g->toGeometryCollection())
-          if (wkbFlatten(c->getGeometryType()) == wkbPolygon) polys.push_back(c->toPolygon());
+      std::vector<const OGRLineString*> feature_lines;
+      collect_parts(g, polys, feature_lines);
       if (!polys.empty()) ++polygon_features;
-      for (std::size_t k = 0; k < polys.size(); ++k)
-        add_polygon(land, *polys[k], frame, what + (polys.size() > 1 ? " part " + std::to_string(k) : ""), polys.size() == 1);
+      for (std::size_t k = 0; k < polys.size(); ++k) add_polygon(land, *polys[k], frame, what + (polys.size() > 1 ? " part " + std::to_string(k) : ""));
+      for (std::size_t k = 0; k < feature_lines.size(); ++k)
+        lines.emplace_back(feature_lines[k], what + (feature_lines.size() > 1 ? " line " + std::to_string(k) : ""));
+      if (!feature_lines.empty()) line_features.push_back(std::move(feature));
     }
+    add_line_rings(land, lines, frame, file + ": layer '" + layer->GetName() + "' closed LineStrings,");
   }
   if (land.features == 0) throw Error(Exit::input, file + ": no features (empty vector file)");
-  if (polygon_features == 0) throw Error(Exit::input, file + ": no polygon features (land must be polygons)");
+  if (polygon_features == 0 && land.closed_lines == 0)
+    throw Error(Exit::input, file + ": no polygon features (land must be polygons or closed LineStrings" +
+                                 (land.open_lines.empty() ? std::string(")") : "; " + std::to_string(land.open_lines.size()) + " open LineString(s))"));
+  if (land.usable == 0)
+    throw Error(Exit::geometry, file + ": no polygon with an area (" + std::to_string(land.dropped.size()) + " zero-area: " + names(land.dropped) + ")");
+  if (!land.open_lines.empty()) {
+    char area[64];
+    std::snprintf(area, sizeof area, "%.4g", land.open_lines_area_deg2);
+    std::cerr << "ocast-proxy: warning: " << land.open_lines.size() << " open LineString(s) skipped (" << names(land.open_lines)
+              << "): about " << area << " square degrees of land in the region if they were closed; close them (e.g. ogr2ogr -nlt POLYGON) or use polygons\n";
+  }
   land.set.join(land.pieces.begin(), land.pieces.end());
   return land;
 }
@@ -626,13 +728,17 @@ json run_proxy(const ProxyOptions& o) {
        {{"features", land.features},
         {"polygons", land.polygons},
         {"repaired", land.repaired},
-        {"dropped_zero_area", land.dropped}}},
+        {"dropped_zero_area", land.dropped.size()},
+        {"dropped_zero_area_names", first_names(land.dropped)},
+        {"closed_lines", land.closed_lines},
+        {"open_lines", {{"count", land.open_lines.size()}, {"names", first_names(land.open_lines)}, {"area_deg2_if_closed", land.open_lines_area_deg2}}}}},
   });
   commit_with_descriptor(file, d, "ocast-proxy");
   std::cerr << "ocast-proxy: wrote " << o.out << " (" << mesh.triangles() << " triangles, " << mesh.vertices()
             << " vertices; footprint " << m.area / 1e6 << " km2; volume " << m.volume / m.shell_volume
-            << " of the double shell; " << land.repaired << " polygon(s) repaired, " << land.dropped
-            << " zero-area part(s) dropped)\n";
+            << " of the double shell; " << land.repaired << " polygon(s) repaired, " << land.dropped.size()
+            << " zero-area polygon(s) dropped" << (land.dropped.empty() ? "" : " (" + names(land.dropped) + ")") << ", "
+            << land.closed_lines << " closed LineString(s) used as rings, " << land.open_lines.size() << " open LineString(s) skipped)\n";
   return d;
 }
 
