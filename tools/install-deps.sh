@@ -18,6 +18,7 @@ PKGS=(
   glslang-tools xvfb xauth gnuplot-nox universal-ctags
   clang-14 libclang-rt-14-dev
   ferret-datasets
+  gmt gmt-dcw gmt-gshhg-low
   python3
 )
 

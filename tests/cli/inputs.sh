@@ -63,6 +63,31 @@ for f, w, s, e, n in (("e5.png.json", 98.8, -9, 130, 28), ("fiji.png.json", 175,
     print(f, "covers", round(x0, 4), "..", round(x1, 4), "E,", round(y[0], 4), "..", round(y[1], 4), "N")
 PY
 
+# GMT's coastlines as users get them (gmt-dcw, gmt-gshhg-low): DCW country outlines of Malaysia
+# and Brunei written with -M are closed LineStrings, and give the land of the same outlines
+# closed into polygons by ogr2ogr; GSHHG's crude shoreline, cut into open pieces at its bins,
+# warns about the open ones and keeps the closed ones.
+command -v gmt >/dev/null || fail "gmt not found (tools/install-deps.sh installs gmt, gmt-dcw, gmt-gshhg-low)"
+gmt coast -R109/120/0/8 -EMY,BN -M > dcw.txt
+n=$(python3 "$OCAST_TESTS/cli/gmt_segments.py" dcw.txt dcw_lines.geojson)
+ogr2ogr -f GeoJSON -nlt MULTIPOLYGON dcw_poly.geojson dcw_lines.geojson
+ocast-proxy --land dcw_lines.geojson --region 109,0,120,8 --depth-max 200 --tolerance 1000 --out dcw_lines.ply 2>/dev/null
+ocast-proxy --land dcw_poly.geojson --region 109,0,120,8 --depth-max 200 --tolerance 1000 --out dcw_poly.ply 2>/dev/null
+python3 - dcw_lines.ply.json dcw_poly.ply.json "$n" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["land"]["closed_lines"] == int(sys.argv[3]) > 0, (a["land"], sys.argv[3])
+fa, fb = a["footprint_area_km2"], b["footprint_area_km2"]
+assert abs(fa - fb) <= 1e-5 * fb, (fa, fb)
+print(f"ok: DCW MY+BN: {sys.argv[3]} closed LineStrings, footprint {fa:.0f} km2 against {fb:.0f} km2 from polygons")
+PY
+gmt coast -R109/120/0/8 -W1 -M -Dc > gshhg.txt
+python3 "$OCAST_TESTS/cli/gmt_segments.py" gshhg.txt gshhg.geojson >/dev/null
+ocast-proxy --land gshhg.geojson --region 109,0,120,8 --depth-max 200 --tolerance 1000 --out gshhg.ply 2> gshhg.err
+grep -q "open LineString(s) skipped" gshhg.err || fail "GSHHG crude: no warning about its open pieces: $(cat gshhg.err)"
+[ "$(json_get gshhg.ply.json 'd["land"]["closed_lines"] > 0 and d["land"]["open_lines"]["count"] > 0')" = True ] || fail "GSHHG crude: $(json_get gshhg.ply.json 'd["land"]')"
+echo "ok: GSHHG crude: $(json_get gshhg.ply.json 'd["land"]["closed_lines"]') closed, $(json_get gshhg.ply.json 'd["land"]["open_lines"]["count"]') open pieces"
+
 # A volume wider than the GL's largest 3D texture: the limit and the sizes are named.
 ocast-pack "$OCAST_ETOPO5" --var ROSE --region 0,0,180,1 --out wide.png
 ocast-synth --kind probe --out probe.nc

@@ -42,26 +42,29 @@ ocast-test-proxy fiji.ply.json "$NE"
 ocast-proxy --land "$L" --region 112,10,116,14 --depth-max 200 --out sea.ply
 ocast-test-proxy sea.ply.json "$L"
 [ "$(json_get sea.ply.json 'd["land"]["polygons"]')" = 0 ] || fail "no land expected"
-# Coastlines as GMT -M writes them (closed LineStrings; a ring inside another is a lake) give
-# the mesh of the same land as polygons; an open line is skipped with a warning that names it
-# and the land it leaves out; a zero-area islet beside an island is dropped and named, and
-# changes nothing.
+# Coastlines as GMT -M writes them (closed LineStrings) give the mesh of the same land as
+# polygons, a ring inside another (a lake) being land too; an open line is skipped with a warning
+# that names it and the land it leaves out; a zero-area islet beside an island (with a lake, as
+# a polygon hole) is dropped and named, and changes nothing.
 fc() { printf '{"type":"FeatureCollection","features":[%s]}\n' "$1"; }
 ft() { printf '{"type":"Feature","properties":{},"geometry":%s}' "$1"; }
 island='[[108,8],[111,8],[111,11],[108,11],[108,8]]' lake='[[109,9],[110,9],[110,10],[109,10],[109,9]]'
-fc "$(ft "{\"type\":\"Polygon\",\"coordinates\":[$island,$lake]}")" > poly.geojson
+fc "$(ft "{\"type\":\"Polygon\",\"coordinates\":[$island]}")" > poly.geojson
+fc "$(ft "{\"type\":\"Polygon\",\"coordinates\":[$island,$lake]}")" > poly_lake.geojson
 fc "$(ft "{\"type\":\"LineString\",\"coordinates\":$island}"),$(ft "{\"type\":\"LineString\",\"coordinates\":$lake}"),$(ft '{"type":"LineString","coordinates":[[112,5],[114,7],[112,9]]}')" > lines.geojson
 fc "$(ft "{\"type\":\"Polygon\",\"coordinates\":[$island,$lake]}"),$(ft '{"type":"Polygon","coordinates":[[[112,12],[113,12],[114,12],[112,12]]]}')" > islet.geojson
 ocast-proxy --land poly.geojson --region 105,5,115,15 --depth-max 100 --out poly.ply 2>/dev/null
 ocast-proxy --land lines.geojson --region 105,5,115,15 --depth-max 100 --out lines.ply 2>lines.err
 ocast-proxy --land islet.geojson --region 105,5,115,15 --depth-max 100 --out islet.ply 2>/dev/null
+ocast-proxy --land poly_lake.geojson --region 105,5,115,15 --depth-max 100 --out poly_lake.ply 2>/dev/null
 cmp -s poly.ply lines.ply || fail "closed LineStrings do not give the polygons' mesh"
-cmp -s poly.ply islet.ply || fail "a zero-area islet changed the mesh"
+cmp -s poly_lake.ply islet.ply || fail "a zero-area islet changed the mesh"
+! cmp -s poly.ply poly_lake.ply || fail "a polygon's hole (a lake) should be water"
 grep -q "warning: 1 open LineString(s) skipped (lines.geojson: layer 'lines' feature 2): about 4 square degrees" lines.err || fail "open line warning: $(cat lines.err)"
 [ "$(json_get lines.ply.json '(d["land"]["closed_lines"], d["land"]["open_lines"]["count"], d["land"]["open_lines"]["area_deg2_if_closed"])')" = "(2, 1, 4.0)" ] \
   || fail "lines: $(json_get lines.ply.json 'd["land"]')"
 [ "$(json_get islet.ply.json 'd["land"]["dropped_zero_area_names"]')" = "[\"islet.geojson: layer 'islet' feature 1\"]" ] || fail "islet: $(json_get islet.ply.json 'd["land"]')"
-echo "ok: closed LineStrings as rings (lake as hole), open line warned, zero-area islet dropped and named"
+echo "ok: closed LineStrings as land rings, open line warned, zero-area islet dropped and named"
 # Deterministic.
 ocast-proxy --land "$L" --region 98.8,-9,130,28 --pack t.png.json --dem dem.png.json --out scs2.ply 2>/dev/null
 cmp scs.ply scs2.ply && cmp scs.ply.json <(sed 's/scs2.ply/scs.ply/' scs2.ply.json) || fail "not deterministic"

@@ -296,38 +296,24 @@ double area_if_closed(const OGRLineString& line, const OGRPolygon& frame) {
   return area;
 }
 
-// Closed line strings near the region (GMT's -M output, coastlines stored as lines) become rings,
-// organized into polygons by containment (a ring inside another is its hole); open ones are
-// counted and named, with the land they would bound if closed.
-void add_line_rings(Land& land, const std::vector<std::pair<const OGRLineString*, std::string>>& lines, const OGRPolygon& frame,
-                    const std::string& what) {
-  std::vector<OGRGeometry*> rings;
+// Closed line strings (GMT's -M output, coastlines stored as lines) become land rings, each of
+// them land: a ring inside another (a lake, an island in it, an enclave) is land too, since the
+// ocean volume has no water there. Open ones are counted and named, with the land they would
+// bound in the region if closed.
+void add_line_rings(Land& land, const std::vector<std::pair<const OGRLineString*, std::string>>& lines, const OGRPolygon& frame) {
   for (const auto& [line, name] : lines) {
     if (line->getNumPoints() >= 4 && line->get_IsClosed()) {
-      OGREnvelope env;
-      line->getEnvelope(&env);
       ++land.closed_lines;
-      if (frame_shifts(env, frame).empty()) {
-        ++land.usable;
-        continue;
-      }
-      auto* poly = new OGRPolygon;
+      OGRPolygon poly;
       OGRLinearRing ring;
       ring.addSubLineString(line);
-      poly->addRing(&ring);
-      rings.push_back(poly);
+      poly.addRing(&ring);
+      add_polygon(land, poly, frame, name);
     } else if (line->getNumPoints() > 0) {
       land.open_lines.push_back(name);
       land.open_lines_area_deg2 += area_if_closed(*line, frame);
     }
   }
-  if (rings.empty()) return;
-  int valid = 0;
-  std::unique_ptr<OGRGeometry> organized(OGRGeometryFactory::organizePolygons(rings.data(), static_cast<int>(rings.size()), &valid, nullptr));
-  std::vector<const OGRPolygon*> polys;
-  std::vector<const OGRLineString*> none;
-  collect_parts(organized.get(), polys, none);
-  for (std::size_t k = 0; k < polys.size(); ++k) add_polygon(land, *polys[k], frame, what + " ring polygon " + std::to_string(k));
 }
 
 std::string names(const std::vector<std::string>& list, std::size_t shown = 3) {
@@ -355,8 +341,7 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
   std::size_t polygon_features = 0;
   for (OGRLayer* layer : ds->GetLayers()) {
     layer->ResetReading();
-    std::vector<std::pair<const OGRLineString*, std::string>> lines;
-    std::vector<OGRFeatureUniquePtr> line_features;  // own the lines until they are used
+    std::vector<std::pair<const OGRLineString*, std::string>> lines;  // of the current feature
     for (auto& feature : *layer) {
       ++land.features;
       const OGRGeometry* g = feature->GetGeometryRef();
@@ -369,9 +354,9 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
       for (std::size_t k = 0; k < polys.size(); ++k) add_polygon(land, *polys[k], frame, what + (polys.size() > 1 ? " part " + std::to_string(k) : ""));
       for (std::size_t k = 0; k < feature_lines.size(); ++k)
         lines.emplace_back(feature_lines[k], what + (feature_lines.size() > 1 ? " line " + std::to_string(k) : ""));
-      if (!feature_lines.empty()) line_features.push_back(std::move(feature));
+      add_line_rings(land, lines, frame);
+      lines.clear();
     }
-    add_line_rings(land, lines, frame, file + ": layer '" + layer->GetName() + "' closed LineStrings,");
   }
   if (land.features == 0) throw Error(Exit::input, file + ": no features (empty vector file)");
   if (polygon_features == 0 && land.closed_lines == 0)
