@@ -15,7 +15,7 @@ PKGS=(
   libcli11-dev nlohmann-json3-dev libvalijson-dev
   libssl-dev
   libgtest-dev
-  glslang-tools xvfb xauth gnuplot-nox universal-ctags
+  glslang-tools xvfb xauth gnuplot-nox universal-ctags time
   clang-14 libclang-rt-14-dev
   ferret-datasets
   gmt gmt-dcw gmt-gshhg-low

@@ -36,6 +36,18 @@ ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --tolerance
 ocast-proxy --land "$NE" --region 98.8,-9,130,28 --depth-max 300 --out ne_scs.ply
 ocast-test-proxy ne_scs.ply.json "$NE"
 [ "$(json_get ne_scs.ply.json 'd["land"]["repaired"] >= 1')" = True ] || fail "expected repaired polygons"
+# Regions where the mesher crashed in star_hole (100,-10,170,50) or split encroached edges
+# without end, past 4 GB in a minute (165,-10,-170,30, across the antimeridian), before the
+# footprint's vertices were snapped to a 1e-7 degree grid: each now finishes in seconds.
+for r in 100,-10,170,50 165,-10,-170,30; do
+  rc=0
+  /usr/bin/time -f "%e s %M KB" -o time.txt timeout 120 ocast-proxy --land "$NE" --region $r --depth-max 100 --out big.ply 2>/dev/null || rc=$?
+  [ "$rc" -eq 0 ] || fail "ocast-proxy --region $r: exit $rc (139: crashed, 124: still running after 120 s)"
+  ocast-test-proxy big.ply.json "$NE" >/dev/null
+  kb=$(awk '{print $3}' time.txt)
+  [ "$kb" -lt $((3 * 1024 * 1024)) ] || fail "ocast-proxy --region $r: peak memory $kb KB above 3 GB"
+  echo "ok: --region $r: $(cat time.txt), $(json_get big.ply.json 'd["mesh"]["triangles"]') triangles"
+done
 # Across the antimeridian (Fiji), and a region without land.
 ocast-proxy --land "$NE" --region 175,-25,-175,-10 --depth-max 500 --out fiji.ply
 ocast-test-proxy fiji.ply.json "$NE"

@@ -86,7 +86,7 @@ class SagittaCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
    public:
     Is_bad(double tol, double radius) : tol_(tol), radius_(radius) {}
     CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
-      return q.ratio > 1 ? CGAL::Mesh_2::IMPERATIVELY_BAD : CGAL::Mesh_2::NOT_BAD;
+      return q.ratio > 1 ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
     }
     CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& f, Quality& q) const {
       q.ratio = sagitta(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), radius_) / tol_;
@@ -467,6 +467,14 @@ EPolygonSet data_outline(const DataGrid& g, const Region& rg) {
   return data;
 }
 
+// An exact footprint vertex on a grid of 1e-7 degrees (about 1 cm): vertices nearer than that
+// become one, so that rounding leaves no constraint a few ulps from another vertex, where the
+// inexact mesher split encroached edges without end or failed in star_hole.
+IPoint snapped(const EK::Point_2& p) {
+  constexpr double grid = 1e7;
+  return IPoint(std::round(CGAL::to_double(p.x()) * grid) / grid, std::round(CGAL::to_double(p.y()) * grid) / grid);
+}
+
 // Constrained Delaunay refinement of the footprint until every triangle's sagitta is within tolerance.
 void triangulate(CDT& cdt, const EPolygonSet& footprint, double tolerance) {
   std::vector<EPolygonWithHoles> pwhs;
@@ -474,7 +482,7 @@ void triangulate(CDT& cdt, const EPolygonSet& footprint, double tolerance) {
   auto insert_ring = [&](const EPolygon& ring) {
     std::vector<CDT::Vertex_handle> vs;
     for (auto it = ring.vertices_begin(); it != ring.vertices_end(); ++it)
-      vs.push_back(cdt.insert(IPoint(CGAL::to_double(it->x()), CGAL::to_double(it->y()))));
+      vs.push_back(cdt.insert(snapped(*it)));
     for (std::size_t k = 0; k < vs.size(); ++k)
       if (vs[k] != vs[(k + 1) % vs.size()]) cdt.insert_constraint(vs[k], vs[(k + 1) % vs.size()]);
   };
