@@ -38,6 +38,22 @@ install_world_atlas() {
   echo "install-deps: world-atlas $WORLD_ATLAS_VERSION in $WORLD_ATLAS_DIR"
 }
 
+# Khronos' glTF validator (npm package gltf-validator, the official validator compiled to JS; no
+# dependencies), for the tests of ocast-proxy's .glb output: /usr/local/share/oceancast/gltf-validator.
+GLTF_VALIDATOR_VERSION=2.0.0-dev.3.10
+GLTF_VALIDATOR_DIR=/usr/local/share/oceancast/gltf-validator
+install_gltf_validator() {
+  [ -f "$GLTF_VALIDATOR_DIR/package.json" ] && grep -q "\"$GLTF_VALIDATOR_VERSION\"" "$GLTF_VALIDATOR_DIR/package.json" && return 0
+  local tmp
+  tmp=$(mktemp -d)
+  (cd "$tmp" && npm pack --silent "gltf-validator@$GLTF_VALIDATOR_VERSION" >/dev/null && tar xzf "gltf-validator-$GLTF_VALIDATOR_VERSION.tgz")
+  $SUDO rm -rf "$GLTF_VALIDATOR_DIR"
+  $SUDO mkdir -p "$(dirname "$GLTF_VALIDATOR_DIR")"
+  $SUDO cp -r "$tmp/package" "$GLTF_VALIDATOR_DIR"
+  rm -rf "$tmp"
+  echo "install-deps: gltf-validator $GLTF_VALIDATOR_VERSION in $GLTF_VALIDATOR_DIR"
+}
+
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -54,3 +70,4 @@ else
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 install_world_atlas
+install_gltf_validator

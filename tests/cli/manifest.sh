@@ -11,6 +11,9 @@ ocast-proxy --land "$SYNTH/land.geojson" --region 98.8,-9,130,28 --pack tex/t.pn
 ocast-manifest tex/t.png.json tex/s.png.json tex/d.png.json tex/dem.png.json tex/t.stats.json tex/proxy.ply.json --out scene.json
 ocast-test-validate scene.json
 [ "$(json_get scene.json 'd["proxy"]["mesh"]["path"]')" = tex/proxy.ply ] || fail "proxy mesh path"
+# A .glb proxy is for other viewers: a scene takes the PLY.
+ocast-proxy --land "$SYNTH/land.geojson" --region 98.8,-9,130,28 --pack tex/t.png.json --dem tex/dem.png.json --out tex/proxy.glb 2>/dev/null
+expect_fail 8 "tex/proxy.glb.json: mesh.format: gltf-binary is for other viewers; a scene takes the PLY proxy" scene_glb.json -- ocast-manifest tex/t.png.json tex/d.png.json tex/proxy.glb.json --out scene_glb.json
 ocast-proxy --land "$SYNTH/land.geojson" --region 100,0,120,20 --depth-max 300 --out tex/proxy_other.ply
 expect_fail 8 "tex/proxy_other.ply.json: region: the proxy's region 100,0,120,20 does not hold the data cells of tex/t.png.json" scene9.json -- ocast-manifest tex/t.png.json tex/d.png.json tex/proxy_other.ply.json --out scene9.json
 [ "$(json_get scene.json 'd["variables"][0]["pack"]["texture"]["path"], d["dem"]["texture"]["path"]')" = "('tex/t.png', 'tex/dem.png')" ] || fail "paths relative to the manifest"

@@ -77,6 +77,43 @@ grep -q "warning: 1 open LineString(s) skipped (lines.geojson: layer 'lines' fea
   || fail "lines: $(json_get lines.ply.json 'd["land"]')"
 [ "$(json_get islet.ply.json 'd["land"]["dropped_zero_area_names"]')" = "[\"islet.geojson: layer 'islet' feature 1\"]" ] || fail "islet: $(json_get islet.ply.json 'd["land"]')"
 echo "ok: closed LineStrings as land rings, open line warned, zero-area islet dropped and named"
+# glTF 2.0 binary when the name says .glb: the official validator finds no error or warning, and
+# its positions taken back to the Earth (through extras.ocast.enu_to_ecef) are the PLY's
+# vertices within float32 rounding; other extensions are refused, and a scene takes only PLY.
+NE50=/usr/local/share/oceancast/world-atlas/land-50m.json
+ocast-proxy --land "$NE50" --region 175,-25,-175,-10 --depth-max 500 --tolerance 1000 --out fiji1k.ply 2>/dev/null
+ocast-proxy --land "$NE50" --region 175,-25,-175,-10 --depth-max 500 --tolerance 1000 --out fiji1k.glb 2>/dev/null
+node "$OCAST_TESTS/helpers/gltf_validate.js" fiji1k.glb > gltf.json || fail "glTF validator: $(cat gltf.json)"
+[ "$(json_get fiji1k.glb.json 'd["mesh"]["format"]')" = gltf-binary ] || fail "glb descriptor format"
+python3 - fiji1k.ply fiji1k.glb <<'PY'
+import json, math, struct, sys
+ply = open(sys.argv[1], 'rb').read()
+head = ply[:ply.index(b'end_header\n') + 11].decode()
+nv = int(head.split('element vertex ')[1].split()[0])
+verts = struct.unpack_from(f'<{3 * nv}d', ply, len(head))
+glb = open(sys.argv[2], 'rb').read()
+magic, version, length = struct.unpack_from('<III', glb, 0)
+assert (magic, version, length) == (0x46546C67, 2, len(glb)), (magic, version, length)
+jlen, = struct.unpack_from('<I', glb, 12)
+doc = json.loads(glb[20:20 + jlen])
+bin_ = glb[20 + jlen + 8:]
+acc = doc['accessors'][0]
+assert acc['count'] == nv, (acc['count'], nv)
+pos = struct.unpack_from(f'<{3 * nv}f', bin_, doc['bufferViews'][acc['bufferView']]['byteOffset'])
+o = doc['nodes'][0]['extras']['ocast']
+m, R = o['enu_to_ecef'], o['earth_radius_m']
+worst = 0
+for v in range(nv):
+    x, y, z = pos[3 * v:3 * v + 3]
+    e = [m[0] * x + m[4] * y + m[8] * z + m[12], m[1] * x + m[5] * y + m[9] * z + m[13], m[2] * x + m[6] * y + m[10] * z + m[14]]
+    lon, lat, depth = verts[3 * v:3 * v + 3]
+    r = R - depth
+    p = [r * math.cos(math.radians(lat)) * math.cos(math.radians(lon)), r * math.cos(math.radians(lat)) * math.sin(math.radians(lon)), r * math.sin(math.radians(lat))]
+    worst = max(worst, math.dist(e, p))
+assert worst < 0.5, f"glb vertex {worst} m from the PLY's"
+print(f"ok: glb: {nv} vertices, largest distance from the PLY's {worst:.3f} m, validator clean")
+PY
+expect_fail 2 "--out fiji.obj: name a .ply" fiji.obj -- ocast-proxy --land "$NE" --region 175,-25,-175,-10 --depth-max 500 --out fiji.obj
 # Deterministic.
 ocast-proxy --land "$L" --region 98.8,-9,130,28 --pack t.png.json --dem dem.png.json --out scs2.ply 2>/dev/null
 cmp scs.ply scs2.ply && cmp scs.ply.json <(sed 's/scs2.ply/scs.ply/' scs2.ply.json) || fail "not deterministic"

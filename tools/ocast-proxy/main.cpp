@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   app.add_option("--land", o.land, "Land polygons: any OGR vector source (GeoJSON, TopoJSON, Shapefile, GPKG, GMT)")
       ->required();
   ocast::add_region(app, region, "Region W,S,E,N (W > E crosses the antimeridian)")->required();
-  app.add_option("--out", o.out, "Output mesh (PLY); the descriptor is written to OUT.json")->required();
+  app.add_option("--out", o.out, "Output mesh: NAME.ply (binary PLY, what ocast-manifest takes) or NAME.glb (glTF 2.0 binary for Cesium, Blender, three.js); the descriptor is written to OUT.json")->required();
   app.add_option("--pack", o.pack, "ocast-pack descriptor: clip to cells with data in the top layer, bound the data");
   app.add_option("--dem", o.dem, "ocast-dem descriptor: the bottom follows the deepest seabed around each vertex");
   app.add_option("--depth-max", o.depth_max, "Deepest bottom (m; default: the pack's deepest layer, else the DEM's)")

@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "ocast/proxy_mesh.hpp"
 
+#include <algorithm>
+#include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
+#include "ocast/document.hpp"
+#include "ocast/earth.hpp"
 #include "ocast/error.hpp"
 
 namespace ocast {
@@ -39,6 +45,118 @@ std::string encode_ply(const Mesh& m) {
     put(ply, &m.part[f], 1);
   }
   return ply;
+}
+
+namespace {
+
+// The local frame of encode_glb: origin on the sphere at (lon0, lat0), east, north, up.
+struct EnuFrame {
+  double lon0 = 0, lat0 = 0, radius = kEarthRadius;
+  std::array<double, 3> origin{}, east{}, north{}, up{};
+};
+
+EnuFrame enu_frame(const Mesh& m, double radius) {
+  EnuFrame f;
+  f.radius = radius;
+  const auto [lo, hi] = std::minmax_element(m.lon.begin(), m.lon.end());
+  const auto [so, no] = std::minmax_element(m.lat.begin(), m.lat.end());
+  f.lon0 = (*lo + *hi) / 2;  // mesh longitudes are continuous (the proxy's frame), so this is the middle
+  f.lat0 = (*so + *no) / 2;
+  const double l = radians(f.lon0), p = radians(f.lat0);
+  f.east = {-std::sin(l), std::cos(l), 0};
+  f.north = {-std::sin(p) * std::cos(l), -std::sin(p) * std::sin(l), std::cos(p)};
+  f.up = {std::cos(p) * std::cos(l), std::cos(p) * std::sin(l), std::sin(p)};
+  for (int k = 0; k < 3; ++k) f.origin[k] = radius * f.up[k];
+  return f;
+}
+
+// glTF (x, y, z) = (east, up, -north) of vertex v, in metres from the frame's origin.
+std::array<float, 3> gltf_position(const Mesh& m, std::size_t v, const EnuFrame& f) {
+  const double r = f.radius - m.depth[v], l = radians(m.lon[v]), p = radians(m.lat[v]);
+  const double P[3] = {r * std::cos(p) * std::cos(l) - f.origin[0], r * std::cos(p) * std::sin(l) - f.origin[1], r * std::sin(p) - f.origin[2]};
+  auto dotp = [&](const std::array<double, 3>& a) { return P[0] * a[0] + P[1] * a[1] + P[2] * a[2]; };
+  return {static_cast<float>(dotp(f.east)), static_cast<float>(dotp(f.up)), static_cast<float>(-dotp(f.north))};
+}
+
+// Column-major 4x4 taking glTF local coordinates (east, up, -north) to ECEF metres.
+json enu_to_ecef(const EnuFrame& f) {
+  json m = json::array();
+  const std::array<double, 3> south{-f.north[0], -f.north[1], -f.north[2]};
+  for (const auto* axis : {&f.east, &f.up, &south})
+    m.insert(m.end(), {(*axis)[0], (*axis)[1], (*axis)[2], 0.0});
+  m.insert(m.end(), {f.origin[0], f.origin[1], f.origin[2], 1.0});
+  return m;
+}
+
+void pad(std::string& s, char c) {
+  while (s.size() % 4) s.push_back(c);
+}
+
+}  // namespace
+
+std::string encode_glb(const Mesh& m, double earth_radius_m) {
+  if (m.vertices() == 0 || m.triangles() == 0) throw Error(Exit::geometry, "glTF: the mesh is empty");
+  const EnuFrame f = enu_frame(m, earth_radius_m);
+  std::string bin;
+  std::array<float, 3> lo{}, hi{};
+  lo.fill(std::numeric_limits<float>::max());
+  hi.fill(std::numeric_limits<float>::lowest());
+  for (std::size_t v = 0; v < m.vertices(); ++v) {
+    const auto p = gltf_position(m, v, f);
+    put(bin, p.data(), sizeof p);
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  json views = json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", bin.size()}, {"target", 34962}}});
+  json accessors = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", m.vertices()}, {"type", "VEC3"},
+                                 {"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}}});
+  json primitives = json::array();
+  const char* names[3] = {"top", "bottom", "wall"};
+  for (std::uint8_t part : {kTop, kBottom, kWall}) {
+    const std::size_t start = bin.size();
+    std::size_t count = 0;
+    for (std::size_t t = 0; t < m.triangles(); ++t)
+      if (m.part[t] == part) put(bin, &m.indices[3 * t], 3 * sizeof(std::uint32_t)), count += 3;
+    if (count == 0) continue;
+    views.push_back({{"buffer", 0}, {"byteOffset", start}, {"byteLength", bin.size() - start}, {"target", 34963}});
+    accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5125}, {"count", count}, {"type", "SCALAR"}});
+    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"indices", accessors.size() - 1}, {"material", part}, {"mode", 4},
+                          {"extras", {{"part", names[part]}}}});
+  }
+  auto material = [](const char* name, double r, double g, double b, double a) {
+    json mat = {{"name", name}, {"doubleSided", true}, {"pbrMetallicRoughness", {{"baseColorFactor", {r, g, b, a}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}};
+    if (a < 1) mat["alphaMode"] = "BLEND";
+    return mat;
+  };
+  json gltf = {
+      {"asset", {{"version", "2.0"}, {"generator", "OceanCast ocast-proxy"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes", {{{"name", "ocast-proxy"}, {"mesh", 0},
+                  {"extras", {{"ocast", {{"frame", "local east-north-up on the sphere at (origin_lon, origin_lat); glTF x east, y up, z south; metres"},
+                                         {"origin_lon", f.lon0}, {"origin_lat", f.lat0}, {"earth_radius_m", f.radius},
+                                         {"enu_to_ecef", enu_to_ecef(f)}}}}}}}},
+      {"meshes", {{{"name", "proxy volume"}, {"primitives", primitives}}}},
+      {"materials", {material("sea surface (top)", 0.55, 0.75, 0.95, 0.5), material("bottom", 0.45, 0.38, 0.30, 1.0),
+                     material("wall", 0.6, 0.6, 0.65, 1.0)}},
+      {"buffers", {{{"byteLength", bin.size()}}}},
+      {"bufferViews", views},
+      {"accessors", accessors},
+  };
+  std::string js = gltf.dump();
+  pad(js, ' ');
+  pad(bin, '\0');
+  std::string glb;
+  auto u32 = [&](std::uint32_t x) { put(glb, &x, 4); };
+  u32(0x46546C67);  // "glTF"
+  u32(2);
+  u32(static_cast<std::uint32_t>(12 + 8 + js.size() + 8 + bin.size()));
+  u32(static_cast<std::uint32_t>(js.size()));
+  u32(0x4E4F534A);  // "JSON"
+  glb += js;
+  u32(static_cast<std::uint32_t>(bin.size()));
+  u32(0x004E4942);  // "BIN\0"
+  glb += bin;
+  return glb;
 }
 
 Mesh read_ply(const std::filesystem::path& file, const std::string& where) {

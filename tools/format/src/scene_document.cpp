@@ -197,6 +197,10 @@ json scene_document(std::vector<DescriptorFile> descriptors, const fs::path& man
   scene["depthid"] = relinked(s.depthids.front(), "texture", manifest_dir, sha256);
   if (!s.dems.empty()) scene["dem"] = relinked(s.dems.front(), "texture", manifest_dir, sha256);
   if (!s.proxies.empty()) {
+    const DescriptorFile& proxy = s.proxies.front();
+    if (proxy.doc["mesh"]["format"] != "ply-binary-little-endian")
+      throw Error(Exit::descriptor, proxy.file + ": mesh.format: " + proxy.doc["mesh"]["format"].get<std::string>() +
+                                        " is for other viewers; a scene takes the PLY proxy (ocast-proxy --out NAME.ply)");
     check_proxy_region(s.proxies.front(), s.packs.front());
     scene["proxy"] = relinked(s.proxies.front(), "mesh", manifest_dir, sha256);
   }

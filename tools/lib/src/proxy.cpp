@@ -653,6 +653,10 @@ Measures measure(const Mesh& m, const Top& top, const std::vector<double>& botto
 
 json run_proxy(const ProxyOptions& o) {
   if (!(o.tolerance > 0)) throw Error(Exit::usage, "--tolerance must be positive");
+  const std::string ext = std::filesystem::path(o.out).extension().string();
+  if (ext != ".ply" && ext != ".glb")
+    throw Error(Exit::usage, "--out " + o.out + ": name a .ply (the scene's proxy) or a .glb (glTF 2.0 binary for other viewers) file");
+  const bool glb = ext == ".glb";
   const Region& rg = o.region;
   json sources = {{"land", source_json(o.land)}};
   double depth_max = o.depth_max.value_or(-1);
@@ -694,7 +698,7 @@ json run_proxy(const ProxyOptions& o) {
 
   std::filesystem::path out(o.out);
   AtomicFile file(out);
-  file.write(encode_ply(mesh));
+  file.write(glb ? encode_glb(mesh, kEarthRadius) : encode_ply(mesh));
   json d = document_head("ocast-proxy", "ocast-proxy");
   d.update({
       {"sources", sources},
@@ -702,7 +706,7 @@ json run_proxy(const ProxyOptions& o) {
       {"mesh",
        {{"path", out.filename().string()},
         {"sha256", sha256_file(file.temp_path().string())},
-        {"format", "ply-binary-little-endian"},
+        {"format", glb ? "gltf-binary" : "ply-binary-little-endian"},
         {"vertices", mesh.vertices()},
         {"triangles", mesh.triangles()},
         {"top_triangles", top.tris.size()},

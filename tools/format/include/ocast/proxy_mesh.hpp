@@ -25,6 +25,14 @@ enum MeshPart : std::uint8_t { kTop = 0, kBottom = 1, kWall = 2 };
 
 // The PLY bytes of a mesh (deterministic for equal meshes).
 std::string encode_ply(const Mesh& mesh);
+// The mesh as glTF 2.0 binary (.glb), for Cesium, Blender and three.js: float32 positions in
+// metres in a local east-north-up frame at the mesh's centre on the sea surface, glTF's +Y up
+// (x east, y up, z south), true depths (no exaggeration); one primitive per part (top, bottom,
+// wall) with its own material. The frame (origin lon/lat, radius) and the 4x4 column-major
+// matrix that takes it to Earth-centred, Earth-fixed metres are in the node's extras.ocast.
+// Deterministic for equal meshes.
+std::string encode_glb(const Mesh& mesh, double earth_radius_m);
+
 // Reads a PLY in exactly the layout encode_ply writes; any other layout, a truncated file or a
 // triangle indexing past the vertices is Error(input). `where` names it in messages.
 Mesh read_ply(const std::filesystem::path& file, const std::string& where);
