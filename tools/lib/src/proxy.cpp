@@ -86,7 +86,7 @@ class SagittaCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
    public:
     Is_bad(double tol, double radius) : tol_(tol), radius_(radius) {}
     CGAL::Mesh_2::Face_badness operator()(const Quality q) const {
-      return q.ratio > 1 ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+      return q.ratio > 1 ? CGAL::Mesh_2::IMPERATIVELY_BAD : CGAL::Mesh_2::NOT_BAD;
     }
     CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& f, Quality& q) const {
       q.ratio = sagitta(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), radius_) / tol_;
@@ -300,8 +300,10 @@ double area_if_closed(const OGRLineString& line, const OGRPolygon& frame) {
 // them land: a ring inside another (a lake, an island in it, an enclave) is land too, since the
 // ocean volume has no water there. Open ones are counted and named, with the land they would
 // bound in the region if closed.
-void add_line_rings(Land& land, const std::vector<std::pair<const OGRLineString*, std::string>>& lines, const OGRPolygon& frame) {
-  for (const auto& [line, name] : lines) {
+void add_line_rings(Land& land, const std::vector<const OGRLineString*>& lines, const std::string& what, const OGRPolygon& frame) {
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const OGRLineString* line = lines[k];
+    const std::string name = what + (lines.size() > 1 ? " line " + std::to_string(k) : "");
     if (line->getNumPoints() >= 4 && line->get_IsClosed()) {
       ++land.closed_lines;
       OGRPolygon poly;
@@ -341,7 +343,6 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
   std::size_t polygon_features = 0;
   for (OGRLayer* layer : ds->GetLayers()) {
     layer->ResetReading();
-    std::vector<std::pair<const OGRLineString*, std::string>> lines;  // of the current feature
     for (auto& feature : *layer) {
       ++land.features;
       const OGRGeometry* g = feature->GetGeometryRef();
@@ -352,10 +353,7 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
       collect_parts(g, polys, feature_lines);
       if (!polys.empty()) ++polygon_features;
       for (std::size_t k = 0; k < polys.size(); ++k) add_polygon(land, *polys[k], frame, what + (polys.size() > 1 ? " part " + std::to_string(k) : ""));
-      for (std::size_t k = 0; k < feature_lines.size(); ++k)
-        lines.emplace_back(feature_lines[k], what + (feature_lines.size() > 1 ? " line " + std::to_string(k) : ""));
-      add_line_rings(land, lines, frame);
-      lines.clear();
+      add_line_rings(land, feature_lines, what, frame);
     }
   }
   if (land.features == 0) throw Error(Exit::input, file + ": no features (empty vector file)");
