@@ -49,20 +49,6 @@ void add_method_options(CLI::App& app, RenderOptions& o, CliText& t, bool all) {
 
 namespace {
 
-std::optional<double> parse_nonlinear(const std::string& text) {
-  if (text == "off") return 1.0;
-  if (text == "auto") return std::nullopt;
-  std::size_t used = 0;
-  double L = 0;
-  try {
-    L = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(L > 0) || L > 1e6) throw Error(Exit::usage, "--nonlinear " + text + ": expected auto, off or a number L > 0");
-  return L;
-}
-
 void finish_method_options(RenderOptions& o, const CliText& t) {
   if (!t.sampling.empty()) o.sampling = t.sampling == "uniform" ? Sampling::uniform : t.sampling == "paper" ? Sampling::paper : Sampling::adaptive;
   if (!t.proxy.empty()) o.proxy = t.proxy == "shell" ? ProxyKind::shell : ProxyKind::minimal;

@@ -66,6 +66,19 @@ std::vector<Interval> parse_opacity(const std::string& s) {
   return out;
 }
 
+std::optional<double> parse_nonlinear(const std::string& s) {
+  if (s == "off") return 1.0;
+  if (s == "auto") return std::nullopt;
+  double L = 0;
+  try {
+    L = number(s, "--nonlinear");
+  } catch (const Error&) {
+    L = 0;
+  }
+  if (!(L > 0) || L > 1e6) throw Error(Exit::usage, "--nonlinear " + s + ": expected auto, off or a number L > 0");
+  return L;
+}
+
 ColourRange parse_range(const std::string& s) {
   const auto p = split(s, ',');
   if (p.size() != 2) throw Error(Exit::usage, "--range " + s + ": expected MIN,MAX");

@@ -48,6 +48,8 @@ inline constexpr dvec3 kBackground{0.02, 0.025, 0.05};
 Camera parse_camera(const std::string& s);
 // "A-B:ALPHA,..." with 0 <= A <= B <= 1 and 0 <= ALPHA <= 1.
 std::vector<Interval> parse_opacity(const std::string& s);
+// "auto" (unset), "off" (1) or a number 0 < L <= 1e6 (--nonlinear); Error(usage).
+std::optional<double> parse_nonlinear(const std::string& s);
 // "MIN,MAX" with MIN < MAX (--range); Error(usage).
 ColourRange parse_range(const std::string& s);
 // bottom-left, bottom-right, top-left, top-right, outside-right, off; and back.

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "view.hpp"
 
-#include "ocast/error.hpp"
 
 namespace ocast::render {
 
@@ -21,16 +20,6 @@ Camera camera_from(const json& c) {
   cam.heading = c.at("heading").get<double>();
   cam.pitch = c.at("pitch").get<double>();
   return cam;
-}
-
-std::vector<Interval> intervals_from(const json& list, const std::string& file) {
-  std::vector<Interval> out;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const Interval iv{list[i].at("from").get<double>(), list[i].at("to").get<double>(), list[i].at("alpha").get<double>()};
-    if (iv.from > iv.to) throw Error(Exit::descriptor, file + ": intervals[" + std::to_string(i) + "]: from > to");
-    out.push_back(iv);
-  }
-  return out;
 }
 
 void apply_method(const json& m, RenderOptions& o, const std::function<bool(const char*)>& given) {
@@ -60,11 +49,8 @@ void apply_figure(const json& f, RenderOptions& o, const std::function<bool(cons
 void apply_view(const json& v, const std::string& file, RenderOptions& o, const std::function<bool(const char*)>& given) {
   if (v.contains("camera") && !given("--camera")) o.camera = camera_from(v["camera"]);
   if (v.contains("variable") && !given("--var")) o.var = v["variable"];
-  if (v.contains("range") && !given("--range") && !given("--range-from")) {
-    const double lo = v["range"][0], hi = v["range"][1];
-    if (!(lo < hi)) throw Error(Exit::descriptor, file + ": range: MIN " + json(lo).dump() + " must be below MAX " + json(hi).dump());
-    o.range = ColourRange{lo, hi};
-  }
+  const TransferFunction tf = transfer_function_from_json(v, file);  // the view's range and intervals
+  if (tf.range && !given("--range") && !given("--range-from")) o.range = tf.range;
   if (v.contains("colormap") && !given("--colormap")) o.colormap = v["colormap"];
   if (v.contains("nonlinear") && !given("--nonlinear")) {
     const json& n = v["nonlinear"];
@@ -72,7 +58,7 @@ void apply_view(const json& v, const std::string& file, RenderOptions& o, const 
     else if (n == "off") o.nonlinear_L = 1.0;
     else o.nonlinear_L.reset();
   }
-  if (v.contains("intervals") && !given("--opacity") && !given("--tf")) o.opacity = intervals_from(v["intervals"], file);
+  if (!tf.intervals.empty() && !given("--opacity") && !given("--tf")) o.opacity = tf.intervals;
   if (v.contains("exaggeration") && !given("--exaggeration")) o.exaggeration = v["exaggeration"];
   if (v.contains("opacity_correction") && !given("--opacity-correction")) o.opacity_correction = v["opacity_correction"];
   if (v.contains("method")) apply_method(v["method"], o, given);

@@ -44,23 +44,26 @@ ColourRange checked_range(double min, double max, const std::string& what) {
   return {min, max};
 }
 
-TransferFunction read_transfer_function(const std::string& file) {
-  const json doc = read_json_file(file);
-  validate_document(doc, file, "ocast-tf");
+TransferFunction transfer_function_from_json(const json& doc, const std::string& file) {
   TransferFunction tf;
   if (doc.contains("range")) {
     const double lo = doc["range"][0].get<double>(), hi = doc["range"][1].get<double>();
     if (!(lo < hi)) throw Error(Exit::descriptor, file + ": range: MIN " + json(lo).dump() + " must be below MAX " + json(hi).dump());
     tf.range = ColourRange{lo, hi};
   }
-  std::vector<Interval>& out = tf.intervals;
-  const auto& list = doc.at("intervals");
+  const json list = doc.value("intervals", json::array());
   for (std::size_t i = 0; i < list.size(); ++i) {
     Interval iv{list[i].at("from").get<double>(), list[i].at("to").get<double>(), list[i].at("alpha").get<double>()};
     if (iv.from > iv.to) throw Error(Exit::descriptor, file + ": intervals[" + std::to_string(i) + "]: from > to");
-    out.push_back(iv);
+    tf.intervals.push_back(iv);
   }
   return tf;
+}
+
+TransferFunction read_transfer_function(const std::string& file) {
+  const json doc = read_json_file(file);
+  validate_document(doc, file, "ocast-tf");
+  return transfer_function_from_json(doc, file);
 }
 
 double opacity_reference_length(double exaggeration, double depth_max_m) { return exaggeration * depth_max_m / 100.0; }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ocast/document.hpp"
+
 namespace ocast {
 
 // V' = (L^V - 1)/(L - 1); exactly V when ln L is within 1e-12 of 0.
@@ -38,6 +40,9 @@ struct TransferFunction {
 };
 // Reads an ocast-tf JSON document (schemas/tf.schema.json). Error(descriptor) naming the JSON path.
 TransferFunction read_transfer_function(const std::string& file);
+// The "intervals" (none when absent) and "range" members of a validated document (ocast-tf, or
+// ocast-view, which has the same two members); Error(descriptor) naming `file` and the path.
+TransferFunction transfer_function_from_json(const json& doc, const std::string& file);
 
 // The length (render metres) the transfer function's opacities are given for: 1/100 of the
 // exaggerated thickness of the volume. Opacity correction scales alpha to a step ds by
