@@ -55,8 +55,10 @@ add_library(ocast_prep STATIC
   lib/src/cf.cpp lib/src/nc3_size.cpp lib/src/descriptor.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
   lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp lib/src/proxy.cpp lib/src/compare.cpp)
 target_include_directories(ocast_prep PUBLIC lib/include)
+# GEOS (GDAL's own geometry engine) directly: ocast-proxy snap-rounds the footprint with it.
+find_library(GEOS_C_LIBRARY geos_c REQUIRED)
 target_link_libraries(ocast_prep PUBLIC ocast_format PRIVATE netCDF::netcdf GDAL::GDAL PkgConfig::OIIO OpenSSL::Crypto
-                      CGAL::CGAL ocast_metrics)
+                      CGAL::CGAL ${GEOS_C_LIBRARY} ocast_metrics)
 
 foreach(tool pack depthid dem stats manifest synth proxy compare)
   add_executable(ocast-${tool} ocast-${tool}/main.cpp)

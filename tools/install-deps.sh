@@ -7,7 +7,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake pkg-config ninja-build
   libnetcdf-dev netcdf-bin
-  libgdal-dev gdal-bin
+  libgdal-dev libgeos-dev gdal-bin
   libopenimageio-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libglfw3-dev libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1

@@ -65,8 +65,8 @@ PY
 
 # GMT's coastlines as users get them (gmt-dcw, gmt-gshhg-low): DCW country outlines of Malaysia
 # and Brunei written with -M are closed LineStrings, and give the land of the same outlines
-# closed into polygons by ogr2ogr; GSHHG's crude shoreline, cut into open pieces at its bins,
-# warns about the open ones and keeps the closed ones.
+# closed into polygons by ogr2ogr; GSHHG's crude shoreline, cut into open pieces at GMT's bins
+# and at the region's edge, is joined and closed along the edge into the land Natural Earth has.
 command -v gmt >/dev/null || fail "gmt not found (tools/install-deps.sh installs gmt, gmt-dcw, gmt-gshhg-low)"
 gmt coast -R109/120/0/8 -EMY,BN -M > dcw.txt
 n=$(python3 "$OCAST_TESTS/cli/gmt_segments.py" dcw.txt dcw_lines.geojson)
@@ -81,12 +81,24 @@ fa, fb = a["footprint_area_km2"], b["footprint_area_km2"]
 assert abs(fa - fb) <= 1e-5 * fb, (fa, fb)
 print(f"ok: DCW MY+BN: {sys.argv[3]} closed LineStrings, footprint {fa:.0f} km2 against {fb:.0f} km2 from polygons")
 PY
-gmt coast -R109/120/0/8 -W1 -M -Dc > gshhg.txt
+gmt coast -R99/130/-9/28 -W1 -M -Dc > gshhg.txt
 python3 "$OCAST_TESTS/cli/gmt_segments.py" gshhg.txt gshhg.geojson >/dev/null
-ocast-proxy --land gshhg.geojson --region 109,0,120,8 --depth-max 200 --tolerance 1000 --out gshhg.ply 2> gshhg.err
-grep -q "open LineString(s) skipped" gshhg.err || fail "GSHHG crude: no warning about its open pieces: $(cat gshhg.err)"
-[ "$(json_get gshhg.ply.json 'd["land"]["closed_lines"] > 0 and d["land"]["open_lines"]["count"] > 0')" = True ] || fail "GSHHG crude: $(json_get gshhg.ply.json 'd["land"]')"
-echo "ok: GSHHG crude: $(json_get gshhg.ply.json 'd["land"]["closed_lines"]') closed, $(json_get gshhg.ply.json 'd["land"]["open_lines"]["count"]') open pieces"
+ocast-proxy --land gshhg.geojson --region 99,-9,130,28 --depth-max 200 --tolerance 1000 --out gshhg.ply 2> gshhg.err
+! grep -q "open LineString(s) skipped (" gshhg.err || fail "GSHHG crude: pieces left open: $(cat gshhg.err)"
+ocast-proxy --land /usr/local/share/oceancast/world-atlas/land-50m.json --region 99,-9,130,28 --depth-max 200 --tolerance 1000 --out ne50.ply 2>/dev/null
+python3 - gshhg.ply.json ne50.ply.json <<'PY'
+import json, sys
+g, n = (json.load(open(p)) for p in sys.argv[1:3])
+land = g["land"]
+# Asia and Australia leave the region: their shoreline pieces end on its edge and are
+# closed along it; the pieces GMT cut at its bins are joined end to start.
+assert land["edge_closed_lines"] > 0 and land["joined_lines"] > 0 and land["open_lines"]["count"] == 0, land
+fg, fn = g["footprint_area_km2"], n["footprint_area_km2"]
+# Crude GSHHG (25 km) and Natural Earth 50m agree on the sea to 2% (measured: 1.0%).
+assert abs(fg - fn) <= 0.02 * fn, (fg, fn)
+print(f"ok: GSHHG crude: {land['closed_lines']} closed rings, {land['joined_lines']} pieces joined, "
+      f"{land['edge_closed_lines']} closed along the edge; sea {fg:.0f} km2 against Natural Earth 50m {fn:.0f} km2")
+PY
 
 # A volume wider than the GL's largest 3D texture: the limit and the sizes are named.
 ocast-pack "$OCAST_ETOPO5" --var ROSE --region 0,0,180,1 --out wide.png

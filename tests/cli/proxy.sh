@@ -19,7 +19,21 @@ print(f"synthetic SCS: {d['mesh']['triangles']} triangles, volume ratio {d['volu
       f"mean top-down ray {r['proxy']:.1f} m vs shell {r['shell']:.1f} m")
 assert d["tolerance_m"]["reached"] <= d["tolerance_m"]["requested"]
 assert d["volume_ratio"] < 0.8 and r["proxy"] < r["shell"]
+# The coast is simplified by default to a quarter of the pack's 0.08 degree cell.
+assert abs(d["land"]["simplify_deg"] - 0.02) < 1e-12, d["land"]
+assert d["land"]["vertices_kept"] < d["land"]["vertices_in_region"], d["land"]
 PY
+ocast-proxy --land "$L" --region 98.8,-9,130,28 --pack t.png.json --dem dem.png.json --simplify 0 --out scs0.ply
+[ "$(json_get scs0.ply.json 'd["land"]["vertices_kept"] == d["land"]["vertices_in_region"] and d["land"]["simplify_deg"] == 0')" = True ] || fail "--simplify 0 must keep every vertex"
+ocast-test-proxy scs0.ply.json "$L" t.png.json >/dev/null
+# A 0.04 degree pack's stair-step outline cut by the 10m coast of the Indonesian archipelago,
+# unsimplified: the footprint is snap-rounded (GEOS) before meshing, where a 2400 x 2400 pack of
+# 100,-40,196,56 crashed the mesher in star_hole.
+python3 "$OCAST_TESTS/corpus/realworld/make_big_grid.py" indo.nc 100 -16 124 8 600 600 4 >/dev/null
+ocast-pack indo.nc --var temp --out indo.png 2>/dev/null
+ocast-proxy --land "$NE" --region 100,-16,124,8 --pack indo.png.json --simplify 0 --out indo.ply 2>/dev/null
+ocast-test-proxy indo.ply.json "$NE" indo.png.json >/dev/null
+echo "ok: 600 x 600 pack over Indonesia: $(json_get indo.ply.json 'd["mesh"]["triangles"]') triangles"
 # Without a pack: the footprint area within 1% of GEOS' region - land on the sphere.
 ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --out yb.ply
 ocast-test-proxy yb.ply.json "$L"

@@ -210,9 +210,11 @@ std::unique_ptr<Land> load_land(const char* file, const Proxy& px) {
   return L;
 }
 
-// No top-triangle centroid on land farther than the tolerance from the coast.
+// No top-triangle centroid on land farther than the tolerance plus the coast's simplification
+// (the descriptor's land.simplify_deg) from the coast.
 void check_top_on_land(const Proxy& p, const Land& land) {
-  const double tol_deg = p.d["tolerance_m"]["requested"].get<double>() / (p.R * kDeg);
+  const double simplify = p.d["land"].value("simplify_deg", 0.0);
+  const double tol_deg = p.d["tolerance_m"]["requested"].get<double>() / (p.R * kDeg) + simplify;
   std::size_t top = 0, inland = 0;
   double worst = 0;
   for (std::size_t i = 0; i < p.ply.f.size(); ++i) {
@@ -230,8 +232,8 @@ void check_top_on_land(const Proxy& p, const Land& land) {
     inland += dist > tol_deg;
   }
   check(inland == 0, std::to_string(top) + " top centroids: " + std::to_string(inland) +
-                         " on land farther than the tolerance from the coast (farthest on land: " +
-                         std::to_string(worst / tol_deg) + " tolerances)");
+                         " on land farther than the tolerance + simplification (" + std::to_string(tol_deg) +
+                         " deg) from the coast (farthest on land: " + std::to_string(worst / tol_deg) + " of that)");
 }
 
 // Every valid top-layer cell centre in the sea, at 0 m and at its deepest valid layer, inside the mesh.

@@ -18,6 +18,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--tolerance", o.tolerance, "Largest departure of a top triangle from the sphere (m; default 100)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--simplify", o.simplify_deg,
+                 "Simplify the coast to this many degrees, keeping each polygon's topology (default: a quarter of the pack's "
+                 "cell, else of the DEM's pixel, else 0; 0 keeps every vertex)")
+      ->check(CLI::NonNegativeNumber);
+  ocast::add_memory_limit(app, o.memory_limit);
   return ocast::cli_main(app, argc, argv, [&] {
     o.region = *region;
     ocast::run_proxy(o);

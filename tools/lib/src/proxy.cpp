@@ -12,7 +12,9 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
+#include <CGAL/assertions.h>
 #include <gdal_priv.h>
+#include <geos_c.h>
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <deque>
 #include <map>
 #include <memory>
 
@@ -31,6 +34,7 @@
 #include "ocast/descriptor.hpp"
 #include "ocast/earth.hpp"
 #include "ocast/error.hpp"
+#include "ocast/memory.hpp"
 #include "ocast/proxy_mesh.hpp"
 
 namespace ocast {
@@ -43,12 +47,22 @@ using EPolygon = CGAL::Polygon_2<EK>;
 using EPolygonWithHoles = CGAL::Polygon_with_holes_2<EK>;
 using EPolygonSet = CGAL::Polygon_set_2<EK>;
 
-using IK = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Delaunay_mesh_vertex_base_2<IK>;
-using Fb = CGAL::Delaunay_mesh_face_base_2<IK>;
+// The mesher's kernel: exact predicates, constructions in doubles (exact constructions made the
+// mesher over a thousand times slower). Its input is snap-rounded first (snap_round).
+using MK = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<MK>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<MK>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<IK, Tds, CGAL::Exact_predicates_tag>;
-using IPoint = IK::Point_2;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<MK, Tds, CGAL::Exact_predicates_tag>;
+using MPoint = MK::Point_2;
+
+// A mesh vertex in doubles (degrees).
+struct IPoint {
+  double lon, lat;
+  double x() const { return lon; }
+  double y() const { return lat; }
+};
+IPoint to_ipoint(const MPoint& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
 // Unit vector of (lon, lat) in degrees.
 struct V3 {
@@ -89,7 +103,7 @@ class SagittaCriteria : public CGAL::Delaunay_mesh_criteria_2<CDT> {
       return q.ratio > 1 ? CGAL::Mesh_2::IMPERATIVELY_BAD : CGAL::Mesh_2::NOT_BAD;
     }
     CGAL::Mesh_2::Face_badness operator()(const CDT::Face_handle& f, Quality& q) const {
-      q.ratio = sagitta(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point(), radius_) / tol_;
+      q.ratio = sagitta(to_ipoint(f->vertex(0)->point()), to_ipoint(f->vertex(1)->point()), to_ipoint(f->vertex(2)->point()), radius_) / tol_;
       return operator()(q);
     }
 
@@ -189,8 +203,37 @@ struct Land {
   std::vector<std::string> dropped;       // zero-area polygons near the region, by name
   std::size_t closed_lines = 0;           // closed LineStrings used as rings
   std::vector<std::string> open_lines;    // open LineStrings skipped, by name
+  std::size_t edge_closed_lines = 0;      // open LineStrings closed along the region's edge
+  std::size_t joined_lines = 0;           // open LineStrings joined end to start into longer ones
+  std::size_t rings_ccw = 0, rings_cw = 0;  // orientation of the closed LineStrings
+  std::vector<std::pair<std::unique_ptr<OGRLineString>, std::string>> pending;  // open ones, to close
   double open_lines_area_deg2 = 0;        // the land they would bound in the region, closed
+  double simplify = 0;                    // Douglas-Peucker tolerance (degrees), 0: none
+  std::size_t vertices_in = 0, vertices_kept = 0;  // in the region, before and after simplifying
 };
+
+std::size_t ring_points(const OGRGeometry& g) {
+  std::size_t n = 0;
+  const auto t = wkbFlatten(g.getGeometryType());
+  if (t == wkbPolygon)
+    for (const OGRLinearRing* r : *g.toPolygon()) n += static_cast<std::size_t>(r->getNumPoints());
+  else if (t == wkbMultiPolygon || t == wkbGeometryCollection)
+    for (const OGRGeometry* c : *g.toGeometryCollection()) n += ring_points(*c);
+  return n;
+}
+
+// The clipped land simplified to land.simplify degrees, topology kept; unchanged when GEOS cannot
+// give a valid result.
+std::unique_ptr<OGRGeometry> simplify(Land& land, std::unique_ptr<OGRGeometry> g) {
+  land.vertices_in += ring_points(*g);
+  if (land.simplify > 0) {
+    std::unique_ptr<OGRGeometry> s(g->SimplifyPreserveTopology(land.simplify));
+    if (s && !s->IsValid()) s.reset(s->MakeValid());
+    if (s && s->IsValid()) g = std::move(s);
+  }
+  land.vertices_kept += ring_points(*g);
+  return g;
+}
 
 // The geometry shifted by `shift` degrees of longitude.
 std::unique_ptr<OGRGeometry> shifted(const OGRGeometry& g, double shift) {
@@ -242,6 +285,7 @@ void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, co
     ++land.usable;
     std::unique_ptr<OGRGeometry> clipped(g->Intersection(&frame));
     if (!clipped) throw Error(Exit::geometry, what + ": clipping to the region failed");
+    clipped = simplify(land, std::move(clipped));
     std::vector<const OGRPolygon*> polys;
     std::function<void(const OGRGeometry*)> collect = [&](const OGRGeometry* x) {
       auto t = wkbFlatten(x->getGeometryType());
@@ -298,8 +342,7 @@ double area_if_closed(const OGRLineString& line, const OGRPolygon& frame) {
 
 // Closed line strings (GMT's -M output, coastlines stored as lines) become land rings, each of
 // them land: a ring inside another (a lake, an island in it, an enclave) is land too, since the
-// ocean volume has no water there. Open ones are counted and named, with the land they would
-// bound in the region if closed.
+// ocean volume has no water there. Open ones wait for close_along_edge.
 void add_line_rings(Land& land, const std::vector<const OGRLineString*>& lines, const std::string& what, const OGRPolygon& frame) {
   for (std::size_t k = 0; k < lines.size(); ++k) {
     const OGRLineString* line = lines[k];
@@ -309,13 +352,143 @@ void add_line_rings(Land& land, const std::vector<const OGRLineString*>& lines, 
       OGRPolygon poly;
       OGRLinearRing ring;
       ring.addSubLineString(line);
+      (ring.isClockwise() ? land.rings_cw : land.rings_ccw)++;
       poly.addRing(&ring);
       add_polygon(land, poly, frame, name);
-    } else if (line->getNumPoints() > 0) {
+    } else if (line->getNumPoints() > 1) {
+      land.pending.emplace_back(std::unique_ptr<OGRLineString>(line->clone()), name);
+    }
+  }
+}
+
+// Open lines that continue one another (GSHHG's shorelines come cut at GMT's bins) are joined
+// end to start, direction kept; a chain that comes back to its start is a land ring.
+void join_open_lines(Land& land, const OGRPolygon& frame) {
+  using Key = std::pair<long long, long long>;
+  auto key = [](const OGRLineString& l, bool end) {
+    const int k = end ? l.getNumPoints() - 1 : 0;
+    return Key{std::llround(l.getX(k) * 1e6), std::llround(l.getY(k) * 1e6)};
+  };
+  const std::size_t n = land.pending.size();
+  std::multimap<Key, std::size_t> by_start, by_end;
+  for (std::size_t i = 0; i < n; ++i) {
+    by_start.emplace(key(*land.pending[i].first, false), i);
+    by_end.emplace(key(*land.pending[i].first, true), i);
+  }
+  std::vector<bool> used(n, false);
+  auto take = [&](std::multimap<Key, std::size_t>& map, const Key& k) {
+    for (auto [b, e] = map.equal_range(k); b != e; ++b)
+      if (!used[b->second]) return b->second;
+    return n;
+  };
+  std::vector<std::pair<std::unique_ptr<OGRLineString>, std::string>> chains;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    std::deque<std::size_t> chain{i};
+    for (std::size_t j; (j = take(by_start, key(*land.pending[chain.back()].first, true))) != n;) used[j] = true, chain.push_back(j);
+    for (std::size_t j; (j = take(by_end, key(*land.pending[chain.front()].first, false))) != n;) used[j] = true, chain.push_front(j);
+    auto line = std::make_unique<OGRLineString>();
+    for (std::size_t j : chain) line->addSubLineString(land.pending[j].first.get(), line->getNumPoints() ? 1 : 0);
+    std::string name = land.pending[chain.front()].second + (chain.size() > 1 ? " and " + std::to_string(chain.size() - 1) + " joined to it" : "");
+    if (chain.size() > 1 && key(*line, false) == key(*line, true)) {
+      line->setPoint(line->getNumPoints() - 1, line->getX(0), line->getY(0));
+      land.joined_lines += chain.size();
+      std::vector<const OGRLineString*> one{line.get()};
+      add_line_rings(land, one, name, frame);
+      continue;
+    }
+    if (chain.size() > 1) land.joined_lines += chain.size();
+    chains.emplace_back(std::move(line), std::move(name));
+  }
+  land.pending = std::move(chains);
+}
+
+// Open coastlines that GMT (gmt coast -M -W) or a clipping tool cut at the region's edge: a line
+// whose two ends lie on the edge is joined, along the edge, to the next such line, as osmcoastline
+// assembles OpenStreetMap's coastline. Land lies left of the lines (GSHHG's and OSM's
+// convention), or right when the file's closed rings mostly run clockwise. Lines with an end
+// inside the region stay open: counted, named, and the land they would bound measured.
+void close_along_edge(Land& land, const Region& rg, const OGRPolygon& frame) {
+  const double x0 = rg.west, x1 = rg.east_unwrapped(), y0 = rg.south, y1 = rg.north;
+  const double W = x1 - x0, H = y1 - y0, P = 2 * (W + H), eps = 1e-6;
+  // Position along the edge, counterclockwise from the south-west corner; < 0: not on the edge.
+  auto edge_t = [&](double x, double y) {
+    if (std::fabs(y - y0) <= eps && x >= x0 - eps && x <= x1 + eps) return std::clamp(x - x0, 0.0, W);
+    if (std::fabs(x - x1) <= eps && y >= y0 - eps && y <= y1 + eps) return W + std::clamp(y - y0, 0.0, H);
+    if (std::fabs(y - y1) <= eps && x >= x0 - eps && x <= x1 + eps) return W + H + std::clamp(x1 - x, 0.0, W);
+    if (std::fabs(x - x0) <= eps && y >= y0 - eps && y <= y1 + eps) return 2 * W + H + std::clamp(y1 - y, 0.0, H);
+    return -1.0;
+  };
+  const std::array<std::pair<double, std::pair<double, double>>, 4> corners = {
+      {{W, {x1, y0}}, {W + H, {x1, y1}}, {2 * W + H, {x0, y1}}, {P, {x0, y0}}}};
+  struct Piece {
+    OGRLineString* line;
+    const std::string* name;
+    double t_start, t_end;
+  };
+  join_open_lines(land, frame);
+  std::vector<Piece> pieces;
+  const bool land_right = land.rings_cw > land.rings_ccw;
+  for (auto& [line, name] : land.pending) {
+    if (land_right) line->reversePoints();
+    bool placed = false;
+    for (double shift : {0.0, -360.0, 360.0}) {  // the line in the region's longitude frame
+      const double ts = edge_t(line->getX(0) + shift, line->getY(0));
+      const double te = edge_t(line->getX(line->getNumPoints() - 1) + shift, line->getY(line->getNumPoints() - 1));
+      if (ts < 0 || te < 0) continue;
+      if (shift != 0)
+        for (int k = 0; k < line->getNumPoints(); ++k) line->setPoint(k, line->getX(k) + shift, line->getY(k));
+      pieces.push_back({line.get(), &name, ts, te});
+      placed = true;
+      break;
+    }
+    if (!placed) {
       land.open_lines.push_back(name);
       land.open_lines_area_deg2 += area_if_closed(*line, frame);
     }
   }
+  std::vector<bool> used(pieces.size(), false);
+  // The piece whose start comes first counterclockwise after position t (strictly after, unless
+  // it is the piece itself closing on its own start).
+  auto next_start = [&](double t) {
+    std::size_t best = pieces.size();
+    double best_d = 2 * P;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      double d = pieces[i].t_start - t;
+      if (d < 0) d += P;
+      if (d < best_d) best_d = d, best = i;
+    }
+    return best;
+  };
+  for (std::size_t first = 0; first < pieces.size(); ++first) {
+    if (used[first]) continue;
+    OGRLinearRing ring;
+    std::size_t cur = first;
+    std::size_t steps = 0;
+    while (true) {
+      used[cur] = true;
+      ring.addSubLineString(pieces[cur].line);
+      const double t = pieces[cur].t_end;
+      const std::size_t nxt = next_start(t);
+      double d = pieces[nxt].t_start - t;
+      if (d < 0) d += P;
+      for (int lap = 0; lap < 2; ++lap)  // the corners passed on the way, in order
+        for (const auto& [tc, xy] : corners) {
+          double dc = tc + lap * P - t;
+          if (dc > 0 && dc <= d) ring.addPoint(xy.first, xy.second);
+        }
+      ++land.edge_closed_lines;
+      if (nxt == first || used[nxt] || ++steps > pieces.size()) break;
+      cur = nxt;
+    }
+    ring.closeRings();
+    if (ring.getNumPoints() < 4) continue;
+    OGRPolygon poly;
+    poly.addRing(&ring);
+    add_polygon(land, poly, frame, *pieces[first].name + " (closed along the region's edge)");
+  }
+  land.pending.clear();
 }
 
 std::string names(const std::vector<std::string>& list, std::size_t shown = 3) {
@@ -330,7 +503,7 @@ json first_names(const std::vector<std::string>& list) {
   return json(std::vector<std::string>(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(20, list.size()))));
 }
 
-Land load_land(const std::string& file, const OGRPolygon& frame) {
+Land load_land(const std::string& file, const Region& rg, const OGRPolygon& frame, double simplify_deg) {
   GDALAllRegister();
   CPLSetErrorHandler(CPLQuietErrorHandler);
   if (!std::filesystem::exists(file)) throw Error(Exit::input, file + ": cannot open file (does it exist?)");
@@ -340,6 +513,7 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
     throw Error(Exit::input, file + ": GDAL cannot read it as a vector source" + (why.empty() ? "" : " (" + why + ")"));
   }
   Land land;
+  land.simplify = simplify_deg;
   std::size_t polygon_features = 0;
   for (OGRLayer* layer : ds->GetLayers()) {
     layer->ResetReading();
@@ -356,8 +530,9 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
       add_line_rings(land, feature_lines, what, frame);
     }
   }
+  close_along_edge(land, rg, frame);
   if (land.features == 0) throw Error(Exit::input, file + ": no features (empty vector file)");
-  if (polygon_features == 0 && land.closed_lines == 0)
+  if (polygon_features == 0 && land.closed_lines == 0 && land.edge_closed_lines == 0)
     throw Error(Exit::input, file + ": no polygon features (land must be polygons or closed LineStrings" +
                                  (land.open_lines.empty() ? std::string(")") : "; " + std::to_string(land.open_lines.size()) + " open LineString(s))"));
   if (land.usable == 0)
@@ -368,7 +543,6 @@ Land load_land(const std::string& file, const OGRPolygon& frame) {
     std::cerr << "ocast-proxy: warning: " << land.open_lines.size() << " open LineString(s) skipped (" << names(land.open_lines)
               << "): about " << area << " square degrees of land in the region if they were closed; close them (e.g. ogr2ogr -nlt POLYGON) or use polygons\n";
   }
-  land.set.join(land.pieces.begin(), land.pieces.end());
   return land;
 }
 
@@ -465,28 +639,68 @@ EPolygonSet data_outline(const DataGrid& g, const Region& rg) {
   return data;
 }
 
-// An exact footprint vertex on a grid of 1e-7 degrees (about 1 cm): vertices nearer than that
-// become one, so that rounding leaves no constraint a few ulps from another vertex, where the
-// inexact mesher split encroached edges without end or failed in star_hole.
-IPoint snapped(const EK::Point_2& p) {
-  constexpr double grid = 1e7;
-  return IPoint(std::round(CGAL::to_double(p.x()) * grid) / grid, std::round(CGAL::to_double(p.y()) * grid) / grid);
+// The footprint's rings snap-rounded to a grid of 1e-6 degrees (about 11 cm) by GEOS: every
+// vertex on the grid and no edge passing through another vertex's grid cell. Rounding each vertex
+// alone (as before) could leave a vertex a few ulps from another ring's edge, where the inexact
+// mesher split encroached edges without end or stars a hole that is not star-shaped (SIGSEGV in
+// Triangulation_data_structure_2::star_hole on a 2400 x 2400 pack's outline cut by the coast).
+using Ring = std::vector<std::pair<double, double>>;
+
+std::vector<Ring> snap_round(const EPolygonSet& footprint, double grid) {
+  std::vector<EPolygonWithHoles> pwhs;
+  footprint.polygons_with_holes(std::back_inserter(pwhs));
+  GEOSContextHandle_t ctx = GEOS_init_r();
+  std::unique_ptr<GEOSContextHandle_HS, void (*)(GEOSContextHandle_t)> guard(ctx, GEOS_finish_r);
+  auto ring = [&](const EPolygon& r) {
+    GEOSCoordSequence* seq = GEOSCoordSeq_create_r(ctx, static_cast<unsigned>(r.size() + 1), 2);
+    unsigned k = 0;
+    for (auto it = r.vertices_begin(); it != r.vertices_end(); ++it, ++k)
+      GEOSCoordSeq_setXY_r(ctx, seq, k, CGAL::to_double(it->x()), CGAL::to_double(it->y()));
+    GEOSCoordSeq_setXY_r(ctx, seq, k, CGAL::to_double(r.vertices_begin()->x()), CGAL::to_double(r.vertices_begin()->y()));
+    return GEOSGeom_createLinearRing_r(ctx, seq);
+  };
+  std::vector<GEOSGeometry*> polys;
+  for (const auto& p : pwhs) {
+    std::vector<GEOSGeometry*> holes;
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) holes.push_back(ring(*h));
+    polys.push_back(GEOSGeom_createPolygon_r(ctx, ring(p.outer_boundary()), holes.data(), static_cast<unsigned>(holes.size())));
+  }
+  std::unique_ptr<GEOSGeometry, std::function<void(GEOSGeometry*)>> all(
+      GEOSGeom_createCollection_r(ctx, GEOS_MULTIPOLYGON, polys.data(), static_cast<unsigned>(polys.size())),
+      [ctx](GEOSGeometry* g) { GEOSGeom_destroy_r(ctx, g); });
+  std::unique_ptr<GEOSGeometry, std::function<void(GEOSGeometry*)>> rounded(
+      GEOSGeom_setPrecision_r(ctx, all.get(), grid, 0), [ctx](GEOSGeometry* g) { if (g) GEOSGeom_destroy_r(ctx, g); });
+  if (!rounded) throw Error(Exit::geometry, "snap-rounding the footprint to " + num(grid) + " degrees failed (GEOS)");
+  std::vector<Ring> rings;
+  auto take = [&](const GEOSGeometry* r) {
+    const GEOSCoordSequence* seq = GEOSGeom_getCoordSeq_r(ctx, r);
+    unsigned n = 0;
+    GEOSCoordSeq_getSize_r(ctx, seq, &n);
+    Ring out;
+    for (unsigned k = 0; k + 1 < n; ++k) {  // the closing point repeats the first
+      double x = 0, y = 0;
+      GEOSCoordSeq_getXY_r(ctx, seq, k, &x, &y);
+      out.emplace_back(x, y);
+    }
+    if (out.size() >= 3) rings.push_back(std::move(out));
+  };
+  const int parts = GEOSGetNumGeometries_r(ctx, rounded.get());
+  for (int i = 0; i < parts; ++i) {
+    const GEOSGeometry* p = GEOSGetGeometryN_r(ctx, rounded.get(), i);
+    if (GEOSGeomTypeId_r(ctx, p) != GEOS_POLYGON || GEOSisEmpty_r(ctx, p)) continue;
+    take(GEOSGetExteriorRing_r(ctx, p));
+    for (int h = 0; h < GEOSGetNumInteriorRings_r(ctx, p); ++h) take(GEOSGetInteriorRingN_r(ctx, p, h));
+  }
+  return rings;
 }
 
 // Constrained Delaunay refinement of the footprint until every triangle's sagitta is within tolerance.
 void triangulate(CDT& cdt, const EPolygonSet& footprint, double tolerance) {
-  std::vector<EPolygonWithHoles> pwhs;
-  footprint.polygons_with_holes(std::back_inserter(pwhs));
-  auto insert_ring = [&](const EPolygon& ring) {
+  for (const Ring& ring : snap_round(footprint, 1e-6)) {
     std::vector<CDT::Vertex_handle> vs;
-    for (auto it = ring.vertices_begin(); it != ring.vertices_end(); ++it)
-      vs.push_back(cdt.insert(snapped(*it)));
+    for (auto [x, y] : ring) vs.push_back(cdt.insert(MPoint(x, y)));
     for (std::size_t k = 0; k < vs.size(); ++k)
       if (vs[k] != vs[(k + 1) % vs.size()]) cdt.insert_constraint(vs[k], vs[(k + 1) % vs.size()]);
-  };
-  for (const auto& p : pwhs) {
-    insert_ring(p.outer_boundary());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) insert_ring(*h);
   }
   mark_domains(cdt);
   CGAL::Delaunay_mesher_2<CDT, SagittaCriteria> mesher(cdt, SagittaCriteria(tolerance, kEarthRadius));
@@ -532,7 +746,7 @@ Top build_top(const CDT& cdt) {
   std::map<std::size_t, std::uint32_t> fan_index;  // corner root -> vertex index
   auto corner_index = [&](std::size_t id, int i) {
     auto [it, fresh] = fan_index.emplace(find(3 * id + static_cast<std::size_t>(i)), static_cast<std::uint32_t>(top.pts.size()));
-    if (fresh) top.pts.push_back(in_domain[id]->vertex(i)->point());
+    if (fresh) top.pts.push_back(to_ipoint(in_domain[id]->vertex(i)->point()));
     return it->second;
   };
   for (std::size_t id = 0; id < in_domain.size(); ++id) {
@@ -647,6 +861,44 @@ Measures measure(const Mesh& m, const Top& top, const std::vector<double>& botto
   return out;
 }
 
+// The proxy's memory, estimated before each large step from what it will hold (bytes per item,
+// fitted to peak resident sizes measured on Natural Earth land and a 2400 x 2400 pack, and checked
+// on the corpus: docs/corpus.md).
+constexpr double kBytesPerPackCell = 10;       // the atlas image, values and validity
+constexpr double kBytesPerSourceByte = 70;     // GDAL's parse of a GeoJSON/TopoJSON file (land-10m: 3 MB, 207 MB)
+constexpr double kBytesPerLandVertex = 2500;   // GEOS parts, exact polygons and their arrangement
+constexpr double kBytesPerTriangle = 400;      // triangulation, mesher queues, mesh and its encoding
+
+// The top triangles to expect: the frame's area over rho^2, rho the circumradius whose sagitta
+// meets the tolerance, over 0.5 (refined sea triangles measured 0.7 rho^2 on average), plus a fan at every
+// boundary vertex.
+double triangles_bound(const Bounds& b, double tolerance, std::size_t boundary_vertices) {
+  const double rho = std::sqrt(2 * tolerance / kEarthRadius);  // circumradius on the unit sphere
+  const double area = (b.x1 - b.x0) * kDeg * (std::sin(b.y1 * kDeg) - std::sin(b.y0 * kDeg));
+  return area / (0.5 * rho * rho) + 2.0 * static_cast<double>(boundary_vertices);
+}
+
+std::size_t footprint_vertices(const EPolygonSet& footprint) {
+  std::vector<EPolygonWithHoles> pwhs;
+  footprint.polygons_with_holes(std::back_inserter(pwhs));
+  std::size_t n = 0;
+  for (const auto& p : pwhs) {
+    n += p.outer_boundary().size();
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) n += h->size();
+  }
+  return n;
+}
+
+// CGAL reports a failed precondition or assertion by an exception: one line and exit 9.
+template <class F>
+void with_cgal(const std::string& what, F f) {
+  try {
+    f();
+  } catch (const CGAL::Failure_exception& e) {
+    throw Error(Exit::geometry, what + ": CGAL failed (" + e.expression() + (e.message().empty() ? "" : ": " + e.message()) + ")");
+  }
+}
+
 }  // namespace
 
 json run_proxy(const ProxyOptions& o) {
@@ -658,27 +910,44 @@ json run_proxy(const ProxyOptions& o) {
   const Region& rg = o.region;
   json sources = {{"land", source_json(o.land)}};
   double depth_max = o.depth_max.value_or(-1);
+  const std::size_t limit = o.memory_limit ? o.memory_limit : default_memory_limit();
   std::optional<DataGrid> pack;
-  if (!o.pack.empty()) pack = read_data_grid(o.pack, depth_max);
-  const Bounds b = footprint_bounds(rg, pack);
-  Land land = load_land(o.land, frame_polygon(b));
-
-  // Footprint = region - land (exact), intersected with the data's valid top layer.
-  EPolygonSet footprint;
-  {
-    std::vector<EK::Point_2> rect = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
-    footprint.insert(EPolygon(rect.begin(), rect.end()));
-  }
-  footprint.difference(land.set);
-  if (pack) {
-    footprint.intersection(data_outline(*pack, rg));
-    sources["pack"] = source_json(o.pack);
+  if (!o.pack.empty()) {
+    const json pd = read_json_file(o.pack);
+    if (pd.contains("texture") && pd["texture"].contains("width") && pd["texture"].contains("height"))
+      check_memory(kBytesPerPackCell * pd["texture"]["width"].get<double>() * pd["texture"]["height"].get<double>(), limit,
+                   o.pack + ": reading the pack's atlas");
+    pack = read_data_grid(o.pack, depth_max);
   }
   std::optional<Dem> dem;
   if (!o.dem.empty()) {
     dem = read_dem(load_descriptor(o.dem, "ocast-dem"), std::filesystem::path(o.dem).parent_path(), o.dem);
     sources["dem"] = source_json(o.dem);
   }
+  double simplify_deg = 0;
+  if (o.simplify_deg) simplify_deg = *o.simplify_deg;
+  else if (pack) simplify_deg = 0.25 * std::min(std::fabs(pack->lon.step), std::fabs(pack->lat.step));
+  else if (dem) simplify_deg = 0.25 * std::min(std::fabs(dem->lon.step), std::fabs(dem->lat.step));
+  if (!(simplify_deg >= 0)) throw Error(Exit::usage, "--simplify must be zero or positive");
+  const Bounds b = footprint_bounds(rg, pack);
+  std::error_code size_error;
+  const auto source_bytes = std::filesystem::is_regular_file(o.land, size_error) ? std::filesystem::file_size(o.land, size_error) : 0;
+  check_memory(kBytesPerSourceByte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
+  Land land = load_land(o.land, rg, frame_polygon(b), simplify_deg);
+  check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
+               o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
+                   " (simplify more with --simplify DEG)");
+
+  // Footprint = region - land (exact), intersected with the data's valid top layer.
+  EPolygonSet footprint;
+  with_cgal(o.land + ": building the footprint", [&] {
+    land.set.join(land.pieces.begin(), land.pieces.end());
+    std::vector<EK::Point_2> rect = {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+    footprint.insert(EPolygon(rect.begin(), rect.end()));
+    footprint.difference(land.set);
+    if (pack) footprint.intersection(data_outline(*pack, rg));
+  });
+  if (pack) sources["pack"] = source_json(o.pack);
   if (depth_max < 0) {
     if (!dem) throw Error(Exit::usage, "give --depth-max, or --pack or --dem to take it from");
     depth_max = std::max(1.0, -dem->min);
@@ -686,8 +955,13 @@ json run_proxy(const ProxyOptions& o) {
   if (footprint.is_empty())
     throw Error(Exit::selection, o.land + ": region " + rg.str() + " is all land" + (pack ? " or has no data" : "") +
                                      ": the proxy footprint is empty");
+  const std::size_t boundary = footprint_vertices(footprint);
+  const double triangles = triangles_bound(b, o.tolerance, boundary);
+  check_memory(kBytesPerTriangle * triangles + kBytesPerLandVertex * static_cast<double>(boundary), limit,
+               "meshing region " + rg.str() + " at --tolerance " + num(o.tolerance) + " m (up to " +
+                   std::to_string(static_cast<long long>(triangles)) + " triangles; a larger --tolerance needs fewer)");
   CDT cdt;
-  triangulate(cdt, footprint, o.tolerance);
+  with_cgal(o.land + ": meshing the footprint", [&] { triangulate(cdt, footprint, o.tolerance); });
   const Top top = build_top(cdt);
   const std::vector<double> bottom = bottom_depths(top, pack, dem, rg, depth_max);
   // The top is pushed out by the largest sagitta: flat triangles stay above the surface.
@@ -726,6 +1000,11 @@ json run_proxy(const ProxyOptions& o) {
         {"dropped_zero_area", land.dropped.size()},
         {"dropped_zero_area_names", first_names(land.dropped)},
         {"closed_lines", land.closed_lines},
+        {"edge_closed_lines", land.edge_closed_lines},
+        {"joined_lines", land.joined_lines},
+        {"simplify_deg", simplify_deg},
+        {"vertices_in_region", land.vertices_in},
+        {"vertices_kept", land.vertices_kept},
         {"open_lines", {{"count", land.open_lines.size()}, {"names", first_names(land.open_lines)}, {"area_deg2_if_closed", land.open_lines_area_deg2}}}}},
   });
   commit_with_descriptor(file, d, "ocast-proxy");
@@ -733,7 +1012,7 @@ json run_proxy(const ProxyOptions& o) {
             << " vertices; footprint " << m.area / 1e6 << " km2; volume " << m.volume / m.shell_volume
             << " of the double shell; " << land.repaired << " polygon(s) repaired, " << land.dropped.size()
             << " zero-area polygon(s) dropped" << (land.dropped.empty() ? "" : " (" + names(land.dropped) + ")") << ", "
-            << land.closed_lines << " closed LineString(s) used as rings, " << land.open_lines.size() << " open LineString(s) skipped)\n";
+            << land.closed_lines << " closed LineString(s) used as rings, " << land.edge_closed_lines << " closed along the region's edge, " << land.open_lines.size() << " open LineString(s) skipped)\n";
   return d;
 }
 

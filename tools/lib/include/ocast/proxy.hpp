@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-proxy's work: the paper's coastline-clipped minimal proxy volume (ocast/proxy_mesh.hpp).
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,11 @@ struct ProxyOptions {
   Region region;
   std::optional<double> depth_max;
   double tolerance = 100.0;  // metres
+  // Coast simplification (degrees; Douglas-Peucker keeping each polygon's topology). Unset: a
+  // quarter of the pack's cell, else of the DEM's pixel (the data cannot show finer coasts);
+  // 0 keeps every vertex.
+  std::optional<double> simplify_deg;
+  std::size_t memory_limit = 0;  // bytes; 0: default_memory_limit()
 };
 json run_proxy(const ProxyOptions& o);
 
