@@ -18,10 +18,8 @@ find_package(PkgConfig REQUIRED)
 # Debian's OpenImageIOConfig.cmake requires the command-line tools package; pkg-config does not.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(valijson REQUIRED)
-if(NOT OCAST_FUZZ)
-  find_package(OpenSSL REQUIRED)
-  find_package(CGAL REQUIRED)
-endif()
+find_package(OpenSSL REQUIRED)
+find_package(CGAL REQUIRED)
 
 option(OCAST_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 

@@ -2,7 +2,13 @@
 # SPDX-License-Identifier: MIT
 # Installs every Debian package that OceanCast's build, tests and examples need.
 # Idempotent: skips apt when all packages are already installed.
+#   --corpus  also the full and high resolution GSHHG coastlines (52 MB), which the real-world
+#             corpus (tests/corpus/realworld/run.sh) reads; CI does not need them.
 set -euo pipefail
+CORPUS=0
+for a in "$@"; do
+  case $a in --corpus) CORPUS=1 ;; *) echo "install-deps: unknown option $a" >&2; exit 2 ;; esac
+done
 
 PKGS=(
   build-essential cmake pkg-config ninja-build
@@ -21,19 +27,20 @@ PKGS=(
   gmt gmt-dcw gmt-gshhg-low
   python3
 )
+[ "$CORPUS" = 0 ] || PKGS+=(gmt-gshhg-full gmt-gshhg-high)
 
 # Natural Earth land polygons (TopoJSON) from the npm package world-atlas, for the proxy tests
 # and the examples: installed under /usr/local/share/oceancast/world-atlas.
 WORLD_ATLAS_VERSION=2.0.2
 WORLD_ATLAS_DIR=/usr/local/share/oceancast/world-atlas
 install_world_atlas() {
-  [ -f "$WORLD_ATLAS_DIR/land-10m.json" ] && return 0
+  [ -f "$WORLD_ATLAS_DIR/land-110m.json" ] && return 0
   command -v npm >/dev/null || { echo "install-deps: npm is needed for world-atlas" >&2; return 1; }
   local tmp
   tmp=$(mktemp -d)
   (cd "$tmp" && npm pack --silent "world-atlas@$WORLD_ATLAS_VERSION" >/dev/null && tar xzf "world-atlas-$WORLD_ATLAS_VERSION.tgz")
   $SUDO mkdir -p "$WORLD_ATLAS_DIR"
-  $SUDO cp "$tmp/package/land-10m.json" "$tmp/package/land-50m.json" "$tmp/package/LICENSE" "$WORLD_ATLAS_DIR/"
+  $SUDO cp "$tmp/package/land-10m.json" "$tmp/package/land-50m.json" "$tmp/package/land-110m.json" "$tmp/package/LICENSE" "$WORLD_ATLAS_DIR/"
   rm -rf "$tmp"
   echo "install-deps: world-atlas $WORLD_ATLAS_VERSION in $WORLD_ATLAS_DIR"
 }

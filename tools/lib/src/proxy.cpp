@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <deque>
 #include <map>
@@ -76,15 +77,21 @@ V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x
 double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 double norm(V3 a) { return std::sqrt(dot(a, a)); }
 
-// Upper bound of how far the flat triangle through three sphere points (radius r) lies inside
-// the sphere: r - sqrt(r^2 - rho^2), rho the triangle's circumradius.
+// How far the flat triangle through three sphere points (radius r) lies inside the sphere:
+// r - sqrt(r^2 - rho^2), rho the radius of its smallest enclosing circle: the circumradius when
+// the triangle is acute, else half its longest edge (the deepest point is then that edge's
+// midpoint). The circumradius alone made triangles with two corners at the pole (one point on the
+// sphere, two in lon/lat) bad for ever, and the mesher refined the Arctic without end.
 double sagitta(const IPoint& a, const IPoint& b, const IPoint& c, double r) {
   V3 A = unit(a.x(), a.y()), B = unit(b.x(), b.y()), C = unit(c.x(), c.y());
   const double la = norm(sub(B, C)), lb = norm(sub(C, A)), lc = norm(sub(A, B));
-  const double area2 = norm(cross(sub(B, A), sub(C, A)));  // twice the area (unit sphere)
-  if (area2 <= 0) return r;
-  const double rho = std::min(1.0, la * lb * lc / (2 * area2));
-  return r * (1 - std::sqrt(1 - rho * rho));
+  const double longest = std::max({la, lb, lc});
+  double rho = longest / 2;
+  if (2 * longest * longest < la * la + lb * lb + lc * lc) {  // acute: the circumcircle is the smallest
+    const double area2 = norm(cross(sub(B, A), sub(C, A)));  // twice the area (unit sphere)
+    rho = std::min(1.0, la * lb * lc / (2 * area2));
+  }
+  return r * (1 - std::sqrt(1 - std::min(1.0, rho * rho)));
 }
 
 // Mesh criteria: a face is bad while its sagitta bound exceeds the tolerance.
@@ -865,7 +872,8 @@ Measures measure(const Mesh& m, const Top& top, const std::vector<double>& botto
 // fitted to peak resident sizes measured on Natural Earth land and a 2400 x 2400 pack, and checked
 // on the corpus: docs/corpus.md).
 constexpr double kBytesPerPackCell = 10;       // the atlas image, values and validity
-constexpr double kBytesPerSourceByte = 70;     // GDAL's parse of a GeoJSON/TopoJSON file (land-10m: 3 MB, 207 MB)
+constexpr double kBytesPerTopoJsonByte = 70;   // GDAL's parse of TopoJSON (land-10m: 3 MB, 207 MB peak)
+constexpr double kBytesPerSourceByte = 10;     // of other vector files (DCW Asia as GeoJSON: 64 MB, 491 MB)
 constexpr double kBytesPerLandVertex = 2500;   // GEOS parts, exact polygons and their arrangement
 constexpr double kBytesPerTriangle = 400;      // triangulation, mesher queues, mesh and its encoding
 
@@ -932,7 +940,10 @@ json run_proxy(const ProxyOptions& o) {
   const Bounds b = footprint_bounds(rg, pack);
   std::error_code size_error;
   const auto source_bytes = std::filesystem::is_regular_file(o.land, size_error) ? std::filesystem::file_size(o.land, size_error) : 0;
-  check_memory(kBytesPerSourceByte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
+  std::string head(256, '\0');
+  std::ifstream(o.land, std::ios::binary).read(head.data(), static_cast<std::streamsize>(head.size()));
+  const double per_byte = head.find("\"Topology\"") != std::string::npos ? kBytesPerTopoJsonByte : kBytesPerSourceByte;
+  check_memory(per_byte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
   Land land = load_land(o.land, rg, frame_polygon(b), simplify_deg);
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +

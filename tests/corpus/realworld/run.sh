@@ -1,0 +1,176 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The real-world corpus (issue 14, item 9): every coastline source Debian gives us (GSHHG
+# full/high/intermediate/low/crude through `gmt coast -M -W`, DCW countries through
+# `gmt coast -E -M`, Natural Earth 10m/50m/110m from world-atlas) times 12 regions, each region
+# with one of the grids we have (Levitus, the monthly World Ocean Atlas subset; ETOPO5/20/60 for
+# the seabed), through pack, depthid, dem, stats, proxy, manifest and render.
+#
+#   run.sh OUT [--subset] [--docs]
+#
+# OUT gets results.csv (one row per step: region, source, step, exit, seconds, peak MB,
+# triangles, first line of stderr) and corpus.md (the table). A case passes when every step exits
+# 0, or exits with a documented code and one error line; a crash (exit >= 128), exit 1 (internal)
+# or a step over its time or memory bound fails the run (exit 1). --subset runs the CI's share
+# (4 regions x 4 sources); --docs copies the table and CSV to docs/ (the committed last results).
+# Needs the build in build/ (or OCAST_BIN / OCAST_RBIN) and tools/install-deps.sh --corpus
+# (gmt-gshhg-full and -high; without them those sources are reported as skipped).
+set -uo pipefail
+ROOT=$(cd "$(dirname "$0")/../../.." && pwd)
+OUT=${1:?usage: run.sh OUT [--subset] [--docs]}
+shift
+SUBSET=0 DOCS=0
+for a in "$@"; do
+  case $a in --subset) SUBSET=1 ;; --docs) DOCS=1 ;; *) echo "run.sh: unknown option $a" >&2; exit 2 ;; esac
+done
+BIN=${OCAST_BIN:-$ROOT/build/tools}
+RBIN=${OCAST_RBIN:-$ROOT/build/renderer}
+DATA=/usr/share/ferret-vis/data
+ATLAS=/usr/local/share/oceancast/world-atlas
+GSHHG_DIR=/usr/share/gmt-gshhg
+MAX_SECONDS=${MAX_SECONDS:-120}   # per step
+MAX_MB=${MAX_MB:-3072}            # per step
+mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)
+CSV=$OUT/results.csv
+echo "region,source,step,exit,seconds,peak_mb,triangles,message" > "$CSV"
+
+# name | region W,S,E,N | grid (levitus|atlas) | DEM (etopo5|etopo20|etopo60) | depth max | DCW codes
+REGIONS=(
+  "south-china-sea|99,-9,130,28|levitus|etopo5|1000|=AS,=OC"
+  "yellow-bohai|117,31,127,41|levitus|etopo5|120|=AS"
+  "gulf-of-mexico|-98,18,-80,31|atlas|etopo20|1000|=NA"
+  "mediterranean|-6,30,37,46|levitus|etopo20|1000|=EU,=AF,=AS"
+  "baltic|9,53,31,66|levitus|etopo5|200|=EU"
+  "norwegian-fjords|4,58,16,66|atlas|etopo5|500|=EU"
+  "indonesia|95,-11,141,6|levitus|etopo5|1000|=AS,=OC"
+  "fiji-tonga|172,-25,-170,-12|levitus|etopo20|1000|=OC"
+  "bering-strait|160,50,-150,70|atlas|etopo60|500|=AS,=NA"
+  "arctic-80n|-180,80,180,90|levitus|etopo60|1000|=EU,=AS,=NA"
+  "antarctic-60s|-180,-80,180,-60|levitus|etopo60|1000|=AN"
+  "atlantic-60x60|-60,-30,0,30|atlas|etopo20|2000|=SA,=AF,=NA"
+)
+SOURCES=(gshhg-f gshhg-h gshhg-i gshhg-l gshhg-c dcw ne10 ne50 ne110)
+if [ "$SUBSET" = 1 ]; then
+  REGIONS=("${REGIONS[1]}" "${REGIONS[4]}" "${REGIONS[7]}" "${REGIONS[9]}")
+  SOURCES=(gshhg-c gshhg-l dcw ne50)
+fi
+
+FAILED=0
+# step REGION SOURCE STEP LOG COMMAND...: runs a step under /usr/bin/time and records it.
+step() {
+  local region=$1 source=$2 name=$3 log=$4
+  shift 4
+  local rc=0
+  /usr/bin/time -f "%e %M" -o "$log.time" timeout "$MAX_SECONDS" "$@" >/dev/null 2>"$log" || rc=$?
+  local secs mb msg
+  secs=$(awk 'END {print $1}' "$log.time" 2>/dev/null)
+  mb=$(awk 'END {printf "%.0f", $2 / 1024}' "$log.time" 2>/dev/null)
+  msg=$(grep -v '^Command exited\|^Command terminated' "$log" | grep -m1 -E 'error|warning' | tr ',"' ';'"'" | cut -c1-300)
+  local verdict=ok
+  if [ "$rc" -ge 124 ] || [ "$rc" -eq 1 ]; then verdict=FAIL
+  elif [ "$rc" -ne 0 ] && [ "$(grep -c 'error' "$log")" -ne 1 ]; then verdict=FAIL
+  elif [ "${mb:-0}" -gt "$MAX_MB" ]; then verdict=FAIL
+  fi
+  [ "$verdict" = FAIL ] && FAILED=$((FAILED + 1))
+  echo "$region,$source,$name,$rc,$secs,$mb,${TRIS:-},\"$msg\"" >> "$CSV"
+  printf '%-18s %-8s %-9s exit %-3s %6ss %6s MB %s\n' "$region" "$source" "$name" "$rc" "$secs" "$mb" "$([ "$verdict" = FAIL ] && echo FAIL)"
+  return "$rc"
+}
+
+# land SOURCE REGION DCW DIR: writes DIR/land.geojson (or names the world-atlas file) for a source.
+land_file() {
+  local source=$1 region=$2 dcw=$3 dir=$4
+  IFS=, read -r w s e n <<<"$region"
+  [ "$(awk -v w="$w" -v e="$e" 'BEGIN {print (e < w)}')" = 1 ] && e=$((e + 360))  # GMT wants E > W
+  local R="-R$w/$e/$s/$n"
+  case $source in
+    ne10) echo "$ATLAS/land-10m.json" ;;
+    ne50) echo "$ATLAS/land-50m.json" ;;
+    ne110) echo "$ATLAS/land-110m.json" ;;
+    gshhg-*)
+      local d=${source#gshhg-}
+      [ -e "$GSHHG_DIR/binned_GSHHS_$d.nc" ] || return 3
+      gmt coast "$R" -D"$d" -W1 -M > "$dir/gmt.txt" 2>/dev/null &&
+        python3 "$ROOT/tests/cli/gmt_segments.py" "$dir/gmt.txt" "$dir/land.geojson" >/dev/null && echo "$dir/land.geojson" ;;
+    dcw)
+      gmt coast "$R" -E"$dcw" -M > "$dir/gmt.txt" 2>/dev/null &&
+        python3 "$ROOT/tests/cli/gmt_segments.py" "$dir/gmt.txt" "$dir/land.geojson" >/dev/null && echo "$dir/land.geojson" ;;
+  esac
+}
+
+for entry in "${REGIONS[@]}"; do
+  IFS='|' read -r name region grid dem depth dcw <<<"$entry"
+  dir=$OUT/$name
+  rm -rf "$dir" && mkdir -p "$dir"
+  TRIS=
+  case $grid in
+    levitus) nc=$DATA/levitus_climatology.cdf var=TEMP time=() ;;
+    atlas) nc=$DATA/ocean_atlas_subset.nc var=TEMP time=(--time 7) ;;
+  esac
+  demnc=$DATA/$dem.cdf
+  ok=1
+  step "$name" "$grid" pack "$dir/pack.log" "$BIN/ocast-pack" "$nc" --var $var "${time[@]}" --region "$region" --depth-max "$depth" --out "$dir/temp.png" || ok=0
+  step "$name" "$grid" depthid "$dir/depthid.log" "$BIN/ocast-depthid" "$nc" --var $var --depth-max "$depth" --out "$dir/depth.png" || ok=0
+  step "$name" "$dem" dem "$dir/dem.log" "$BIN/ocast-dem" "$demnc" --var ROSE --region "$region" --out "$dir/dem.png" || ok=0
+  step "$name" "$grid" stats "$dir/stats.log" "$BIN/ocast-stats" "$nc" --var $var "${time[@]}" --region "$region" --depth-max "$depth" --out "$dir/temp.stats.json" || ok=0
+  [ "$ok" = 1 ] || continue
+  for source in "${SOURCES[@]}"; do
+    sdir=$dir/$source
+    mkdir -p "$sdir"
+    TRIS=
+    if ! land=$(land_file "$source" "$region" "$dcw" "$sdir"); then
+      echo "$name,$source,land,,,,,\"skipped: gmt-gshhg-${source#gshhg-} data not installed (tools/install-deps.sh --corpus)\"" >> "$CSV"
+      echo "$name $source: skipped (not installed)"
+      continue
+    fi
+    step "$name" "$source" proxy "$sdir/proxy.log" "$BIN/ocast-proxy" --land "$land" --region "$region" --pack "$dir/temp.png.json" \
+      --dem "$dir/dem.png.json" --out "$sdir/proxy.ply" || continue
+    TRIS=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['mesh']['triangles'])" "$sdir/proxy.ply.json")
+    step "$name" "$source" manifest "$sdir/manifest.log" "$BIN/ocast-manifest" "$dir/temp.png.json" "$dir/depth.png.json" \
+      "$dir/dem.png.json" "$dir/temp.stats.json" "$sdir/proxy.ply.json" --out "$sdir/scene.json" || continue
+    step "$name" "$source" render "$sdir/render.log" "$RBIN/ocast-render" "$sdir/scene.json" --width 320 --height 200 \
+      --out "$sdir/render.png" || continue
+  done
+done
+
+python3 - "$CSV" "$OUT/corpus.md" "$SUBSET" <<'PY'
+import csv, sys, collections
+rows = list(csv.DictReader(open(sys.argv[1])))
+out = open(sys.argv[2], "w")
+out.write("# The real-world corpus: last results\n\n")
+out.write("Written by `tests/corpus/realworld/run.sh`" + (" --subset" if sys.argv[3] == "1" else "") +
+          " (issue 14, item 9). One row per region and coastline source: the proxy's time, peak memory and "
+          "triangles, then the outcome of proxy, manifest and render. Grid steps (pack, depthid, dem, stats) "
+          "are listed per region below. Exit codes are those of the README's table.\n\n")
+out.write("| region | source | proxy s | proxy MB | triangles | manifest | render | render s | note |\n|---|---|---:|---:|---:|---|---|---:|---|\n")
+by = collections.OrderedDict()
+for r in rows:
+    by.setdefault((r["region"], r["source"]), {})[r["step"]] = r
+for (region, source), steps in by.items():
+    if "proxy" not in steps and "land" not in steps:
+        continue
+    if "land" in steps:
+        out.write(f"| {region} | {source} | | | | | | | {steps['land']['message']} |\n")
+        continue
+    p = steps["proxy"]
+    m, rd = steps.get("manifest"), steps.get("render")
+    outcome = lambda s: "" if s is None else ("ok" if s["exit"] == "0" else "exit " + s["exit"])
+    note = p["message"] or (m["message"] if m and m["exit"] != "0" else "") or (rd["message"] if rd and rd["exit"] != "0" else "")
+    out.write(f"| {region} | {source} | {p['seconds']} | {p['peak_mb']} | {steps.get('manifest', p).get('triangles') or ''} | "
+              f"{outcome(m)} | {outcome(rd)} | {rd['seconds'] if rd else ''} | {note[:160]} |\n")
+out.write("\n## Grid steps\n\n| region | grid | pack | depthid | dem | stats | note |\n|---|---|---|---|---|---|---|\n")
+for (region, source), steps in by.items():
+    if "pack" in steps or "dem" in steps:
+        g = {s: steps.get(s) for s in ("pack", "depthid", "dem", "stats")}
+        cell = lambda s: "" if s is None else (f"ok {s['seconds']} s" if s["exit"] == "0" else "exit " + s["exit"])
+        note = "; ".join(s["message"] for s in g.values() if s and s["message"])
+        out.write(f"| {region} | {source} | {cell(g['pack'])} | {cell(g['depthid'])} | {cell(g['dem'])} | {cell(g['stats'])} | {note[:200]} |\n")
+PY
+if [ "$DOCS" = 1 ]; then
+  mkdir -p "$ROOT/docs/corpus"
+  cp "$CSV" "$ROOT/docs/corpus/results.csv"
+  cp "$OUT/corpus.md" "$ROOT/docs/corpus.md"
+fi
+echo "run.sh: $(($(wc -l < "$CSV") - 1)) steps, $FAILED failed; table in $OUT/corpus.md"
+[ "$FAILED" -eq 0 ]
