@@ -53,6 +53,14 @@ foreach(line IN LISTS corpus_lines)
   set_tests_properties(corpus.${case} PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}" FIXTURES_REQUIRED "synth;corpus")
 endforeach()
 
+# The real-world corpus's CI share (tests/corpus/realworld/run.sh --subset): GSHHG crude and low
+# through gmt coast -M, Natural Earth 50m and 110m, in five regions (antimeridian and poles among
+# them), through pack, depthid, dem, stats, proxy, manifest and render. The whole corpus runs
+# outside CI; its last results are docs/corpus.md.
+add_test(NAME corpus.realworld_subset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/corpus/realworld/run.sh ${CMAKE_CURRENT_BINARY_DIR}/work/realworld --subset)
+set_tests_properties(corpus.realworld_subset PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}")
+
 # Renderer tests: the real ocast-render under EGL (llvmpipe here).
 add_executable(ocast-test-imgdiff helpers/image_diff.cpp)
 target_link_libraries(ocast-test-imgdiff PRIVATE ocast_format ocast_metrics)

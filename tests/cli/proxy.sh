@@ -51,9 +51,10 @@ ocast-proxy --land "$NE" --region 98.8,-9,130,28 --depth-max 300 --out ne_scs.pl
 ocast-test-proxy ne_scs.ply.json "$NE"
 [ "$(json_get ne_scs.ply.json 'd["land"]["repaired"] >= 1')" = True ] || fail "expected repaired polygons"
 # Regions where the mesher crashed in star_hole (100,-10,170,50) or split encroached edges
-# without end, past 4 GB in a minute (165,-10,-170,30, across the antimeridian), before the
-# footprint's vertices were snapped to a 1e-7 degree grid: each now finishes in seconds.
-for r in 100,-10,170,50 165,-10,-170,30; do
+# without end, past 4 GB in a minute (165,-10,-170,30, across the antimeridian) or 17.8 GB in
+# 200 s (100,-10,196,50), before the footprint was snapped (now snap-rounded by GEOS): each now
+# finishes in seconds, under 3 GB.
+for r in 100,-10,170,50 165,-10,-170,30 100,-10,196,50; do
   rc=0
   /usr/bin/time -f "%e s %M KB" -o time.txt timeout 120 ocast-proxy --land "$NE" --region $r --depth-max 100 --out big.ply 2>/dev/null || rc=$?
   [ "$rc" -eq 0 ] || fail "ocast-proxy --region $r: exit $rc (139: crashed, 124: still running after 120 s)"
@@ -91,6 +92,23 @@ grep -q "warning: 1 open LineString(s) skipped (lines.geojson: layer 'lines' fea
   || fail "lines: $(json_get lines.ply.json 'd["land"]')"
 [ "$(json_get islet.ply.json 'd["land"]["dropped_zero_area_names"]')" = "[\"islet.geojson: layer 'islet' feature 1\"]" ] || fail "islet: $(json_get islet.ply.json 'd["land"]')"
 echo "ok: closed LineStrings as land rings, open line warned, zero-area islet dropped and named"
+# A coast cut by the region's edge, as gmt coast -R -M -W writes it: a peninsula from the west
+# edge (land on the line's left, in two pieces that continue one another) and a cape in the
+# north-east corner give the mesh of the same land as polygons; written land-on-the-right in a
+# file whose closed rings run clockwise, the same again.
+peninsula_a='[[105,7],[108,7]]' peninsula_b='[[108,7],[108,9],[105,9]]' cape='[[112,15],[112,13],[115,13]]'
+fc "$(ft "{\"type\":\"LineString\",\"coordinates\":$peninsula_a}"),$(ft "{\"type\":\"LineString\",\"coordinates\":$peninsula_b}"),$(ft "{\"type\":\"LineString\",\"coordinates\":$cape}")" > edge_lines.geojson
+fc "$(ft '{"type":"Polygon","coordinates":[[[105,7],[108,7],[108,9],[105,9],[105,7]]]}'),$(ft '{"type":"Polygon","coordinates":[[[112,13],[115,13],[115,15],[112,15],[112,13]]]}')" > edge_poly.geojson
+fc "$(ft '{"type":"LineString","coordinates":[[105,9],[108,9],[108,7],[105,7]]}'),$(ft '{"type":"LineString","coordinates":[[115,13],[112,13],[112,15]]}'),$(ft '{"type":"LineString","coordinates":[[110,10],[110,11],[111,11],[110,10]]}')" > edge_cw.geojson
+fc "$(ft '{"type":"Polygon","coordinates":[[[105,7],[108,7],[108,9],[105,9],[105,7]]]}'),$(ft '{"type":"Polygon","coordinates":[[[112,13],[115,13],[115,15],[112,15],[112,13]]]}'),$(ft '{"type":"Polygon","coordinates":[[[110,10],[111,11],[110,11],[110,10]]]}')" > edge_cw_poly.geojson
+for f in edge_lines edge_poly edge_cw edge_cw_poly; do
+  ocast-proxy --land $f.geojson --region 105,5,115,15 --depth-max 100 --out $f.ply 2>$f.err || fail "$f: $(cat $f.err)"
+done
+cmp -s edge_lines.ply edge_poly.ply || fail "lines cut at the region's edge do not give the polygons' mesh: $(json_get edge_lines.ply.json 'd["land"]')"
+cmp -s edge_cw.ply edge_cw_poly.ply || fail "land-on-the-right lines do not give the polygons' mesh: $(json_get edge_cw.ply.json 'd["land"]')"
+[ "$(json_get edge_lines.ply.json '(d["land"]["joined_lines"], d["land"]["edge_closed_lines"], d["land"]["open_lines"]["count"])')" = "(2, 2, 0)" ] \
+  || fail "edge lines: $(json_get edge_lines.ply.json 'd["land"]')"
+echo "ok: coast pieces joined and closed along the region's edge, land on the left (or right, as the file's rings run)"
 # glTF 2.0 binary when the name says .glb: the official validator finds no error or warning, and
 # its positions taken back to the Earth (through extras.ocast.enu_to_ecef) are the PLY's
 # vertices within float32 rounding; other extensions are refused, and a scene takes only PLY.

@@ -12,7 +12,7 @@ set(fuzz_libs_proxy ocast_proxy_fuzz)
 set(fuzz_libs_scene ocast_format)
 foreach(target document rgb24 unpack netcdf proxy scene)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
-  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize=vptr)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_${target} PRIVATE ${fuzz_libs_${target}})
   # CI: a few seconds from the saved corpus (new inputs go to a scratch folder, not the repo).

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <exception>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -27,6 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)ocast::read_field(file, probe);
   } catch (const ocast::Error& e) {
     if (e.code() != ocast::Exit::variable) return 0;  // refused before any variable is looked up
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "escaped: %s\n", e.what());
+    __builtin_trap();
   } catch (...) {
     __builtin_trap();
   }
@@ -47,6 +51,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       (void)ocast::read_field(file, r);
       (void)ocast::read_layer_depths(file, name);
     } catch (const ocast::Error&) {
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "escaped: %s\n", e.what());
+      __builtin_trap();
     } catch (...) {
       __builtin_trap();
     }

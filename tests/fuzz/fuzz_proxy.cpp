@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <exception>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -58,6 +60,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)ocast::run_proxy(o);
   } catch (const ocast::Error& e) {
     if (e.code() == ocast::Exit::internal) __builtin_trap();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "escaped: %s\n", e.what());
+    __builtin_trap();
   } catch (...) {
     __builtin_trap();
   }

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <exception>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -34,6 +36,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (data[0] & 1) (void)ocast::load_scene(file);
     else (void)ocast::read_ply(file, "fuzz.ply");
   } catch (const ocast::Error&) {
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "escaped: %s\n", e.what());
+    __builtin_trap();
   } catch (...) {
     __builtin_trap();
   }

@@ -164,14 +164,26 @@ Mesh read_ply(const std::filesystem::path& file, const std::string& where) {
   if (!in) throw Error(Exit::input, where + " cannot be opened");
   std::string line, head;
   std::size_t nv = 0, nf = 0;
+  // A count as the header writes it: decimal digits only (a malformed one fails the layout check).
+  auto count = [](const std::string& text) {
+    if (text.empty() || text.size() > 12 || text.find_first_not_of("0123456789") != std::string::npos) return std::size_t{0};
+    return static_cast<std::size_t>(std::stoull(text));
+  };
   while (std::getline(in, line)) {
-    if (line.rfind("element vertex ", 0) == 0) nv = std::stoul(line.substr(15));
-    if (line.rfind("element face ", 0) == 0) nf = std::stoul(line.substr(13));
+    if (line.rfind("element vertex ", 0) == 0) nv = count(line.substr(15));
+    if (line.rfind("element face ", 0) == 0) nf = count(line.substr(13));
     if (line.rfind("comment", 0) != 0) head += line + "\n";
     if (line == "end_header") break;
     if (head.size() > 4096) break;
   }
   if (head != header(nv, nf)) throw Error(Exit::input, where + ": not the PLY layout ocast-proxy writes");
+  // The counts must match the file's size before anything is allocated from them (a header may lie).
+  const auto body_start = static_cast<std::uintmax_t>(in.tellg());
+  std::error_code size_error;
+  const std::uintmax_t file_size = std::filesystem::file_size(file, size_error);
+  if (size_error || file_size < body_start || file_size - body_start != nv * 24 + nf * 14)
+    throw Error(Exit::input, where + ": truncated or padded: the header gives " + std::to_string(nv) + " vertices and " +
+                                 std::to_string(nf) + " faces, " + std::to_string(nv * 24 + nf * 14) + " bytes after it");
   Mesh m;
   std::vector<double> xyz(nv * 3);
   in.read(reinterpret_cast<char*>(xyz.data()), static_cast<std::streamsize>(xyz.size() * sizeof(double)));
