@@ -31,6 +31,11 @@ ocast-dem "$OCAST_ETOPO5" --region 98.8,-9,130,28 --max-size 4096 --out e5.png
 ocast-depthid "$SYNTH/hycom.nc" --depth-max 100 --out d.png
 ocast-manifest f64.png.json d.png.json e5.png.json --out scene.json
 ocast-dem "$OCAST_ETOPO5" --region 175,-25,-175,-10 --out fiji.png
+# Regions across a global raster's own seam: ETOPO5 starts at 0E; Ferret's ETOPO20 runs from 20E
+# to 380E in 1081 columns (a cyclic column repeats the first) of 0.3333333 degrees, so its
+# wrapped columns sat 3.6e-5 degrees off the others and the crop was refused as irregular.
+ocast-dem "$OCAST_ETOPO5" --region -6,30,37,46 --out med5.png
+ocast-dem "$OCAST_ETOPO20" --region -6,30,37,46 --out med20.png
 # A proxy from that DEM alone follows the seabed (its first column lies west of the region: the
 # proxy once read it 360 degrees away and fell back to a 1 m floor).
 ocast-dem "$OCAST_ETOPO5" --region 117.6,31.9,127.1,41 --out yb.png
@@ -49,7 +54,8 @@ print("Yellow/Bohai proxy from the ETOPO5 DEM alone: median bottom", median, "m 
 PY
 python3 - <<'PY'
 import json
-for f, w, s, e, n in (("e5.png.json", 98.8, -9, 130, 28), ("fiji.png.json", 175, -25, 185, -10)):
+for f, w, s, e, n in (("e5.png.json", 98.8, -9, 130, 28), ("fiji.png.json", 175, -25, 185, -10),
+                      ("med5.png.json", -6, 30, 37, 46), ("med20.png.json", -6, 30, 37, 46)):
     g = json.load(open(f))["grid"]
     lon, lat = g["lon"], g["lat"]
     x0, x1 = lon["first"] % 360, (lon["first"] + lon["step"] * (lon["count"] - 1)) % 360

@@ -106,8 +106,19 @@ Crop pick_crop(GDALDataset& ds, const DemOptions& o, std::size_t limit) {
   if (const OGRSpatialReference* srs = ds.GetSpatialRef(); srs && srs->IsProjected())
     throw Error(Exit::input, o.input + ": raster is in a projected CRS; reproject to geographic lon/lat (gdalwarp -t_srs EPSG:4326)");
   const int W = ds.GetRasterXSize(), H = ds.GetRasterYSize();
-  std::vector<double> lons(static_cast<std::size_t>(W)), lats(static_cast<std::size_t>(H));
-  for (int i = 0; i < W; ++i) lons[static_cast<std::size_t>(i)] = gt[0] + (i + 0.5) * gt[1];
+  // A raster that goes round the globe is periodic in whole columns: its step is 360 / P, P the
+  // columns in 360 degrees, and a cyclic column repeating the first (Ferret's ETOPO20 has 1081
+  // columns of 0.3333333 degrees from 20 to 380) is dropped. Otherwise the columns wrapped by
+  // 360 degrees sit 3.6e-5 degrees off the others and the crop is not a regular grid.
+  double xstep = gt[1];
+  int columns = W;
+  if (const double P = std::round(360.0 / std::fabs(gt[1]));
+      P >= 1 && P <= W && std::fabs(P * std::fabs(gt[1]) - 360.0) < 0.1 * std::fabs(gt[1])) {
+    columns = static_cast<int>(P);
+    xstep = std::copysign(360.0 / P, gt[1]);
+  }
+  std::vector<double> lons(static_cast<std::size_t>(columns)), lats(static_cast<std::size_t>(H));
+  for (int i = 0; i < columns; ++i) lons[static_cast<std::size_t>(i)] = gt[0] + (i + 0.5) * xstep;
   for (int j = 0; j < H; ++j) lats[static_cast<std::size_t>(j)] = gt[3] + (j + 0.5) * gt[5];
   // Every pixel that touches the region (centre less than half a pixel outside), plus the
   // neighbour bilinear filtering at the region's edge needs: centres less than 1.5 pixels outside.
