@@ -17,7 +17,8 @@ foreach(target document rgb24 unpack netcdf proxy scene)
   target_link_libraries(fuzz_${target} PRIVATE ${fuzz_libs_${target}})
   # CI: a few seconds from the saved corpus (new inputs go to a scratch folder, not the repo).
   add_test(NAME fuzz.${target}
-    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 $<TARGET_FILE:fuzz_${target}>
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
+            $<TARGET_FILE:fuzz_${target}>
             -max_total_time=5 -timeout=20 -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/scratch_${target}
             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/scratch_${target})

@@ -20,6 +20,11 @@
 #include "ocast/error.hpp"
 #include "ocast/proxy.hpp"
 
+// At most this many points a ring: GEOS 3.11's MakeValid is superlinear in a ring's
+// self-crossings (146 s for one ring of 1,488 random lattice points crossing itself everywhere),
+// a limit of GEOS that the harness does not rediscover on every run (README, "The proxy volume").
+constexpr std::size_t kMaxRingPoints = 128;
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1 || size > 4096) return 0;
   const std::string dir = "/tmp/ocast-fuzz-proxy-" + std::to_string(getpid());
@@ -32,7 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       --i;
       continue;
     }
-    rings.back().emplace_back(5.0 + static_cast<std::int8_t>(data[i]) / 8.0, 5.0 + static_cast<std::int8_t>(data[i + 1]) / 8.0);
+    if (rings.back().size() < kMaxRingPoints)
+      rings.back().emplace_back(5.0 + static_cast<std::int8_t>(data[i]) / 8.0, 5.0 + static_cast<std::int8_t>(data[i + 1]) / 8.0);
   }
   std::ostringstream g;
   g.precision(17);

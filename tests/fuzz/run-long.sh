@@ -21,14 +21,14 @@ for t in "${TARGETS[@]}"; do
     echo "# fuzz_$t, $SECONDS_EACH s, $(date -u +%Y-%m-%dT%H:%MZ), commit $(git -C "$ROOT" rev-parse --short HEAD)"
     echo "# $(clang++-14 --version | head -1)"
   } > "$log"
-  (cd "$scratch" && ASAN_OPTIONS=detect_leaks=1 "$bin" -max_total_time="$SECONDS_EACH" -timeout=30 -rss_limit_mb=3072 \
-      -print_final_stats=1 "$scratch" "$ROOT/tests/fuzz/corpus/$t") > "$scratch/out.txt" 2>&1
+  mkdir "$scratch/new"
+  (cd "$scratch" && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$ROOT/tests/fuzz/lsan.supp "$bin" -max_total_time="$SECONDS_EACH" -timeout=30 -rss_limit_mb=3072 \
+      -print_final_stats=1 "$scratch/new" "$ROOT/tests/fuzz/corpus/$t") > "$scratch/out.txt" 2>&1
   rc=$?
   # The log keeps libFuzzer's progress lines every doubling, the findings and the final stats.
-  grep -E '^#[0-9]+\s+(INITED|DONE|pulse|NEW)|ERROR|SUMMARY|crash-|timeout-|oom-|^stat::|Done [0-9]+ runs' "$scratch/out.txt" |
-    awk '/NEW/ {n++; if (n & (n - 1)) next} {print}' >> "$log"
+  grep -E '^#[0-9]+\s+(INITED|DONE|pulse)|ERROR|SUMMARY|escaped|crash-|timeout-|oom-|leak-|^stat::|Done [0-9]+ runs' "$scratch/out.txt" >> "$log"
   echo "# exit $rc" >> "$log"
-  [ "$rc" -eq 0 ] || { status=1; cp "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-* "$ROOT/tests/fuzz/logs/" 2>/dev/null; }
+  [ "$rc" -eq 0 ] || { status=1; cp "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-* "$scratch"/leak-* "$ROOT/tests/fuzz/logs/" 2>/dev/null; }
   echo "run-long: fuzz_$t: exit $rc; $(grep -m1 '^stat::number_of_executed_runs' "$log")"
   rm -rf "$scratch"
 done

@@ -12,8 +12,8 @@
 # triangles, first line of stderr) and corpus.md (the table). A case passes when every step exits
 # 0, or exits with a documented code and one error line; a crash (exit >= 128), exit 1 (internal)
 # or a step over its time or memory bound fails the run (exit 1). --subset runs the CI's share
-# (4 regions x 4 sources); --docs copies the table and CSV to docs/ (the committed last results).
-# Needs the build in build/ (or OCAST_BIN / OCAST_RBIN) and tools/install-deps.sh --corpus
+# (5 regions x 4 sources); --docs copies the table and CSV to docs/ (the committed last results).
+# Needs the build in build/ (or OCAST_BIN / OCAST_RENDER_BIN) and tools/install-deps.sh --corpus
 # (gmt-gshhg-full and -high; without them those sources are reported as skipped).
 set -uo pipefail
 ROOT=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -24,7 +24,7 @@ for a in "$@"; do
   case $a in --subset) SUBSET=1 ;; --docs) DOCS=1 ;; *) echo "run.sh: unknown option $a" >&2; exit 2 ;; esac
 done
 BIN=${OCAST_BIN:-$ROOT/build/tools}
-RBIN=${OCAST_RBIN:-$ROOT/build/renderer}
+RBIN=${OCAST_RENDER_BIN:-$ROOT/build/renderer}
 DATA=/usr/share/ferret-vis/data
 ATLAS=/usr/local/share/oceancast/world-atlas
 GSHHG_DIR=/usr/share/gmt-gshhg
@@ -52,8 +52,8 @@ REGIONS=(
 )
 SOURCES=(gshhg-f gshhg-h gshhg-i gshhg-l gshhg-c dcw ne10 ne50 ne110)
 if [ "$SUBSET" = 1 ]; then
-  REGIONS=("${REGIONS[1]}" "${REGIONS[4]}" "${REGIONS[7]}" "${REGIONS[9]}")
-  SOURCES=(gshhg-c gshhg-l dcw ne50)
+  REGIONS=("${REGIONS[1]}" "${REGIONS[4]}" "${REGIONS[7]}" "${REGIONS[9]}" "${REGIONS[10]}")
+  SOURCES=(gshhg-c gshhg-l ne50 ne110)
 fi
 
 FAILED=0

@@ -36,6 +36,10 @@ json read_json_file(const std::filesystem::path& file) {
     std::string what = e.what();
     auto p = what.find("parse error");
     throw Error(Exit::descriptor, file.string() + ": malformed JSON: " + (p == std::string::npos ? what : what.substr(p)));
+  } catch (const json::exception& e) {  // e.g. out_of_range 406, a number too large for a double (found by fuzz_scene)
+    std::string what = e.what();
+    auto p = what.find("] ");
+    throw Error(Exit::descriptor, file.string() + ": malformed JSON: " + (p == std::string::npos ? what : what.substr(p + 2)));
   }
 }
 

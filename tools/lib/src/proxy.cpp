@@ -328,21 +328,38 @@ void collect_parts(const OGRGeometry* g, std::vector<const OGRPolygon*>& polys, 
 
 // The land an open line would bound in the region if it were closed (square degrees).
 double area_if_closed(const OGRLineString& line, const OGRPolygon& frame) {
-  OGRLinearRing ring;
-  ring.addSubLineString(&line);
-  ring.closeRings();
-  if (ring.getNumPoints() < 4) return 0;
-  OGRPolygon poly;
-  poly.addRing(&ring);
+  // The shoelace area of the closed line clipped to the frame (Sutherland-Hodgman), with no
+  // repair: a rough measure for the warning, bounded in time whatever the line (GEOS MakeValid on
+  // a line crossing itself thousands of times ran for minutes, found by fuzz_proxy).
+  OGREnvelope f;
+  frame.getEnvelope(&f);
   OGREnvelope env;
-  poly.getEnvelope(&env);
+  line.getEnvelope(&env);
+  using Pt = std::pair<double, double>;
   double area = 0;
   for (double shift : frame_shifts(env, frame)) {
-    std::unique_ptr<OGRGeometry> g = shifted(poly, shift);
-    if (!g->IsValid()) g.reset(g->MakeValid());
-    if (!g) continue;
-    std::unique_ptr<OGRGeometry> in(g->Intersection(&frame));
-    if (in) area += OGR_G_Area(OGRGeometry::ToHandle(in.get()));
+    std::vector<Pt> poly;
+    for (int k = 0; k < line.getNumPoints(); ++k) poly.emplace_back(line.getX(k) + shift, line.getY(k));
+    auto clip = [&](auto inside, auto cross) {
+      std::vector<Pt> out;
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const Pt& p = poly[k];
+        const Pt& q = poly[(k + 1) % poly.size()];
+        if (inside(p)) out.push_back(p);
+        if (inside(p) != inside(q)) out.push_back(cross(p, q));
+      }
+      poly = std::move(out);
+    };
+    auto at_x = [](double x) { return [x](const Pt& p, const Pt& q) { return Pt{x, p.second + (q.second - p.second) * (x - p.first) / (q.first - p.first)}; }; };
+    auto at_y = [](double y) { return [y](const Pt& p, const Pt& q) { return Pt{p.first + (q.first - p.first) * (y - p.second) / (q.second - p.second), y}; }; };
+    clip([&](const Pt& p) { return p.first >= f.MinX; }, at_x(f.MinX));
+    clip([&](const Pt& p) { return p.first <= f.MaxX; }, at_x(f.MaxX));
+    clip([&](const Pt& p) { return p.second >= f.MinY; }, at_y(f.MinY));
+    clip([&](const Pt& p) { return p.second <= f.MaxY; }, at_y(f.MaxY));
+    double twice = 0;
+    for (std::size_t k = 0; k < poly.size(); ++k)
+      twice += poly[k].first * poly[(k + 1) % poly.size()].second - poly[(k + 1) % poly.size()].first * poly[k].second;
+    area += std::fabs(twice) / 2;
   }
   return area;
 }
