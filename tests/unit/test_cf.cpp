@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "nc_fixture.hpp"
 #include "ocast/cf.hpp"
@@ -251,7 +253,7 @@ TEST(Memory, ParsesSizes) {
 }
 
 namespace ocast {
-std::optional<std::uint64_t> classic_expected_size(const std::string& file);
+std::optional<std::uint64_t> classic_expected_size(const std::string& file, std::string* problem = nullptr);
 }
 
 TEST(CF, ClassicHeaderSizeMatchesCompleteFiles) {
@@ -266,8 +268,43 @@ TEST(CF, ClassicHeaderSizeMatchesCompleteFiles) {
     nc_ok(nc_put_var_short(id, v, d.data()));
   }));
   for (const auto& f : files) {
-    auto expected = classic_expected_size(f);
+    std::string problem;
+    auto expected = classic_expected_size(f, &problem);
     ASSERT_TRUE(expected.has_value()) << f;
     EXPECT_EQ(*expected, std::filesystem::file_size(f)) << f;
+    EXPECT_EQ(problem, "") << f;
+  }
+}
+
+TEST(CF, ClassicHeaderCountsBeyondTheFileAreRefusedBeforeNetcdfReadsThem) {
+  // A variable declaring 2^30 dimensions in a 900-byte file: netCDF-C 4.9 allocates for them in
+  // nc_open (7.7 GB for the input fuzz_netcdf found); the reader refuses the file first.
+  test::GridSpec g{test::range(0, 1, 3), test::range(0, 1, 2), {0, 10}, NC_SHORT, "down", false, 1};
+  const std::string f = test::write_grid("counts.nc", g, [](int, int) {}, [](int id, int v) {
+    std::vector<short> d(2 * 2 * 3, 7);
+    nc_ok(nc_put_var_short(id, v, d.data()));
+  });
+  std::string bytes;
+  {
+    std::ifstream in(f, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // The last variable's name "v" is followed by its dimension count (big-endian 3): make it 2^30.
+  const std::string marker = std::string("\0\0\0\x01v\0\0\0\0\0\0\x03", 12);
+  const auto at = bytes.rfind(marker);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 8] = 0x40;
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+  std::string problem;
+  (void)classic_expected_size(f, &problem);
+  EXPECT_NE(problem.find("declares 1073741827 dimensions of a variable"), std::string::npos) << problem;
+  ReadRequest r;
+  r.variable = "v";
+  try {
+    (void)read_field(f, r);
+    FAIL() << "read a corrupt header";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Exit::input);
+    EXPECT_NE(std::string(e.what()).find("corrupt header"), std::string::npos) << e.what();
   }
 }

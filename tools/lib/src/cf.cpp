@@ -16,7 +16,7 @@
 
 namespace ocast {
 
-std::optional<std::uint64_t> classic_expected_size(const std::string& file);  // nc3_size.cpp
+std::optional<std::uint64_t> classic_expected_size(const std::string& file, std::string* problem = nullptr);  // nc3_size.cpp
 
 namespace {
 
@@ -32,6 +32,9 @@ class NcFile {
  public:
   explicit NcFile(const std::string& path) : path_(path) {
     if (::access(path.c_str(), R_OK) != 0) throw Error(Exit::input, path + ": cannot open file (does it exist?)");
+    std::string problem;
+    (void)classic_expected_size(path, &problem);  // before netCDF-C trusts the header's counts
+    if (!problem.empty()) throw Error(Exit::input, path + ": not a readable NetCDF file (" + problem + ")");
     int rc = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (rc != NC_NOERR)
       throw Error(Exit::input, path + ": not a readable NetCDF file (" + nc_strerror(rc) + ")");

@@ -2,7 +2,9 @@
 // Expected size of a classic-format NetCDF file (CDF-1, CDF-2, CDF-5), read from its header.
 // netCDF-C reads past the end of a truncated classic file without an error (it returns
 // zeros), so the reader compares this size with the file's before trusting any data.
+#include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -13,8 +15,18 @@ namespace {
 
 class Header {
  public:
-  explicit Header(std::ifstream& in) : in_(in) {}
-  bool ok() const { return ok_; }
+  Header(std::ifstream& in, std::uint64_t file_size) : in_(in), size_(file_size) {}
+  bool ok() const { return ok_ && problem_.empty(); }
+  const std::string& problem() const { return problem_; }
+  // A count read from the header, each of its items taking at least `bytes` bytes: more than the
+  // file can hold is a corrupt header (netCDF-C would try to allocate it: 7.7 GB for one
+  // fuzzed variable's dimension count).
+  std::uint64_t counted(const char* what, int bytes_per_item) {
+    const std::uint64_t n = non_neg();
+    if (ok_ && problem_.empty() && n > size_ / static_cast<std::uint64_t>(bytes_per_item))
+      problem_ = "corrupt header: it declares " + std::to_string(n) + " " + what + " in a file of " + std::to_string(size_) + " bytes";
+    return n;
+  }
   std::uint64_t u32() { return be(4); }
   std::uint64_t non_neg() { return be(cdf5_ ? 8 : 4); }
   std::uint64_t offset() { return be(version_ == 1 ? 4 : 8); }
@@ -22,17 +34,17 @@ class Header {
     in_.seekg(static_cast<std::streamoff>(n), std::ios::cur);
     ok_ = ok_ && in_.good();
   }
-  void name() { skip(pad4(non_neg())); }
+  void name() { skip(pad4(counted("name bytes", 1))); }
   void set_version(int v) {
     version_ = v;
     cdf5_ = v == 5;
   }
   void attributes() {
-    std::uint64_t tag = u32(), n = non_neg();
+    std::uint64_t tag = u32(), n = counted("attributes", 12);
     if (tag == 0 && n == 0) return;
-    for (std::uint64_t i = 0; i < n && ok_; ++i) {
+    for (std::uint64_t i = 0; i < n && ok(); ++i) {
       name();
-      std::uint64_t type = u32(), count = non_neg();
+      std::uint64_t type = u32(), count = counted("attribute values", std::max<int>(1, static_cast<int>(type_size(type))));
       skip(pad4(count * type_size(type)));
     }
   }
@@ -57,6 +69,8 @@ class Header {
     return v;
   }
   std::ifstream& in_;
+  std::uint64_t size_;
+  std::string problem_;
   bool ok_ = true, cdf5_ = false;
   int version_ = 1;
 };
@@ -65,17 +79,26 @@ class Header {
 
 // Returns the byte size the header implies, or nullopt when the file is not classic
 // format or its header cannot be parsed (netCDF-C will then report the problem itself).
-std::optional<std::uint64_t> classic_expected_size(const std::string& file) {
+// `problem` is set when a count in the header cannot fit in the file: refuse it before nc_open.
+std::optional<std::uint64_t> classic_expected_size(const std::string& file, std::string* problem) {
   std::ifstream in(file, std::ios::binary);
   char magic[4];
   if (!in.read(magic, 4) || magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return std::nullopt;
   if (magic[3] != 1 && magic[3] != 2 && magic[3] != 5) return std::nullopt;
-  Header h(in);
+  std::error_code ec;
+  const std::uint64_t file_size = std::filesystem::file_size(file, ec);
+  if (ec) return std::nullopt;
+  Header h(in, file_size);
+  struct Report {
+    const Header& h;
+    std::string* out;
+    ~Report() { if (out) *out = h.problem(); }
+  } report{h, problem};
   h.set_version(magic[3]);
   std::uint64_t numrecs = h.non_neg();
   if (numrecs == (magic[3] == 5 ? UINT64_MAX : 0xFFFFFFFFull)) return std::nullopt;  // streaming
   std::vector<std::uint64_t> dims;
-  std::uint64_t tag = h.u32(), n = h.non_neg();
+  std::uint64_t tag = h.u32(), n = h.counted("dimensions", 8);
   if (tag != 0 || n != 0)
     for (std::uint64_t i = 0; i < n && h.ok(); ++i) {
       h.name();
@@ -88,11 +111,11 @@ std::optional<std::uint64_t> classic_expected_size(const std::string& file) {
   };
   std::vector<Var> vars;
   tag = h.u32();
-  n = h.non_neg();
+  n = h.counted("variables", 16);
   if (tag != 0 || n != 0)
     for (std::uint64_t i = 0; i < n && h.ok(); ++i) {
       h.name();
-      std::uint64_t ndims = h.non_neg();
+      std::uint64_t ndims = h.counted("dimensions of a variable", 4);
       Var v{false, 1, 0};
       for (std::uint64_t d = 0; d < ndims && h.ok(); ++d) {
         std::uint64_t id = h.non_neg();
