@@ -22,8 +22,11 @@ for t in "${TARGETS[@]}"; do
     echo "# $(clang++-14 --version | head -1)"
   } > "$log"
   mkdir "$scratch/new"
+  extra=()
+  # Polygons need many vertices to be interesting: no slow growth of the input length.
+  [ "$t" = proxy ] && extra=(-max_len=1024 -len_control=0)
   (cd "$scratch" && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$ROOT/tests/fuzz/lsan.supp "$bin" -max_total_time="$SECONDS_EACH" -timeout=30 -rss_limit_mb=3072 \
-      -print_final_stats=1 "$scratch/new" "$ROOT/tests/fuzz/corpus/$t") > "$scratch/out.txt" 2>&1
+      -print_final_stats=1 "${extra[@]}" "$scratch/new" "$ROOT/tests/fuzz/corpus/$t") > "$scratch/out.txt" 2>&1
   rc=$?
   # The log keeps libFuzzer's progress lines every doubling, the findings and the final stats.
   grep -E '^#[0-9]+\s+(INITED|DONE|pulse)|ERROR|SUMMARY|escaped|crash-|timeout-|oom-|leak-|^stat::|Done [0-9]+ runs' "$scratch/out.txt" >> "$log"

@@ -110,6 +110,7 @@ std::optional<std::uint64_t> classic_expected_size(const std::string& file, std:
     std::uint64_t size, begin;  // size: whole variable, or one record of it
   };
   std::vector<Var> vars;
+  bool sizes_known = true;
   tag = h.u32();
   n = h.counted("variables", 16);
   if (tag != 0 || n != 0)
@@ -119,7 +120,10 @@ std::optional<std::uint64_t> classic_expected_size(const std::string& file, std:
       Var v{false, 1, 0};
       for (std::uint64_t d = 0; d < ndims && h.ok(); ++d) {
         std::uint64_t id = h.non_neg();
-        if (id >= dims.size()) return std::nullopt;
+        if (id >= dims.size()) {  // no size to compute, but the rest of the header's counts are checked
+          sizes_known = false;
+          continue;
+        }
         if (d == 0 && dims[id] == 0) v.record = true;
         else v.size *= dims[id];
       }
@@ -129,7 +133,7 @@ std::optional<std::uint64_t> classic_expected_size(const std::string& file, std:
       v.begin = h.offset();
       vars.push_back(v);
     }
-  if (!h.ok()) return std::nullopt;
+  if (!h.ok() || !sizes_known) return std::nullopt;
   std::uint64_t recsize = 0, nrecvars = 0;
   for (const Var& v : vars)
     if (v.record) {
