@@ -66,7 +66,7 @@ step() {
   local secs mb msg
   secs=$(awk 'END {print $1}' "$log.time" 2>/dev/null)
   mb=$(awk 'END {printf "%.0f", $2 / 1024}' "$log.time" 2>/dev/null)
-  msg=$(grep -v '^Command exited\|^Command terminated' "$log" | grep -m1 -E 'error|warning' | tr ',"' ';'"'" | cut -c1-300)
+  msg=$(grep -m1 -E ': (error|internal error|warning):' "$log" | tr ',"' ';'"'" | cut -c1-300)
   local verdict=ok
   if [ "$rc" -ge 124 ] || [ "$rc" -eq 1 ]; then verdict=FAIL
   elif [ "$rc" -ne 0 ] && [ "$(grep -c 'error' "$log")" -ne 1 ]; then verdict=FAIL
@@ -134,39 +134,8 @@ for entry in "${REGIONS[@]}"; do
   done
 done
 
-python3 - "$CSV" "$OUT/corpus.md" "$SUBSET" <<'PY'
-import csv, sys, collections
-rows = list(csv.DictReader(open(sys.argv[1])))
-out = open(sys.argv[2], "w")
-out.write("# The real-world corpus: last results\n\n")
-out.write("Written by `tests/corpus/realworld/run.sh`" + (" --subset" if sys.argv[3] == "1" else "") +
-          " (issue 14, item 9). One row per region and coastline source: the proxy's time, peak memory and "
-          "triangles, then the outcome of proxy, manifest and render. Grid steps (pack, depthid, dem, stats) "
-          "are listed per region below. Exit codes are those of the README's table.\n\n")
-out.write("| region | source | proxy s | proxy MB | triangles | manifest | render | render s | note |\n|---|---|---:|---:|---:|---|---|---:|---|\n")
-by = collections.OrderedDict()
-for r in rows:
-    by.setdefault((r["region"], r["source"]), {})[r["step"]] = r
-for (region, source), steps in by.items():
-    if "proxy" not in steps and "land" not in steps:
-        continue
-    if "land" in steps:
-        out.write(f"| {region} | {source} | | | | | | | {steps['land']['message']} |\n")
-        continue
-    p = steps["proxy"]
-    m, rd = steps.get("manifest"), steps.get("render")
-    outcome = lambda s: "" if s is None else ("ok" if s["exit"] == "0" else "exit " + s["exit"])
-    note = p["message"] or (m["message"] if m and m["exit"] != "0" else "") or (rd["message"] if rd and rd["exit"] != "0" else "")
-    out.write(f"| {region} | {source} | {p['seconds']} | {p['peak_mb']} | {steps.get('manifest', p).get('triangles') or ''} | "
-              f"{outcome(m)} | {outcome(rd)} | {rd['seconds'] if rd else ''} | {note[:160]} |\n")
-out.write("\n## Grid steps\n\n| region | grid | pack | depthid | dem | stats | note |\n|---|---|---|---|---|---|---|\n")
-for (region, source), steps in by.items():
-    if "pack" in steps or "dem" in steps:
-        g = {s: steps.get(s) for s in ("pack", "depthid", "dem", "stats")}
-        cell = lambda s: "" if s is None else (f"ok {s['seconds']} s" if s["exit"] == "0" else "exit " + s["exit"])
-        note = "; ".join(s["message"] for s in g.values() if s and s["message"])
-        out.write(f"| {region} | {source} | {cell(g['pack'])} | {cell(g['depthid'])} | {cell(g['dem'])} | {cell(g['stats'])} | {note[:200]} |\n")
-PY
+python3 "$ROOT/tests/corpus/realworld/table.py" "$CSV" "$OUT/corpus.md" "$SUBSET" \
+  "$(date -u +%Y-%m-%d) at commit $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown), $(nproc) cores"
 if [ "$DOCS" = 1 ]; then
   mkdir -p "$ROOT/docs/corpus"
   cp "$CSV" "$ROOT/docs/corpus/results.csv"
