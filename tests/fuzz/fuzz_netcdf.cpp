@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ocast/cf.hpp"
+#include "fuzz_expect.hpp"
 #include "ocast/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -47,16 +48,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ocast::ReadRequest r;
     r.variable = name;
     r.memory_limit = std::size_t{256} << 20;  // the guard must refuse what does not fit
-    try {
+    expect_success_or_refusal([&] {
       (void)ocast::read_field(file, r);
       (void)ocast::read_layer_depths(file, name);
-    } catch (const ocast::Error&) {
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "escaped: %s\n", e.what());
-      __builtin_trap();
-    } catch (...) {
-      __builtin_trap();
-    }
+    });
   }
   return 0;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_expect.hpp"
 #include "ocast/error.hpp"
 #include "ocast/proxy.hpp"
 
@@ -62,15 +63,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.depth_max = 100;
   o.tolerance = 2000;  // metres: a few hundred triangles, fast runs
   o.memory_limit = std::size_t{512} << 20;
-  try {
-    (void)ocast::run_proxy(o);
-  } catch (const ocast::Error& e) {
-    if (e.code() == ocast::Exit::internal) __builtin_trap();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "escaped: %s\n", e.what());
-    __builtin_trap();
-  } catch (...) {
-    __builtin_trap();
-  }
+  expect_success_or_refusal([&] { (void)ocast::run_proxy(o); }, true);
   return 0;
 }

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <string>
 
+#include "fuzz_expect.hpp"
 #include "ocast/error.hpp"
 #include "ocast/proxy_mesh.hpp"
 #include "ocast/scene.hpp"
@@ -32,15 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   const std::filesystem::path file = dir / ((data[0] & 1) ? "fuzz.json" : "fuzz.ply");
   std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
-  try {
+  expect_success_or_refusal([&] {
     if (data[0] & 1) (void)ocast::load_scene(file);
     else (void)ocast::read_ply(file, "fuzz.ply");
-  } catch (const ocast::Error&) {
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "escaped: %s\n", e.what());
-    __builtin_trap();
-  } catch (...) {
-    __builtin_trap();
-  }
+  });
   return 0;
 }
