@@ -28,8 +28,9 @@ for t in "${TARGETS[@]}"; do
   (cd "$scratch" && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$ROOT/tests/fuzz/lsan.supp "$bin" -max_total_time="$SECONDS_EACH" -timeout=30 -rss_limit_mb=3072 \
       -print_final_stats=1 "${extra[@]}" "$scratch/new" "$ROOT/tests/fuzz/corpus/$t") > "$scratch/out.txt" 2>&1
   rc=$?
-  # The log keeps libFuzzer's progress lines every doubling, the findings and the final stats.
-  grep -E '^#[0-9]+\s+(INITED|DONE|pulse)|ERROR|SUMMARY|escaped|crash-|timeout-|oom-|leak-|^stat::|Done [0-9]+ runs' "$scratch/out.txt" >> "$log"
+  # The log keeps the progress lines, the findings and the final stats (-a: a library may print
+  # bytes of the input, and grep would then stop at "binary file matches").
+  grep -aE '^#[0-9]+\s+(INITED|DONE|pulse)|ERROR|SUMMARY|escaped|crash-|timeout-|oom-|leak-|^stat::|Done [0-9]+ runs' "$scratch/out.txt" >> "$log"
   echo "# exit $rc" >> "$log"
   [ "$rc" -eq 0 ] || { status=1; cp "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-* "$scratch"/leak-* "$ROOT/tests/fuzz/logs/" 2>/dev/null; }
   echo "run-long: fuzz_$t: exit $rc; $(grep -m1 '^stat::number_of_executed_runs' "$log")"
