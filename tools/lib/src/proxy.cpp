@@ -605,9 +605,14 @@ struct DataGrid {
   std::vector<double> deepest;
 };
 
-// Reads the pack; sets depth_max to its deepest layer when unset (< 0).
-DataGrid read_data_grid(const std::string& pack_file, double& depth_max) {
+constexpr double kBytesPerPackCell = 10;  // the atlas image, values and validity (memory model below)
+
+// Reads the pack (exit 6 first when its atlas cannot fit in limit); sets depth_max to its
+// deepest layer when unset (< 0).
+DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::size_t limit) {
   const json d = load_descriptor(pack_file, "ocast-pack");
+  check_memory(kBytesPerPackCell * d["texture"]["width"].get<double>() * d["texture"]["height"].get<double>(), limit,
+               pack_file + ": reading the pack's atlas");
   const PackVolume v = read_pack_volume(d, std::filesystem::path(pack_file).parent_path(), pack_file, 0.0f);
   DataGrid g{v.lon, v.lat, {}, {}};
   const std::size_t nx = v.lon.count, ny = v.lat.count, plane = nx * ny;
@@ -888,7 +893,6 @@ Measures measure(const Mesh& m, const Top& top, const std::vector<double>& botto
 // The proxy's memory, estimated before each large step from what it will hold (bytes per item,
 // fitted to peak resident sizes measured on Natural Earth land and a 2400 x 2400 pack, and checked
 // on the corpus: docs/corpus.md).
-constexpr double kBytesPerPackCell = 10;       // the atlas image, values and validity
 constexpr double kBytesPerTopoJsonByte = 70;   // GDAL's parse of TopoJSON (land-10m: 3 MB, 207 MB peak)
 constexpr double kBytesPerSourceByte = 10;     // of other vector files (DCW Asia as GeoJSON: 64 MB, 491 MB)
 constexpr double kBytesPerLandVertex = 2500;   // GEOS parts, exact polygons and their arrangement
@@ -937,13 +941,7 @@ json run_proxy(const ProxyOptions& o) {
   double depth_max = o.depth_max.value_or(-1);
   const std::size_t limit = o.memory_limit ? o.memory_limit : default_memory_limit();
   std::optional<DataGrid> pack;
-  if (!o.pack.empty()) {
-    const json pd = read_json_file(o.pack);
-    if (pd.contains("texture") && pd["texture"].contains("width") && pd["texture"].contains("height"))
-      check_memory(kBytesPerPackCell * pd["texture"]["width"].get<double>() * pd["texture"]["height"].get<double>(), limit,
-                   o.pack + ": reading the pack's atlas");
-    pack = read_data_grid(o.pack, depth_max);
-  }
+  if (!o.pack.empty()) pack = read_data_grid(o.pack, depth_max, limit);
   std::optional<Dem> dem;
   if (!o.dem.empty()) {
     dem = read_dem(load_descriptor(o.dem, "ocast-dem"), std::filesystem::path(o.dem).parent_path(), o.dem);
