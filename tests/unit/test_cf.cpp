@@ -308,3 +308,42 @@ TEST(CF, ClassicHeaderCountsBeyondTheFileAreRefusedBeforeNetcdfReadsThem) {
     EXPECT_NE(std::string(e.what()).find("corrupt header"), std::string::npos) << e.what();
   }
 }
+
+TEST(CF, ClassicHeaderWithAnUnknownVariableTypeIsRefusedBeforeNetcdfDividesByItsSize) {
+  // fuzz_netcdf's SIGFPE: netCDF-C 4.9 divides by the size of a variable's type in nc_open
+  // (NC_check_vlen), and an unknown type code has size 0. The reader refuses the file first.
+  const std::string f = (test::temp_dir() / "badtype.nc").string();
+  int id, dim, var;
+  nc_ok(nc_create(f.c_str(), NC_CLOBBER, &id));
+  nc_ok(nc_def_dim(id, "x", 2, &dim));
+  nc_ok(nc_def_var(id, "w", NC_SHORT, 1, &dim, &var));
+  nc_ok(nc_close(id));
+  std::string bytes;
+  {
+    std::ifstream in(f, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // name "w", 1 dimension (id 0), no attributes (ABSENT, 0), then the type code: NC_SHORT = 3.
+  const std::string marker = std::string("\0\0\0\x01w\0\0\0\0\0\0\x01\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x03", 28);
+  const auto at = bytes.find(marker);
+  ASSERT_NE(at, std::string::npos);
+  {
+    std::string problem;
+    EXPECT_TRUE(classic_expected_size(f, &problem).has_value());
+    EXPECT_EQ(problem, "");
+  }
+  bytes[at + 27] = 12;
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+  std::string problem;
+  (void)classic_expected_size(f, &problem);
+  EXPECT_EQ(problem, "corrupt header: a variable has type code 12, not a classic type");
+  ReadRequest r;
+  r.variable = "w";
+  try {
+    (void)read_field(f, r);
+    FAIL() << "read a corrupt header";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Exit::input);
+    EXPECT_NE(std::string(e.what()).find("type code 12"), std::string::npos) << e.what();
+  }
+}

@@ -35,6 +35,14 @@ class Header {
     ok_ = ok_ && in_.good();
   }
   void name() { skip(pad4(counted("name bytes", 1))); }
+  // An external type code: 1-6 in CDF-1/2, 1-11 in CDF-5. netCDF-C divides by the size of an
+  // unknown variable type (SIGFPE in NC_check_vlen), so an unknown one is refused here.
+  std::uint64_t type(const char* what) {
+    const std::uint64_t t = u32();
+    if (ok_ && problem_.empty() && (t < 1 || t > (cdf5_ ? 11u : 6u)))
+      problem_ = "corrupt header: " + std::string(what) + " has type code " + std::to_string(t) + ", not a " + (cdf5_ ? "CDF-5" : "classic") + " type";
+    return t;
+  }
   void set_version(int v) {
     version_ = v;
     cdf5_ = v == 5;
@@ -44,7 +52,7 @@ class Header {
     if (tag == 0 && n == 0) return;
     for (std::uint64_t i = 0; i < n && ok(); ++i) {
       name();
-      std::uint64_t type = u32(), count = counted("attribute values", std::max<int>(1, static_cast<int>(type_size(type))));
+      std::uint64_t type = this->type("an attribute"), count = counted("attribute values", std::max<int>(1, static_cast<int>(type_size(type))));
       skip(pad4(count * type_size(type)));
     }
   }
@@ -128,7 +136,7 @@ std::optional<std::uint64_t> classic_expected_size(const std::string& file, std:
         else v.size *= dims[id];
       }
       h.attributes();
-      v.size *= Header::type_size(h.u32());
+      v.size *= Header::type_size(h.type("a variable"));
       h.non_neg();  // vsize: capped for large variables, so recomputed above
       v.begin = h.offset();
       vars.push_back(v);
