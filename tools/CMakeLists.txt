@@ -24,7 +24,7 @@ find_package(PNG REQUIRED)
 add_library(ocast_format STATIC
   format/src/document.cpp format/src/region.cpp format/src/memory.cpp format/src/rgb24.cpp format/src/png.cpp
   format/src/atlas.cpp format/src/depthid_texture.cpp format/src/dem_texture.cpp format/src/proxy_mesh.cpp
-  format/src/stats_document.cpp format/src/colour_mapping.cpp format/src/scene.cpp format/src/scene_document.cpp
+  format/src/stats_document.cpp format/src/colour_mapping.cpp format/src/cf_time.cpp format/src/scene.cpp format/src/scene_document.cpp
   ${CMAKE_BINARY_DIR}/generated/schemas.cpp)
 target_include_directories(ocast_format PUBLIC format/include)
 target_link_libraries(ocast_format PUBLIC nlohmann_json::nlohmann_json valijson PRIVATE PNG::PNG)
