@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "Output PNG; the descriptor is written to OUT.json")->required();
   ocast::add_region(app, region, "Region; cells whose centres lie inside, edges included (default: all)");
   app.add_option("--depth-max", depth_max, "Keep layers at or above this depth (m)")->check(CLI::NonNegativeNumber);
-  app.add_option("--time", o.read.time, "Time index (default 0)");
+  app.add_option("--time", o.time, "Time step(s): index I, inclusive range I:J, all, or an ISO 8601 date (nearest step); default 0");
   ocast::add_memory_limit(app, o.read.memory_limit);
   return ocast::cli_main(app, argc, argv, [&] {
     o.read.region = region;

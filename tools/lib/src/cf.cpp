@@ -441,6 +441,32 @@ Field read_field(const std::string& file, const ReadRequest& req) {
   return out;
 }
 
+std::optional<TimeAxis> read_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit) {
+  const std::size_t limit = memory_limit ? memory_limit : default_memory_limit();
+  NcFile f(file);
+  Layout L = inspect(f, variable, limit);
+  if (L.t < 0) return std::nullopt;
+  const Dimension& t = L.dims[L.t];
+  const std::string what = file + ": axis '" + t.name + "'";
+  if (t.varid < 0) {  // a time dimension without a coordinate variable: steps by index only
+    TimeAxis a;
+    a.name = t.name;
+    for (std::size_t i = 0; i < t.size; ++i) a.steps.push_back({i, static_cast<double>(i), static_cast<double>(i), ""});
+    return a;
+  }
+  const std::vector<double> values = read_coord(f, t.varid, t.size, what, limit);
+  const std::string units = text_att(f.id(), t.varid, "units").value_or("");
+  const bool climatology = text_att(f.id(), t.varid, "climatology").has_value() ||
+                           nc_inq_att(f.id(), t.varid, "modulo", nullptr, nullptr) == NC_NOERR;
+  if (units.find(" since ") == std::string::npos) {
+    TimeAxis a;
+    a.name = t.name;
+    for (std::size_t i = 0; i < t.size; ++i) a.steps.push_back({i, values[i], static_cast<double>(i), ""});
+    return a;
+  }
+  return decode_time_axis(t.name, units, text_att(f.id(), t.varid, "calendar").value_or(""), climatology, values, what);
+}
+
 std::vector<double> read_layer_depths(const std::string& file, const std::string& variable) {
   NcFile f(file);
   const std::size_t limit = default_memory_limit();

@@ -48,4 +48,14 @@ void commit_with_descriptor(AtomicFile& data, const json& d, const std::string& 
   desc.commit();
 }
 
+void commit_with_descriptor(std::vector<std::unique_ptr<AtomicFile>>& data, const std::filesystem::path& descriptor_for,
+                            const json& d, const std::string& kind) {
+  const std::string file = descriptor_for.string() + ".json";
+  validate_document(d, file, kind);
+  AtomicFile desc(file);
+  desc.write(dump_json(d));
+  for (auto& f : data) f->commit();
+  desc.commit();
+}
+
 }  // namespace ocast

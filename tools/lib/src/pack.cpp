@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "ocast/atlas.hpp"
 #include "ocast/descriptor.hpp"
@@ -19,47 +21,119 @@ constexpr std::size_t kMaxTexture = 16384;  // GL_MAX_TEXTURE_SIZE of current de
 
 json axis_fit_json(const AxisFit& a) { return {{"stored_type", a.stored_type}, {"max_deviation_deg", a.max_deviation}}; }
 
+// The steps to pack (positions along the variable's time axis) and the axis, when it has one.
+std::pair<std::vector<std::size_t>, std::optional<TimeAxis>> pack_steps(const PackOptions& o) {
+  std::optional<TimeAxis> axis = read_time_axis(o.input, o.read.variable, o.read.memory_limit);
+  const TimeSelection sel = parse_time_selection(o.time.value_or(std::to_string(o.read.time)));
+  if (!axis) {
+    if (sel.kind == TimeSelection::Kind::all || (sel.kind == TimeSelection::Kind::index && sel.first == 0)) return {{0}, axis};
+    throw Error(Exit::selection, o.input + ": variable '" + o.read.variable + "': --time " + sel.text + " given but the variable has no time axis");
+  }
+  return {select_steps(sel, *axis, o.input + ": variable '" + o.read.variable + "'"), axis};
+}
+
+// OUT for one step; OUT's stem + "_tNNNN" (the source index) for each of several.
+std::filesystem::path step_file(const std::filesystem::path& out, std::size_t index, bool several) {
+  if (!several) return out;
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "_t%04zu", index);
+  return out.parent_path() / (out.stem().string() + tag + out.extension().string());
+}
+
+Field read_step(const PackOptions& o, std::size_t index) {
+  ReadRequest r = o.read;
+  r.time = index;
+  return read_field(o.input, r);
+}
+
+struct Range {
+  double min = INFINITY, max = -INFINITY;
+  std::size_t valid = 0;
+  void add(const Field& f) {
+    for (double v : f.values)
+      if (!std::isnan(v)) {
+        min = std::min(min, v);
+        max = std::max(max, v);
+        ++valid;
+      }
+  }
+};
+
 }  // namespace
 
 json run_pack(const PackOptions& o) {
-  Field f = read_field(o.input, o.read);
-  double vmin = INFINITY, vmax = -INFINITY;
-  std::size_t valid = 0;
-  for (double v : f.values)
-    if (!std::isnan(v)) {
-      vmin = std::min(vmin, v);
-      vmax = std::max(vmax, v);
-      ++valid;
+  const auto [steps, axis] = pack_steps(o);
+  const bool several = steps.size() > 1;
+  // Pass 1 (several steps): the shared encoding range, one step in memory at a time.
+  Range range;
+  std::optional<Field> first;
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    Field f = read_step(o, axis ? axis->steps[steps[n]].index : 0);
+    range.add(f);
+    if (several) std::cerr << "ocast-pack: range of step " << n + 1 << " of " << steps.size() << " ("
+                           << (axis->steps[steps[n]].iso.empty() ? "index " + std::to_string(f.time) : axis->steps[steps[n]].iso) << ")\n";
+    if (n == 0) {
+      if (several) std::vector<double>().swap(f.values);  // its grid is kept; its values are read again
+      first = std::move(f);
     }
-  if (valid == 0)
-    throw Error(Exit::selection, o.input + ": variable '" + f.variable + "': every value in region " + f.region.str() +
+  }
+  const Field& f0 = *first;
+  if (range.valid == 0)
+    throw Error(Exit::selection, o.input + ": variable '" + f0.variable + "': every value in region " + f0.region.str() +
                                      " is missing (_FillValue / missing_value / valid range)");
-  const AtlasLayout layout = AtlasLayout::for_grid(f.nx(), f.ny(), f.nz());
+  const AtlasLayout layout = AtlasLayout::for_grid(f0.nx(), f0.ny(), f0.nz());
   const std::size_t width = layout.width(), height = layout.height();
   if (width > kMaxTexture || height > kMaxTexture)
     throw Error(Exit::selection, o.input + ": atlas of " + std::to_string(width) + " x " + std::to_string(height) +
                                      " pixels exceeds " + std::to_string(kMaxTexture) +
                                      "; choose a smaller --region or --depth-max");
-  Quantizer q(vmin, vmax);
-  const std::vector<std::uint8_t> px = encode_atlas(layout, f.values, q);
-  std::filesystem::path out(o.out);
-  AtomicFile png(out);
-  write_png(png, static_cast<int>(width), static_cast<int>(height), 4, px);
+  // Pass 2: every step encoded on the one range, so a colour means one value in every frame.
+  Quantizer q(range.min, range.max);
+  const std::filesystem::path out(o.out);
+  std::vector<std::unique_ptr<AtomicFile>> pngs;
+  json time_steps = json::array();
+  std::size_t cells = 0;
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    const bool reuse = n == 0 && !several;
+    Field step;
+    if (!reuse) step = read_step(o, axis->steps[steps[n]].index);
+    const Field& f = reuse ? *first : step;
+    cells += f.values.size();
+    const std::vector<std::uint8_t> px = encode_atlas(layout, f.values, q);
+    pngs.push_back(std::make_unique<AtomicFile>(step_file(out, f.time, several)));
+    write_png(*pngs.back(), static_cast<int>(width), static_cast<int>(height), 4, px);
+    if (axis) {
+      const TimeStep& t = axis->steps[steps[n]];
+      json st = {{"index", t.index}, {"value", t.value}, {"path", pngs.back()->target().filename().string()},
+                 {"sha256", sha256_file(pngs.back()->temp_path().string())},
+                 {"missing_cells", static_cast<std::size_t>(std::count_if(f.values.begin(), f.values.end(), [](double v) { return std::isnan(v); }))}};
+      if (!t.iso.empty()) st["iso"] = t.iso;
+      time_steps.push_back(st);
+    }
+    if (several) std::cerr << "ocast-pack: wrote step " << n + 1 << " of " << steps.size() << "\n";
+  }
   json d = document_head("ocast-pack", "ocast-pack");
   d.update({
       {"source", source_json(o.input)},
       {"variable",
-       {{"name", f.variable}, {"units", f.units}, {"long_name", f.long_name}, {"standard_name", f.standard_name}}},
-      {"region", region_json(f.region)},
-      {"grid", {{"lon", axis_json(f.lon)}, {"lat", axis_json(f.lat)}, {"depths_m", f.depths}}},
-      {"texture", atlas_texture_json(layout, out.filename().string(), sha256_file(png.temp_path().string()), vmin, vmax)},
-      {"quantization", q.report(f.values.size() - valid)},
-      {"grid_fit", {{"lon", axis_fit_json(f.lon_fit)}, {"lat", axis_fit_json(f.lat_fit)}}},
+       {{"name", f0.variable}, {"units", f0.units}, {"long_name", f0.long_name}, {"standard_name", f0.standard_name}}},
+      {"region", region_json(f0.region)},
+      {"grid", {{"lon", axis_json(f0.lon)}, {"lat", axis_json(f0.lat)}, {"depths_m", f0.depths}}},
+      {"texture", atlas_texture_json(layout, pngs.front()->target().filename().string(),
+                                     sha256_file(pngs.front()->temp_path().string()), range.min, range.max)},
+      {"quantization", q.report(cells - range.valid)},
+      {"grid_fit", {{"lon", axis_fit_json(f0.lon_fit)}, {"lat", axis_fit_json(f0.lat_fit)}}},
   });
-  d["source"]["time_index"] = f.time;
-  commit_with_descriptor(png, d, "ocast-pack");
-  std::cerr << "ocast-pack: wrote " << o.out << " (" << width << " x " << height << ", " << f.nz() << " layers of "
-            << f.nx() << " x " << f.ny() << ", max quantization error " << q.max_error() << " " << f.units << ")\n";
+  d["source"]["time_index"] = f0.time;
+  if (axis) {
+    d["time"] = {{"axis", axis->name}, {"units", axis->units}, {"calendar", calendar_name(axis->calendar)},
+                 {"climatology", axis->climatology}, {"steps", time_steps}};
+    if (axis->units.empty()) d["time"].erase("units");
+  }
+  commit_with_descriptor(pngs, out, d, "ocast-pack");
+  std::cerr << "ocast-pack: wrote " << o.out << (several ? " (" + std::to_string(steps.size()) + " steps, " : " (")
+            << width << " x " << height << ", " << f0.nz() << " layers of " << f0.nx() << " x " << f0.ny()
+            << ", max quantization error " << q.max_error() << " " << f0.units << ")\n";
   return d;
 }
 

@@ -49,11 +49,35 @@ double percentile_sorted(const std::vector<double>& v, double p) {
 
 json run_stats(const StatsOptions& o) {
   if (o.bins < 1 || o.bins > 100000) throw Error(Exit::usage, "--bins must lie in 1..100000");
-  Field f = read_field(o.input, o.read);
+  const std::optional<TimeAxis> axis = read_time_axis(o.input, o.read.variable, o.read.memory_limit);
+  const TimeSelection sel = parse_time_selection(o.time.value_or(std::to_string(o.read.time)));
+  std::vector<std::size_t> steps{0};
+  if (axis) steps = select_steps(sel, *axis, o.input + ": variable '" + o.read.variable + "'");
+  else if (!(sel.kind == TimeSelection::Kind::all || (sel.kind == TimeSelection::Kind::index && sel.first == 0)))
+    throw Error(Exit::selection, o.input + ": variable '" + o.read.variable + "': --time " + sel.text + " given but the variable has no time axis");
+  // The valid values of every selected step, pooled (one step's field in memory at a time).
   std::vector<double> v;
-  v.reserve(f.values.size());
-  for (double x : f.values)
-    if (!std::isnan(x)) v.push_back(x);
+  Field f;
+  std::size_t cells = 0;
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    ReadRequest r = o.read;
+    r.time = axis ? axis->steps[steps[n]].index : 0;
+    Field step = read_field(o.input, r);
+    if (n == 0) {
+      const std::size_t limit = o.read.memory_limit ? o.read.memory_limit : default_memory_limit();
+      check_memory(2.0 * static_cast<double>(step.values.size()) * static_cast<double>(steps.size()) * sizeof(double), limit,
+                   o.input + ": variable '" + step.variable + "': values of " + std::to_string(steps.size()) + " steps");
+      v.reserve(step.values.size() * steps.size());
+    }
+    cells += step.values.size();
+    for (double x : step.values)
+      if (!std::isnan(x)) v.push_back(x);
+    if (steps.size() > 1) std::cerr << "ocast-stats: read step " << n + 1 << " of " << steps.size() << "\n";
+    if (n == 0) {
+      std::vector<double>().swap(step.values);
+      f = std::move(step);
+    }
+  }
   if (v.empty())
     throw Error(Exit::selection, o.input + ": variable '" + f.variable + "': every value in region " + f.region.str() +
                                      " is missing");
@@ -73,13 +97,20 @@ json run_stats(const StatsOptions& o) {
   doc.L = choose_nonlinear_factor(s.skewness);
   doc.source = source_json(o.input);
   doc.source["time_index"] = f.time;
+  if (axis) {
+    json idx = json::array();
+    for (std::size_t p : steps) idx.push_back(axis->steps[p].index);
+    doc.source["time_steps"] = idx;
+    if (!axis->steps[steps.front()].iso.empty())
+      doc.source["time_iso"] = {axis->steps[steps.front()].iso, axis->steps[steps.back()].iso};
+  }
   doc.name = f.variable;
   doc.units = f.units;
   doc.long_name = f.long_name;
   doc.region = f.region;
   doc.depths_m = f.depths;
   doc.summary = s;
-  doc.missing = f.values.size() - v.size();
+  doc.missing = cells - v.size();
   const json d = stats_document(doc);
   validate_document(d, o.out, "ocast-stats");
   write_text_atomic(o.out, dump_json(d));

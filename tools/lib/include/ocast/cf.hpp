@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ocast/cf_time.hpp"
 #include "ocast/memory.hpp"
 #include "ocast/region.hpp"
 
@@ -60,6 +61,11 @@ struct Field {
 };
 
 Field read_field(const std::string& file, const ReadRequest& request);
+
+// The time axis of `variable` decoded by its CF units and calendar (steps without units carry
+// no ISO date), or nullopt when the variable has no time axis. Error(variable) for units or a
+// calendar CF does not define.
+std::optional<TimeAxis> read_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit = 0);
 
 // Depths (metres, positive down, as stored order-normalized to increasing) of the vertical
 // axis of `variable`, or of the only vertical axis in the file when variable is empty.

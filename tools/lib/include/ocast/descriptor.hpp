@@ -2,7 +2,10 @@
 // What every preprocessing tool does with its outputs: hash its sources and data files, and
 // commit a data file with its validated descriptor (the descriptor last).
 #pragma once
+#include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "ocast/document.hpp"
 
@@ -15,5 +18,8 @@ json source_json(const std::string& input);  // {file: basename, sha256}
 // Validates the descriptor `d` of kind, writes it to OUT.json under a temporary name, then
 // renames the data file and the descriptor into place (the descriptor last).
 void commit_with_descriptor(AtomicFile& data, const json& d, const std::string& kind);
+// The same for several data files; the descriptor is written to DESCRIPTOR_FOR.json.
+void commit_with_descriptor(std::vector<std::unique_ptr<AtomicFile>>& data, const std::filesystem::path& descriptor_for,
+                            const json& d, const std::string& kind);
 
 }  // namespace ocast

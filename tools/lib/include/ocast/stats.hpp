@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // ocast-stats's work: a variable's distribution and the nonlinear factor L (ocast/stats_document.hpp).
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@ namespace ocast {
 struct StatsOptions {
   std::string input, out;
   ReadRequest read;
+  std::optional<std::string> time;  // --time selection (ocast/cf_time.hpp): the steps' values are pooled
   int bins = 64;
 };
 json run_stats(const StatsOptions& o);
