@@ -26,7 +26,7 @@ target_include_directories(ocast_render_cpu PUBLIC cpu)
 target_link_libraries(ocast_render_cpu PUBLIC ocast_format Threads::Threads)
 
 # ocast_render_gl: the GL context, shaders, the three-pass renderer and the headless/window jobs.
-add_library(ocast_render_gl STATIC gl/gl_context.cpp gl/shaders.cpp gl/uniforms.cpp gl/renderer.cpp gl/app.cpp
+add_library(ocast_render_gl STATIC gl/gl_context.cpp gl/shaders.cpp gl/uniforms.cpp gl/renderer.cpp gl/app.cpp gl/animation.cpp
                                    ${CMAKE_BINARY_DIR}/generated/shaders.cpp)
 target_include_directories(ocast_render_gl PUBLIC gl)
 target_link_libraries(ocast_render_gl PUBLIC ocast_render_cpu PkgConfig::EPOXY glfw)

@@ -32,7 +32,7 @@ function(ocast_cli_test name)
 endfunction()
 
 ocast_cli_test(synth FIXTURES_SETUP synth)
-foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults inputs)
+foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults inputs time_series)
   ocast_cli_test(${t} FIXTURES_REQUIRED synth)
 endforeach()
 add_executable(ocast-test-agree helpers/agree_check.cpp)

@@ -34,6 +34,8 @@ struct RenderOptions {
   std::string title;        // drawn top-left when set
   bool scale_note = false;  // region, depth range and exaggeration in the top-right corner
   double rate_threshold = 0.02;
+  std::string time;  // --time selection (ocast/cf_time.hpp); empty: the first packed step
+  int fps = 4;       // frames per second of an animation
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "animation.hpp"
 #include "colormap.hpp"
 #include "gl_context.hpp"
 #include "legend.hpp"
@@ -23,10 +24,14 @@
 namespace ocast::render {
 namespace {
 
-// The figure of the frame r drew last: legend (as r's options place it), title, scale note.
+// The figure of the frame r drew last: legend (as r's options place it, with the step's date
+// after the title), title, scale note.
 Image figure(Renderer& r, const Scene& scene, Image frame) {
   const RenderOptions& o = r.options();
-  return compose_figure(std::move(frame), o, legend_info(r.variable(), o, r.nonlinear_L(), r.method_line()), scale_note(scene, o));
+  LegendInfo legend = legend_info(r.variable(), o, r.nonlinear_L(), r.method_line());
+  const std::string date = scene_date(scene);
+  if (!date.empty()) legend.title += ", " + date;
+  return compose_figure(std::move(frame), o, legend, scale_note(scene, o));
 }
 
 json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx, const FrameStats& st,
@@ -77,8 +82,33 @@ void write_view(const std::string& name, const Renderer& r, const Camera& cam, i
 
 }  // namespace
 
+// One frame per step of `steps`, into the --out animation (animation.hpp).
+void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const RenderOptions& o) {
+  const FrameSink sink(o.out);
+  if (o.frames > 1 || !o.stats_json.empty() || !o.save_view.empty())
+    throw Error(Exit::usage, "--frames, --stats-json and --save-view take one time step, not an animation");
+  load_time_step(scene, steps.front());
+  auto ctx = GlContext::headless();
+  Renderer r(scene, o);
+  const Camera cam = o.camera.value_or(default_camera(scene));
+  const int w = scene_width(o, o.width);
+  write_frames(
+      steps.size(),
+      [&](std::size_t k) {
+        load_time_step(scene, steps[k]);
+        r.reload_volume();
+        r.draw(cam, w, o.height);
+        FrameStats st;
+        return figure(r, scene, r.read_image(st));
+      },
+      [&](std::size_t k) { return scene.time ? display_date(scene.time->steps[steps[k]], *scene.time) : "step 0"; }, sink, o.fps);
+}
+
 void run_headless(const RenderOptions& o) {
-  const Scene scene = load_scene(o.scene);
+  Scene scene = load_scene(o.scene);
+  const std::vector<std::size_t> steps = select_scene_steps(scene, o.time);
+  if (steps.size() > 1) return run_animation(scene, steps, o);
+  load_time_step(scene, steps.front());
   auto ctx = GlContext::headless();
   Renderer r(scene, o);
   const Camera cam = o.camera.value_or(default_camera(scene));
@@ -202,7 +232,10 @@ void show(const Image& img, ShownTexture& t) {
 }
 
 void run_window(const RenderOptions& o) {
-  const Scene scene = load_scene(o.scene);
+  Scene scene = load_scene(o.scene);
+  const std::vector<std::size_t> steps = select_scene_steps(scene, o.time);
+  if (steps.size() > 1) throw Error(Exit::usage, "--time " + o.time + ": the window shows one step (animations are headless: --out NAME.mp4)");
+  load_time_step(scene, steps.front());
   auto ctx = GlContext::window(o.width, o.height, "ocast-render");
   Renderer r(scene, o);
   WindowState state;

@@ -124,14 +124,28 @@ void Renderer::upload_scene() {
 }
 
 // The variable as RG32F (value, valid) on the grid's cells.
-void Renderer::upload_volume() {
-  const Variable& v = scene_.variables[var_];
-  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  std::vector<float> rg(static_cast<std::size_t>(nx) * ny * nz * 2);
+namespace {
+// The volume texture's texels: value and valid flag of each cell.
+std::vector<float> volume_texels(const Variable& v) {
+  std::vector<float> rg(v.values.size() * 2);
   for (std::size_t i = 0; i < v.values.size(); ++i) {
     rg[2 * i] = v.values[i];
     rg[2 * i + 1] = v.valid[i];
   }
+  return rg;
+}
+}  // namespace
+
+void Renderer::reload_volume() {
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, volume_texels(scene_.variables[var_]).data());
+  check_gl("uploading a time step");
+}
+
+void Renderer::upload_volume() {
+  const Variable& v = scene_.variables[var_];
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  const std::vector<float> rg = volume_texels(v);
   const std::string what = "the volume of '" + v.name + "'";
   const double bytes = static_cast<double>(rg.size()) * sizeof(float);
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);

@@ -47,6 +47,9 @@ class Renderer {
   Image read_image(FrameStats& stats);
   unsigned color_texture() const { return color_tex_; }
 
+  // Uploads the variable's values again (after load_time_step changed the scene's step).
+  void reload_volume();
+
   double nonlinear_L() const;        // the L in use
   const Variable& variable() const { return scene_.variables[var_]; }
   std::vector<Interval> opacity() const { return effective_opacity(options_); }

@@ -24,18 +24,23 @@ int main(int argc, char** argv) {
   add_view_options(app, o, text);
   add_method_options(app, o, text, false);
   app.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 256));
+  app.add_option("--time", o.time, "Time step: index or ISO 8601 date (default: the first packed step)");
   int substeps = 16;
   app.add_option("--substeps", substeps, "Sub-steps per local layer interval and per cell (default 16)")->check(CLI::Range(1, 4096));
   return ocast::cli_main(app, argc, argv, [&] {
     finish_view_options(app, o, text);
-    const Scene scene = load_scene(o.scene);
+    Scene scene = load_scene(o.scene);
+    const std::vector<std::size_t> steps = select_scene_steps(scene, o.time);
+    if (steps.size() != 1) throw Error(Exit::usage, "--time " + o.time + ": the reference draws one step");
+    load_time_step(scene, steps.front());
     Reference ref(scene, o);
     ref.set_substeps(substeps);
     Camera cam;
     if (o.camera) cam = *o.camera;
     else cam = default_camera(scene);
     ReferenceStats st;
-    const LegendInfo legend = legend_info(ref.variable(), o, ref.nonlinear_L(), "reference: CPU double, 1/16 cell and layer sub-steps");
+    LegendInfo legend = legend_info(ref.variable(), o, ref.nonlinear_L(), "reference: CPU double, 1/16 cell and layer sub-steps");
+    if (!scene_date(scene).empty()) legend.title += ", " + scene_date(scene);
     const Image img = compose_figure(ref.render(cam, scene_width(o, o.width), o.height, threads, st), o, legend, scale_note(scene, o));
     if (!o.stats_json.empty()) write_reference_stats(o.stats_json, st, threads);
     write_png_rgba(o.out, img);

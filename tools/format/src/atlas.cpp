@@ -48,7 +48,42 @@ AtlasLayout atlas_layout_from_json(const json& t) {
   return a;
 }
 
-PackVolume read_pack_volume(const json& pack, const std::filesystem::path& dir, const std::string& where, float fill) {
+json pack_step_texture(const json& pack, std::size_t step, const std::string& where) {
+  json tex = pack.at("texture");
+  if (!pack.contains("time")) {
+    if (step != 0) throw Error(Exit::descriptor, where + ": time step " + std::to_string(step) + " asked of a pack without a time axis");
+    return tex;
+  }
+  const json& steps = pack.at("time").at("steps");
+  if (step >= steps.size())
+    throw Error(Exit::descriptor, where + ".time.steps: step " + std::to_string(step) + " asked of " + std::to_string(steps.size()));
+  tex["path"] = steps[step].at("path");
+  tex["sha256"] = steps[step].at("sha256");
+  return tex;
+}
+
+std::optional<TimeAxis> pack_time_axis(const json& pack, const std::string& where) {
+  if (!pack.contains("time")) return std::nullopt;
+  const json& t = pack.at("time");
+  std::vector<double> values;
+  for (const json& s : t.at("steps")) values.push_back(s.at("value").get<double>());
+  TimeAxis a;
+  if (t.contains("units")) {
+    try {
+      a = decode_time_axis(t.at("axis"), t.at("units"), t.at("calendar"), t.at("climatology"), values, where + ".time");
+    } catch (const Error& e) {
+      throw Error(Exit::descriptor, e.what());
+    }
+  } else {
+    a.name = t.at("axis").get<std::string>();
+    for (std::size_t i = 0; i < values.size(); ++i) a.steps.push_back({i, values[i], static_cast<double>(i), ""});
+  }
+  for (std::size_t i = 0; i < a.steps.size(); ++i) a.steps[i].index = t.at("steps")[i].at("index").get<std::size_t>();
+  return a;
+}
+
+PackVolume read_pack_volume(const json& pack, const std::filesystem::path& dir, const std::string& where, float fill,
+                            std::size_t step) {
   PackVolume v;
   const json& var = pack.at("variable");
   v.name = var.at("name").get<std::string>();
@@ -57,7 +92,7 @@ PackVolume read_pack_volume(const json& pack, const std::filesystem::path& dir, 
   v.lon = axis_from_json(pack.at("grid").at("lon"));
   v.lat = axis_from_json(pack.at("grid").at("lat"));
   v.depths_m = pack.at("grid").at("depths_m").get<std::vector<double>>();
-  const json& tex = pack.at("texture");
+  const json tex = pack_step_texture(pack, step, where);
   v.min = tex.at("min").get<double>();
   v.max = tex.at("max").get<double>();
   const AtlasLayout a = atlas_layout_from_json(tex);

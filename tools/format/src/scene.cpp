@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Variable load_variable(const Scene& s, const json& entry, std::size_t index) {
+Variable load_variable(const Scene& s, const json& entry, std::size_t index, std::size_t step) {
   const std::string where = s.file.string() + ": variables[" + std::to_string(index) + "].pack";
   const json& pack = entry.at("pack");
   const json& tex = pack.at("texture");
@@ -23,7 +23,7 @@ Variable load_variable(const Scene& s, const json& entry, std::size_t index) {
     throw Error(Exit::descriptor, where + ".texture: tiles of " + std::to_string(layout.tile_width) + "x" +
                                       std::to_string(layout.tile_height) + "x" + std::to_string(layout.layers) +
                                       " do not match the grid");
-  PackVolume vol = read_pack_volume(pack, s.file.parent_path(), where, static_cast<float>(tex.at("min").get<double>()));
+  PackVolume vol = read_pack_volume(pack, s.file.parent_path(), where, static_cast<float>(tex.at("min").get<double>()), step);
   Variable v;
   v.name = vol.name;
   v.units = vol.units;
@@ -64,7 +64,7 @@ double Scene::cell_extent_m(double lat_deg) const {
   return std::min(dx, dy);
 }
 
-Scene load_scene(const fs::path& manifest) {
+Scene load_scene(const fs::path& manifest, std::size_t step) {
   Scene s;
   s.file = manifest;
   const json doc = read_json_file(manifest);
@@ -76,8 +76,13 @@ Scene load_scene(const fs::path& manifest) {
     throw Error(Exit::descriptor, manifest.string() + ": grid: the renderer needs at least 2x2 cells");
   s.depths_m = doc.at("grid").at("depths_m").get<std::vector<double>>();
   s.data = data_extent(s.lon, s.lat);
-  const auto& vars = doc.at("variables");
-  for (std::size_t i = 0; i < vars.size(); ++i) s.variables.push_back(load_variable(s, vars[i], i));
+  s.variables_doc = doc.at("variables");
+  s.time = pack_time_axis(s.variables_doc.at(0).at("pack"), manifest.string() + ": variables[0].pack");
+  if (step >= (s.time ? s.time->steps.size() : 1))
+    throw Error(Exit::selection, manifest.string() + ": time step " + std::to_string(step) + " asked of " +
+                                     std::to_string(s.time ? s.time->steps.size() : 1));
+  s.step = step;
+  for (std::size_t i = 0; i < s.variables_doc.size(); ++i) s.variables.push_back(load_variable(s, s.variables_doc[i], i, step));
   const fs::path dir = manifest.parent_path();
   s.depthid = read_depthid(doc.at("depthid"), dir, s.depths_m.size(), manifest.string() + ": depthid");
   if (doc.contains("dem")) s.dem = read_dem(doc.at("dem"), dir, manifest.string() + ": dem");
@@ -96,6 +101,25 @@ Scene load_scene(const fs::path& manifest) {
   }
   return s;
 }
+
+void load_time_step(Scene& s, std::size_t step) {
+  if (step == s.step) return;
+  if (step >= (s.time ? s.time->steps.size() : 1))
+    throw Error(Exit::selection, s.file.string() + ": time step " + std::to_string(step) + " asked of " +
+                                     std::to_string(s.time ? s.time->steps.size() : 1));
+  for (std::size_t i = 0; i < s.variables.size(); ++i) s.variables[i] = load_variable(s, s.variables_doc[i], i, step);
+  s.step = step;
+}
+
+std::vector<std::size_t> select_scene_steps(const Scene& s, const std::string& selection) {
+  if (selection.empty()) return {0};
+  const TimeSelection sel = parse_time_selection(selection);
+  if (s.time) return select_steps(sel, *s.time, s.file.string());
+  if (sel.kind == TimeSelection::Kind::all || (sel.kind == TimeSelection::Kind::index && sel.first == 0)) return {0};
+  throw Error(Exit::selection, s.file.string() + ": --time " + selection + ": the scene has no time axis (pack with --time to give it one)");
+}
+
+std::string scene_date(const Scene& s) { return s.time ? display_date(s.time->steps[s.step], *s.time) : ""; }
 
 std::size_t find_variable(const Scene& scene, const std::string& name) {
   if (name.empty()) return 0;

@@ -149,11 +149,38 @@ void check_proxy_region(const DescriptorFile& proxy, const DescriptorFile& ref) 
                                       " does not hold the data cells of " + ref.file);
 }
 
+// The steps of a pack's time axis as "index iso" text (empty without one), for comparing packs.
+std::string steps_key(const json& pack) {
+  std::string k;
+  if (pack.contains("time"))
+    for (const json& st : pack["time"]["steps"]) k += std::to_string(st["index"].get<std::size_t>()) + " " + st.value("iso", "") + ";";
+  return k;
+}
+
+// Relinks a pack's atlas and, with a time axis, every step's atlas (the first is the texture itself).
+void relink_pack(DescriptorFile& p, const fs::path& manifest_dir, const FileHasher& sha256) {
+  if (p.doc.contains("time")) {
+    json& steps = p.doc["time"]["steps"];
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      json tex = p.doc["texture"];
+      tex["path"] = steps[i]["path"];
+      tex["sha256"] = steps[i]["sha256"];
+      relink(tex, p.file, manifest_dir, sha256);
+      steps[i]["path"] = tex["path"];
+    }
+  }
+  relink(p.doc["texture"], p.file, manifest_dir, sha256);
+}
+
 // The variables array: each pack with the statistics of the same variable from the same file.
 json variables_json(Sorted& s, const fs::path& manifest_dir, const FileHasher& sha256) {
   json variables = json::array();
+  const std::string steps = steps_key(s.packs.front().doc);
   for (DescriptorFile& p : s.packs) {
-    relink(p.doc["texture"], p.file, manifest_dir, sha256);
+    if (steps_key(p.doc) != steps)
+      throw Error(Exit::descriptor, p.file + ": time.steps: the packed time steps differ from " + s.packs.front().file +
+                                        "'s; pack every variable with the same --time");
+    relink_pack(p, manifest_dir, sha256);
     json v = {{"pack", p.doc}};
     for (const DescriptorFile& st : s.stats) {
       if (st.doc["variable"]["name"] != p.doc["variable"]["name"]) continue;

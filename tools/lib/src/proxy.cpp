@@ -608,23 +608,28 @@ struct DataGrid {
 constexpr double kBytesPerPackCell = 10;  // the atlas image, values and validity (memory model below)
 
 // Reads the pack (exit 6 first when its atlas cannot fit in limit); sets depth_max to its
-// deepest layer when unset (< 0).
+// deepest layer when unset (< 0). With several time steps, a cell holds data when it does in
+// any step (the union of the steps' footprints), read one step at a time.
 DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::size_t limit) {
   const json d = load_descriptor(pack_file, "ocast-pack");
   check_memory(kBytesPerPackCell * d["texture"]["width"].get<double>() * d["texture"]["height"].get<double>(), limit,
                pack_file + ": reading the pack's atlas");
-  const PackVolume v = read_pack_volume(d, std::filesystem::path(pack_file).parent_path(), pack_file, 0.0f);
-  DataGrid g{v.lon, v.lat, {}, {}};
-  const std::size_t nx = v.lon.count, ny = v.lat.count, plane = nx * ny;
-  if (depth_max < 0) depth_max = v.depths_m.back();
-  g.valid_top.assign(plane, false);
-  g.deepest.assign(plane, -1);
-  for (std::size_t k = 0; k < v.depths_m.size(); ++k) {
-    if (v.depths_m[k] > depth_max + 1e-9) break;
-    for (std::size_t c = 0; c < plane; ++c) {
-      if (!v.valid[k * plane + c]) continue;
-      if (k == 0) g.valid_top[c] = true;
-      g.deepest[c] = v.depths_m[k];
+  const std::size_t steps = d.contains("time") ? d["time"]["steps"].size() : 1;
+  DataGrid g;
+  for (std::size_t t = 0; t < steps; ++t) {
+    const PackVolume v = read_pack_volume(d, std::filesystem::path(pack_file).parent_path(), pack_file, 0.0f, t);
+    const std::size_t plane = v.lon.count * v.lat.count;
+    if (t == 0) {
+      g = DataGrid{v.lon, v.lat, std::vector<bool>(plane, false), std::vector<double>(plane, -1)};
+      if (depth_max < 0) depth_max = v.depths_m.back();
+    }
+    for (std::size_t k = 0; k < v.depths_m.size(); ++k) {
+      if (v.depths_m[k] > depth_max + 1e-9) break;
+      for (std::size_t c = 0; c < plane; ++c) {
+        if (!v.valid[k * plane + c]) continue;
+        if (k == 0) g.valid_top[c] = true;
+        g.deepest[c] = std::max(g.deepest[c], v.depths_m[k]);
+      }
     }
   }
   return g;

@@ -8,9 +8,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "ocast/cf_time.hpp"
 #include "ocast/document.hpp"
 #include "ocast/png.hpp"
 #include "ocast/region.hpp"
@@ -51,6 +53,14 @@ struct PackVolume {
 // Reads the atlas PNG a validated pack descriptor names (relative to `dir`) and decodes it.
 // `where` names the descriptor (and JSON path) in errors: a missing PNG is Error(input), a
 // size that disagrees with the descriptor Error(descriptor).
-PackVolume read_pack_volume(const json& pack, const std::filesystem::path& dir, const std::string& where, float fill);
+// `step` is a position in the descriptor's time.steps (0 when it has none).
+PackVolume read_pack_volume(const json& pack, const std::filesystem::path& dir, const std::string& where, float fill,
+                            std::size_t step = 0);
+
+// The texture object of time step `step` (a position in time.steps): texture with that step's
+// path and sha256. Error(descriptor) naming `where` when there is no such step.
+json pack_step_texture(const json& pack, std::size_t step, const std::string& where);
+// The descriptor's time axis (ocast/cf_time.hpp) over the packed steps, or nullopt without one.
+std::optional<TimeAxis> pack_time_axis(const json& pack, const std::string& where);
 
 }  // namespace ocast

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ocast/cf_time.hpp"
 #include "ocast/dem_texture.hpp"
 #include "ocast/depthid_texture.hpp"
 #include "ocast/document.hpp"
@@ -46,6 +47,10 @@ struct Scene {
   DepthIdTable depthid;
   std::optional<Dem> dem;
   std::optional<Mesh> proxy;
+  // The variables' shared time axis (the packed steps) and the step whose values are loaded.
+  std::optional<TimeAxis> time;
+  std::size_t step = 0;
+  json variables_doc;  // the manifest's variables, for load_time_step
 
   double depth_max() const { return depths_m.back(); }
   double min_interval() const;
@@ -56,8 +61,16 @@ struct Scene {
   double longitude_seam() const { return data.west - 1.0; }
 };
 
-// Reads and validates a manifest and everything it references. Errors name the file and JSON path.
-Scene load_scene(const std::filesystem::path& manifest);
+// Reads and validates a manifest and everything it references, with the variables' values of
+// time step `step` (a position in Scene::time). Errors name the file and JSON path.
+Scene load_scene(const std::filesystem::path& manifest, std::size_t step = 0);
+// Replaces every variable's values with those of time step `step`; Error(selection) outside the axis.
+void load_time_step(Scene& scene, std::size_t step);
+// The steps (positions in Scene::time) a --time selection names; without a time axis only 0 or
+// "all" (the one step). Error(usage/selection) naming the manifest.
+std::vector<std::size_t> select_scene_steps(const Scene& scene, const std::string& selection);
+// The loaded step's date as a figure shows it (display_date), or "" without a time axis.
+std::string scene_date(const Scene& scene);
 
 // Index of the variable named `name` (or the first when empty); Error(usage) listing the names otherwise.
 std::size_t find_variable(const Scene& scene, const std::string& name);

@@ -1,0 +1,90 @@
+# SPDX-License-Identifier: MIT
+# Time series (issue 12) on NOAA's monthly World Ocean Atlas subset (ferret-datasets: 12 months,
+# "hour since 0000-01-01", a climatology): pack and stats over steps, dates decoded, one encoding
+# range for every step, streaming memory, the time axis through the manifest, frames of different
+# months differ and frames of one step are identical between runs, MP4 encoding; bad times fail.
+source "$(dirname "$0")/lib.sh"
+A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
+REG=45,-5,80,28
+
+# 1. Twelve steps: one atlas each, dates Jan 16 .. Dec 16 of the climatological year 0, one range.
+ocast-pack "$A" --var TEMP --region $REG --depth-max 300 --time all --out temp.png 2>/dev/null
+[ "$(ls temp_t00*.png | wc -l)" -eq 12 ] || fail "expected 12 step atlases, got $(ls temp_t00*.png)"
+[ ! -e temp.png ] || fail "a 12-step pack also wrote temp.png"
+[ "$(json_get temp.png.json "d['time']['steps'][0]['iso']")" = 0000-01-16T06:00:00 ] || fail "first date $(json_get temp.png.json "d['time']['steps'][0]['iso']")"
+[ "$(json_get temp.png.json "d['time']['steps'][11]['iso']")" = 0000-12-16T01:20:06 ] || fail "last date"
+[ "$(json_get temp.png.json "d['time']['climatology']")" = True ] || fail "the atlas's TIME has a modulo attribute: a climatology"
+for t in 0 6 11; do ocast-pack "$A" --var TEMP --region $REG --depth-max 300 --time $t --out m$t.png 2>/dev/null; done
+python3 - <<'PY' || fail "the shared range is not the union of the steps' ranges"
+import json
+d = json.load(open('temp.png.json'))['texture']
+one = [json.load(open(f'm{t}.png.json'))['texture'] for t in (0, 6, 11)]
+assert d['min'] <= min(o['min'] for o in one) and d['max'] >= max(o['max'] for o in one), (d, one)
+assert any(o['min'] != one[0]['min'] or o['max'] != one[0]['max'] for o in one), 'months with the same range'
+PY
+echo "ok: 12 atlases, Jan 16 .. Dec 16, one encoding range"
+ocast-pack "$A" --var TEMP --region $REG --depth-max 300 --time 0000-07-10 --out jul.png 2>/dev/null
+[ "$(json_get jul.png.json "d['time']['steps'][0]['index']")" = 6 ] || fail "--time 0000-07-10 did not pick July (index 6)"
+ocast-stats "$A" --var TEMP --region $REG --depth-max 300 --time all --out all.stats.json 2>/dev/null
+n=0
+for t in $(seq 0 11); do
+  ocast-stats "$A" --var TEMP --region $REG --depth-max 300 --time $t --out s$t.json 2>/dev/null
+  n=$((n + $(json_get s$t.json "d['count']")))
+done
+[ "$(json_get all.stats.json "d['count']")" -eq $n ] || fail "pooled count $(json_get all.stats.json "d['count']") != $n"
+echo "ok: ISO date picks its step; stats pool the 12 steps ($n values)"
+
+# 2. Streaming: packing 12 global steps needs about the memory of one (both read one step at a time).
+peak() { /usr/bin/time -f %M "$@" 2>&1 >/dev/null | tail -1; }
+p1=$(peak ocast-pack "$A" --var TEMP --time 0 --out g1.png)
+p12=$(peak ocast-pack "$A" --var TEMP --time all --out g12.png)
+python3 -c "import sys; a, b = int(sys.argv[1]), int(sys.argv[2]); sys.exit(0 if b < 1.3 * a else f'peak {b} kB for 12 steps vs {a} kB for 1')" "$p1" "$p12" || fail "memory grows with steps"
+echo "ok: peak memory 1 step $p1 kB, 12 steps $p12 kB"
+
+# 3. Bad times: outside the file, malformed, an unknown calendar, steps of a file without a time axis.
+expect_fail 5 "--time 12 is out of range (axis 'TIME' has 12 steps" bad.png -- ocast-pack "$A" --var TEMP --region $REG --time 12 --out bad.png
+expect_fail 5 "is not near any step" bad.png -- ocast-pack "$A" --var TEMP --region $REG --time 2001-07-01 --out bad.png
+expect_fail 2 "expected an index" bad.png -- ocast-pack "$A" --var TEMP --region $REG --time next-week --out bad.png
+expect_fail 5 "no time axis" bad.json -- ocast-stats /usr/share/ferret-vis/data/levitus_climatology.cdf --var TEMP --time 1 --out bad.json
+cat > lunar.cdl <<'CDL'
+netcdf lunar {
+dimensions: time = 2 ; lat = 2 ; lon = 3 ;
+variables:
+  double time(time) ; time:units = "days since 2000-01-01" ; time:calendar = "lunar" ;
+  double lat(lat) ; lat:units = "degrees_north" ;
+  double lon(lon) ; lon:units = "degrees_east" ;
+  float t(time, lat, lon) ;
+data: time = 0, 1 ; lat = 0, 1 ; lon = 0, 1, 2 ; t = 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 ;
+}
+CDL
+ncgen -o lunar.nc lunar.cdl
+expect_fail 4 "calendar 'lunar' is not a CF calendar" bad.png -- ocast-pack lunar.nc --var t --time all --out bad.png
+
+# 4. The time axis through the manifest; frames of different months differ, one step's frames match.
+ocast-depthid "$A" --var TEMP --depth-max 300 --out depth.png 2>/dev/null
+ocast-manifest temp.png.json depth.png.json all.stats.json --out scene.json 2>/dev/null
+[ "$(json_get scene.json "len(d['variables'][0]['pack']['time']['steps'])")" -eq 12 ] || fail "the scene lost the time steps"
+view=(--proxy shell --width 160 --height 100 --camera 62,12,4000,0,20 --no-legend)
+ocast-render scene.json "${view[@]}" --time 0 --out jan.png
+ocast-render scene.json "${view[@]}" --time 0 --out jan2.png
+ocast-render scene.json "${view[@]}" --time 6 --out jul.png
+cmp -s jan.png jan2.png || fail "two renderings of January differ"
+! cmp -s jan.png jul.png || fail "January and July render the same"
+ocast-render scene.json "${view[@]}" --time all --out frames/f_%02d.png 2>progress.txt
+[ "$(ls frames | wc -l)" -eq 12 ] || fail "expected 12 frames: $(ls frames)"
+cmp -s frames/f_06.png jul.png || fail "frame 6 of the animation differs from the single July rendering"
+grep -q "frame 7 of 12 (Jul 16), .* frames/s, .* s left" progress.txt || fail "no progress line: $(cat progress.txt)"
+echo "ok: frames of Jan and Jul differ, one step's frames are identical, 12 numbered frames"
+if command -v ffmpeg >/dev/null; then
+  ocast-render scene.json "${view[@]}" --time 0:3 --fps 2 --out a.mp4 2>/dev/null
+  ocast-render scene.json "${view[@]}" --time 0:3 --fps 2 --out b.mp4 2>/dev/null
+  cmp -s a.mp4 b.mp4 || fail "the same MP4 twice differs"
+  got=$(ffprobe -v error -select_streams v -count_frames -show_entries stream=codec_name,pix_fmt,nb_read_frames -of csv=p=0 a.mp4)
+  [ "$got" = "h264,yuv420p,4" ] || fail "MP4 stream: $got"
+  [ ! -e a.mp4.frames.tmp ] || fail "the frames folder was left behind"
+  echo "ok: MP4 h264 yuv420p with 4 frames, byte-identical reruns"
+else
+  echo "skip: ffmpeg not installed (tools/install-deps.sh installs it)"
+fi
+expect_fail 2 "several time steps make an animation" x.png -- ocast-render scene.json "${view[@]}" --time all --out x.png
+expect_fail 5 "--time 0:12 is out of range" x.mp4 -- ocast-render scene.json "${view[@]}" --time 0:12 --out x.mp4
