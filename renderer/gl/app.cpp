@@ -129,7 +129,23 @@ struct WindowState {
   bool dirty = true, dragging = false, rotating = false, screenshot = false, save_view = false, has_proxy = false;
   double last_x = 0, last_y = 0;
   Renderer* renderer = nullptr;
+  // The time steps the window plays (positions in scene->time), the one shown, and playback.
+  Scene* scene = nullptr;
+  std::vector<std::size_t> steps;
+  std::size_t pos = 0;
+  bool playing = false;
+  double next_frame_s = 0;  // glfwGetTime() at which playback shows the next step
 };
+
+// Shows step position pos + delta (wrapping around the played steps).
+void step_by(WindowState& s, std::ptrdiff_t delta) {
+  if (s.steps.size() < 2) return;
+  const auto n = static_cast<std::ptrdiff_t>(s.steps.size());
+  s.pos = static_cast<std::size_t>(((static_cast<std::ptrdiff_t>(s.pos) + delta) % n + n) % n);
+  load_time_step(*s.scene, s.steps[s.pos]);
+  s.renderer->reload_volume();
+  s.dirty = true;
+}
 
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
@@ -161,6 +177,12 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     case GLFW_KEY_F4: o.opacity = {{0.95, 1.0, 1.0}}; break;
     case GLFW_KEY_0: o.opacity.clear(); break;
     case GLFW_KEY_S: s->screenshot = true; break;
+    case GLFW_KEY_SPACE:
+      s->playing = !s->playing && s->steps.size() > 1;
+      s->next_frame_s = glfwGetTime();
+      break;
+    case GLFW_KEY_RIGHT: case GLFW_KEY_PERIOD: s->playing = false; step_by(*s, 1); break;
+    case GLFW_KEY_LEFT: case GLFW_KEY_COMMA: s->playing = false; step_by(*s, -1); break;
     case GLFW_KEY_V: s->save_view = true; break;
     default: return;
   }
@@ -233,12 +255,13 @@ void show(const Image& img, ShownTexture& t) {
 
 void run_window(const RenderOptions& o) {
   Scene scene = load_scene(o.scene);
-  const std::vector<std::size_t> steps = select_scene_steps(scene, o.time);
-  if (steps.size() > 1) throw Error(Exit::usage, "--time " + o.time + ": the window shows one step (animations are headless: --out NAME.mp4)");
-  load_time_step(scene, steps.front());
+  WindowState state;
+  state.scene = &scene;
+  // The steps --time names (default: every step), starting at the first.
+  state.steps = select_scene_steps(scene, o.time.empty() && scene.time ? "all" : o.time);
+  load_time_step(scene, state.steps.front());
   auto ctx = GlContext::window(o.width, o.height, "ocast-render");
   Renderer r(scene, o);
-  WindowState state;
   state.cam = o.camera.value_or(default_camera(scene));
   state.renderer = &r;
   state.has_proxy = scene.proxy.has_value();
@@ -252,7 +275,8 @@ void run_window(const RenderOptions& o) {
             << "  drag: orbit, right-drag: heading/pitch, wheel: zoom; 1/2/3 uniform/paper/adaptive, +/- sf,\n"
             << "  l/L nonlinear L up/down, n linear, a auto L, p proxy, i interpolation, o opacity correction,\n"
             << "  r refinement, t terrain, e/E exaggeration, F1-F4 feature presets, 0 default opacity, s screenshot,\n"
-            << "  v save the view (camera, range, L, transfer function, method) as JSON, q quit\n";
+            << "  v save the view (camera, range, L, transfer function, method) as JSON, q quit\n"
+            << "  space play/pause the time steps, right/left (or . and ,) one step forward/back\n";
   int frames = 0, shots = 0, views = 0;
   ShownTexture shown;
   while (!glfwWindowShouldClose(w)) {
@@ -274,7 +298,9 @@ void run_window(const RenderOptions& o) {
         }
         glfwSwapBuffers(w);
         char title[400];
-        std::snprintf(title, sizeof title, "ocast-render | %s | %.1f ms | %.1f samples/ray (max %.0f)",
+        const std::string date = scene_date(scene);
+        std::snprintf(title, sizeof title, "ocast-render | %s%s%s | %.1f ms | %.1f samples/ray (max %.0f)",
+                      date.empty() ? "" : date.c_str(), date.empty() ? "" : (state.playing ? " (playing) | " : " | "),
                       r.method_line().c_str(), ms, st.samples_mean, st.samples_max);
         glfwSetWindowTitle(w, title);
         const bool last = o.exit_after > 0 && frames + 1 >= o.exit_after;
@@ -293,6 +319,15 @@ void run_window(const RenderOptions& o) {
       if (frames >= o.exit_after) break;
       state.dirty = true;  // scripted run: keep drawing
       glfwPollEvents();
+      continue;
+    }
+    if (state.playing) {
+      const double now = glfwGetTime();
+      if (now >= state.next_frame_s) {
+        step_by(state, 1);
+        state.next_frame_s = now + 1.0 / o.fps;
+      }
+      glfwWaitEventsTimeout(std::clamp(state.next_frame_s - glfwGetTime(), 0.001, 0.1));
       continue;
     }
     glfwWaitEventsTimeout(0.1);

@@ -86,5 +86,10 @@ if command -v ffmpeg >/dev/null; then
 else
   echo "skip: ffmpeg not installed (tools/install-deps.sh installs it)"
 fi
+# The window starts at the step --time names (space plays, arrows step) and draws what headless does.
+xvfb-run -a -s "-screen 0 640x480x24" ocast-render scene.json "${view[@]}" --time 6:11 --window --exit-after 2 --out win.png 2>/dev/null
+d=$(ocast-test-imgdiff win.png jul.png 0)
+[ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window's first step is not July: $d"
+echo "ok: the window opens at --time's first step"
 expect_fail 2 "several time steps make an animation" x.png -- ocast-render scene.json "${view[@]}" --time all --out x.png
 expect_fail 5 "--time 0:12 is out of range" x.mp4 -- ocast-render scene.json "${view[@]}" --time 0:12 --out x.mp4
