@@ -36,6 +36,7 @@ struct RenderOptions {
   double rate_threshold = 0.02;
   std::string time;  // --time selection (ocast/cf_time.hpp); empty: the first packed step
   int fps = 4;       // frames per second of an animation
+  std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

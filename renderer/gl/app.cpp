@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "animation.hpp"
+#include "camera_path.hpp"
 #include "colormap.hpp"
 #include "gl_context.hpp"
 #include "legend.hpp"
@@ -82,32 +83,37 @@ void write_view(const std::string& name, const Renderer& r, const Camera& cam, i
 
 }  // namespace
 
-// One frame per step of `steps`, into the --out animation (animation.hpp).
+// One frame per step of `steps` (with a camera path and one step: one frame per 1/fps of the
+// path), into the --out animation (animation.hpp); frame k's camera is the path's at k / fps
+// (the path overrides --camera and a view's camera).
 void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const RenderOptions& o) {
   const FrameSink sink(o.out);
   if (o.frames > 1 || !o.stats_json.empty() || !o.save_view.empty())
-    throw Error(Exit::usage, "--frames, --stats-json and --save-view take one time step, not an animation");
-  load_time_step(scene, steps.front());
+    throw Error(Exit::usage, "--frames, --stats-json and --save-view take one image, not an animation");
+  const std::optional<CameraPath> path = o.camera_path.empty() ? std::nullopt : std::optional(read_camera_path(o.camera_path));
+  const std::size_t n = steps.size() > 1 || !path ? steps.size() : static_cast<std::size_t>(std::floor(path->duration() * o.fps)) + 1;
+  auto step_of = [&](std::size_t k) { return steps[std::min(k, steps.size() - 1)]; };
+  load_time_step(scene, step_of(0));
   auto ctx = GlContext::headless();
   Renderer r(scene, o);
-  const Camera cam = o.camera.value_or(default_camera(scene));
+  const Camera fixed = o.camera.value_or(default_camera(scene));
   const int w = scene_width(o, o.width);
   write_frames(
-      steps.size(),
+      n,
       [&](std::size_t k) {
-        load_time_step(scene, steps[k]);
+        load_time_step(scene, step_of(k));
         r.reload_volume();
-        r.draw(cam, w, o.height);
+        r.draw(path ? path->at(static_cast<double>(k) / o.fps) : fixed, w, o.height);
         FrameStats st;
         return figure(r, scene, r.read_image(st));
       },
-      [&](std::size_t k) { return scene.time ? display_date(scene.time->steps[steps[k]], *scene.time) : "step 0"; }, sink, o.fps);
+      [&](std::size_t k) { return scene.time ? display_date(scene.time->steps[step_of(k)], *scene.time) : "step 0"; }, sink, o.fps);
 }
 
 void run_headless(const RenderOptions& o) {
   Scene scene = load_scene(o.scene);
   const std::vector<std::size_t> steps = select_scene_steps(scene, o.time);
-  if (steps.size() > 1) return run_animation(scene, steps, o);
+  if (steps.size() > 1 || !o.camera_path.empty()) return run_animation(scene, steps, o);
   load_time_step(scene, steps.front());
   auto ctx = GlContext::headless();
   Renderer r(scene, o);

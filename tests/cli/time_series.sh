@@ -86,6 +86,24 @@ if command -v ffmpeg >/dev/null; then
 else
   echo "skip: ffmpeg not installed (tools/install-deps.sh installs it)"
 fi
+# A camera path: its first keyframe is the fixed camera (frame 0 matches), later frames move; one
+# step with a path flies around it (duration x fps + 1 frames); bad paths fail with the JSON path.
+cat > path.json <<'JSON'
+{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": [
+  {"t": 0, "camera": {"lon": 62, "lat": 12, "range_km": 4000, "heading": 0, "pitch": 20}},
+  {"t": 1.5, "camera": {"lon": 70, "lat": 5, "range_km": 3000, "heading": 340, "pitch": 35}}]}
+JSON
+ocast-render scene.json "${view[@]}" --time 0:3 --camera-path path.json --out path/f_%d.png 2>/dev/null
+cmp -s path/f_0.png frames/f_00.png || fail "frame 0 of the path is not the camera of its first keyframe"
+! cmp -s path/f_3.png frames/f_03.png || fail "the camera path did not move the camera"
+ocast-render scene.json "${view[@]}" --time 6 --camera-path path.json --fps 4 --out fly/f_%d.png 2>/dev/null
+[ "$(ls fly | wc -l)" -eq 7 ] || fail "one step along a 1.5 s path at 4 fps: expected 7 frames, got $(ls fly | wc -l)"
+sed 's/"t": 1.5/"t": 0/' path.json > back.json
+expect_fail 8 "back.json: keyframes[1].t: 0 does not come after" bad/f_%d.png -- ocast-render scene.json "${view[@]}" --time 0:3 --camera-path back.json --out bad/f_%d.png
+sed 's/"pitch": 35/"pitch": 95/' path.json > steep.json
+expect_fail 8 "steep.json" bad/f_%d.png -- ocast-render scene.json "${view[@]}" --time 0:3 --camera-path steep.json --out bad/f_%d.png
+echo "ok: camera path frames, a fly-around of one step, bad paths refused"
+
 # The window starts at the step --time names (space plays, arrows step) and draws what headless does.
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render scene.json "${view[@]}" --time 6:11 --window --exit-after 2 --out win.png 2>/dev/null
 d=$(ocast-test-imgdiff win.png jul.png 0)
