@@ -3,15 +3,20 @@
 // Uniforms set by Renderer::set_volume_uniforms (renderer/gl/renderer.cpp), samplers bound by
 // Renderer::draw_volume. Defines (required): INTERP (INTERP_SEABED: bilinear over valid
 // neighbours, linear between layers, seabed rule; INTERP_TRILINEAR: the paper's conventional
-// baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1.
+// baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1;
+// TWEEN 0/1 (1: the value between two time steps, u_volume's and u_volumeNext's, at u_tween).
 #ifndef OCAST_VOLUME_GLSL
 #define OCAST_VOLUME_GLSL
 #include "defines.glsl"
-#if !defined(INTERP) || !defined(HAS_DEM)
-#error "volume.glsl needs INTERP and HAS_DEM"
+#if !defined(INTERP) || !defined(HAS_DEM) || !defined(TWEEN)
+#error "volume.glsl needs INTERP, HAS_DEM and TWEEN"
 #endif
 
 layout(binding = 4) uniform sampler3D u_volume;   // RG32F: value, valid (texelFetch only)
+#if TWEEN
+layout(binding = 8) uniform sampler3D u_volumeNext;  // the next time step, as u_volume
+uniform float u_tween;                                // 0: u_volume's step .. 1: u_volumeNext's
+#endif
 layout(binding = 5) uniform sampler1D u_depthid;  // RG32F: layer index, interval to the next layer (m); texel = depth / resolution
 uniform float u_depthidResolution;
 layout(binding = 6) uniform sampler2D u_dem;      // R32F elevation (m), linear filtering
@@ -23,8 +28,8 @@ uniform float u_depths[kMaxLayers];
 
 struct Layer { float value; float weight; };
 
-// Bilinear in layer k at fractional cell coordinates (x, y).
-Layer layer_sample(vec2 xy, int k) {
+// Bilinear in layer k of one step's volume at fractional cell coordinates (x, y).
+Layer layer_sample(sampler3D volume, vec2 xy, int k) {
   ivec2 i0 = ivec2(floor(xy));
   vec2 f = xy - vec2(i0);
   ivec2 size = u_gridSize.xy;
@@ -33,7 +38,7 @@ Layer layer_sample(vec2 xy, int k) {
     ivec2 o = ivec2(c & 1, c >> 1);
     ivec2 ij = clamp(i0 + o, ivec2(0), size - 1);
     float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-    vec2 cell = texelFetch(u_volume, ivec3(ij, k), 0).rg;
+    vec2 cell = texelFetch(volume, ivec3(ij, k), 0).rg;
 #if INTERP == INTERP_SEABED
     w *= cell.g;
 #endif
@@ -71,6 +76,21 @@ int layer_index(float depth, out float interval) {
   return k;
 }
 
+// One step's value between layers k and k + 1 (weight w of k + 1) at cell coordinates xy; false
+// where neither layer has valid neighbours (seabed interpolation).
+bool step_value(sampler3D volume, vec2 xy, int k, float w, out float value) {
+  Layer upper = layer_sample(volume, xy, k);
+  Layer lower = w > 0.0 ? layer_sample(volume, xy, k + 1) : upper;
+  value = 0.0;
+#if INTERP == INTERP_SEABED
+  if (upper.weight == 0.0 && lower.weight == 0.0) return false;
+  if (upper.weight == 0.0) { value = lower.value; return true; }
+  if (lower.weight == 0.0) { value = upper.value; return true; }  // above the seabed: the upper value
+#endif
+  value = mix(upper.value, lower.value, w);
+  return true;
+}
+
 // Field value at (lon, lat, depth); false where the sample must not contribute.
 bool field_sample(vec2 ll, float depth, out float value) {
   value = 0.0;
@@ -85,16 +105,20 @@ bool field_sample(vec2 ll, float depth, out float value) {
   int k = layer_index(depth, interval);
   float w = 0.0;
   if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
-  Layer upper = layer_sample(xy, k);
-  Layer lower = w > 0.0 ? layer_sample(xy, k + 1) : upper;
 #if INTERP == INTERP_SEABED
   if (depth >= seabed_depth(ll)) return false;  // no sample below the seabed ever contributes
-  if (upper.weight == 0.0 && lower.weight == 0.0) return false;
-  if (upper.weight == 0.0) { value = lower.value; return true; }
-  if (lower.weight == 0.0) { value = upper.value; return true; }  // above the seabed: the upper value
 #endif
-  value = mix(upper.value, lower.value, w);
-  return true;
+#if TWEEN
+  // Each step with its own validity; a cell valid in one step only takes the nearer step's rule.
+  float a, b;
+  bool va = step_value(u_volume, xy, k, w, a), vb = step_value(u_volumeNext, xy, k, w, b);
+  if (va && vb) { value = mix(a, b, u_tween); return true; }
+  if (va && u_tween < 0.5) { value = a; return true; }
+  if (vb && u_tween >= 0.5) { value = b; return true; }
+  return false;
+#else
+  return step_value(u_volume, xy, k, w, value);
+#endif
 }
 
 #endif

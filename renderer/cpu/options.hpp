@@ -37,6 +37,7 @@ struct RenderOptions {
   std::string time;  // --time selection (ocast/cf_time.hpp); empty: the first packed step
   int fps = 4;       // frames per second of an animation
   std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)
+  int tween = 0;            // frames interpolated in time (on the GPU) between consecutive steps
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

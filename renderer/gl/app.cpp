@@ -25,12 +25,12 @@
 namespace ocast::render {
 namespace {
 
-// The figure of the frame r drew last: legend (as r's options place it, with the step's date
-// after the title), title, scale note.
-Image figure(Renderer& r, const Scene& scene, Image frame) {
+// The figure of the frame r drew last: legend (as r's options place it, with the date after the
+// title: the loaded step's unless given), title, scale note.
+Image figure(Renderer& r, const Scene& scene, Image frame, std::string date = "") {
   const RenderOptions& o = r.options();
   LegendInfo legend = legend_info(r.variable(), o, r.nonlinear_L(), r.method_line());
-  const std::string date = scene_date(scene);
+  if (date.empty()) date = scene_date(scene);
   if (!date.empty()) legend.title += ", " + date;
   return compose_figure(std::move(frame), o, legend, scale_note(scene, o));
 }
@@ -83,31 +83,63 @@ void write_view(const std::string& name, const Renderer& r, const Camera& cam, i
 
 }  // namespace
 
-// One frame per step of `steps` (with a camera path and one step: one frame per 1/fps of the
-// path), into the --out animation (animation.hpp); frame k's camera is the path's at k / fps
-// (the path overrides --camera and a view's camera).
+// The frames of an animation: frame k shows step steps[k / (tween + 1)] blended by u toward the
+// next one (tween frames between consecutive steps); with a camera path and one step, one frame
+// per 1/fps of the path.
+struct FramePlan {
+  std::vector<std::size_t> steps;
+  int tween = 0;
+  std::size_t frames = 0;
+  std::size_t step(std::size_t k) const { return std::min(k / (tween + 1), steps.size() - 1); }  // position in steps
+  double u(std::size_t k) const { return step(k) + 1 < steps.size() ? static_cast<double>(k % (tween + 1)) / (tween + 1) : 0.0; }
+};
+
+// Frame k's date: the steps' instants interpolated by u.
+std::string frame_label(const Scene& scene, const FramePlan& plan, std::size_t k) {
+  if (!scene.time) return "step 0";
+  const std::size_t i = plan.step(k);
+  const double u = plan.u(k);
+  TimeStep t = scene.time->steps[plan.steps[i]];
+  if (u > 0) t.seconds += u * (scene.time->steps[plan.steps[i + 1]].seconds - t.seconds);
+  return display_date(t, *scene.time) + (u > 0 && t.iso.empty() ? " +" + num(u) : "");
+}
+
+// One frame per step of `steps` (plus --tween frames between them), into the --out animation
+// (animation.hpp); frame k's camera is the camera path's at k / fps (the path overrides
+// --camera and a view's camera).
 void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const RenderOptions& o) {
   const FrameSink sink(o.out);
   if (o.frames > 1 || !o.stats_json.empty() || !o.save_view.empty())
     throw Error(Exit::usage, "--frames, --stats-json and --save-view take one image, not an animation");
   const std::optional<CameraPath> path = o.camera_path.empty() ? std::nullopt : std::optional(read_camera_path(o.camera_path));
-  const std::size_t n = steps.size() > 1 || !path ? steps.size() : static_cast<std::size_t>(std::floor(path->duration() * o.fps)) + 1;
-  auto step_of = [&](std::size_t k) { return steps[std::min(k, steps.size() - 1)]; };
-  load_time_step(scene, step_of(0));
+  FramePlan plan{steps, o.tween, (steps.size() - 1) * static_cast<std::size_t>(o.tween + 1) + 1};
+  if (steps.size() == 1 && path) plan.frames = static_cast<std::size_t>(std::floor(path->duration() * o.fps)) + 1;
+  load_time_step(scene, steps.front());
   auto ctx = GlContext::headless();
   Renderer r(scene, o);
   const Camera fixed = o.camera.value_or(default_camera(scene));
   const int w = scene_width(o, o.width);
+  std::size_t next_loaded = SIZE_MAX;
+  const std::size_t var = find_variable(scene, o.var);
   write_frames(
-      n,
+      plan.frames,
       [&](std::size_t k) {
-        load_time_step(scene, step_of(k));
-        r.reload_volume();
+        const std::size_t i = plan.step(k);
+        if (scene.step != steps[i]) {
+          load_time_step(scene, steps[i]);
+          r.reload_volume();
+        }
+        const std::size_t next = steps[std::min(i + 1, steps.size() - 1)];
+        if (o.tween > 0 && next_loaded != next) {
+          r.set_next_step(load_step_variable(scene, var, next));
+          next_loaded = next;
+        }
+        r.set_tween(plan.u(k));
         r.draw(path ? path->at(static_cast<double>(k) / o.fps) : fixed, w, o.height);
         FrameStats st;
-        return figure(r, scene, r.read_image(st));
+        return figure(r, scene, r.read_image(st), frame_label(scene, plan, k));
       },
-      [&](std::size_t k) { return scene.time ? display_date(scene.time->steps[step_of(k)], *scene.time) : "step 0"; }, sink, o.fps);
+      [&](std::size_t k) { return frame_label(scene, plan, k); }, sink, o.fps);
 }
 
 void run_headless(const RenderOptions& o) {

@@ -108,7 +108,7 @@ Renderer::~Renderer() {
   for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
     if (p) glDeleteProgram(p);
-  GLuint tex[] = {volume_tex_, depthid_tex_, dem_tex_, lut_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -140,6 +140,15 @@ void Renderer::reload_volume() {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, volume_texels(scene_.variables[var_]).data());
   check_gl("uploading a time step");
+}
+
+void Renderer::set_next_step(const Variable& next) {
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  if (next.values.size() != scene_.variables[var_].values.size())
+    throw Error(Exit::internal, "set_next_step: the next step's volume has another size");
+  if (!volume_next_tex_) volume_next_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
+  glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, volume_texels(next).data());
+  check_gl("uploading the next time step");
 }
 
 void Renderer::upload_volume() {
@@ -317,7 +326,8 @@ void Renderer::build_programs() {
   const std::vector<std::string> defines = {define("SAMPLING", static_cast<int>(options_.sampling)),
                                             define("INTERP", static_cast<int>(options_.interp)),
                                             define("OPACITY_CORRECTION", options_.opacity_correction),
-                                            define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value())};
+                                            define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value()),
+                                            define("TWEEN", options_.tween > 0)};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;
@@ -466,8 +476,9 @@ void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
 void Renderer::draw_volume(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, volume_fbo_);
   // Texture units as the shaders' layout(binding = N) declare them.
-  GLuint units[] = {entry_tex_, exit_tex_, surface_color_tex_, surface_hit_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_};
-  glBindTextures(0, 8, units);
+  GLuint units[] = {entry_tex_,   exit_tex_, surface_color_tex_, surface_hit_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_,
+                    volume_next_tex_ ? volume_next_tex_ : volume_tex_};
+  glBindTextures(0, 9, units);
   set_volume_uniforms(width, height);
   glUseProgram(raycast_prog_);
   glBindVertexArray(empty_vao_);
@@ -479,6 +490,7 @@ void Renderer::set_volume_uniforms(int width, int height) {
   const RaycastUniforms& u = raycast_u_;
   const double K = options_.exaggeration;
   const Variable& var = variable();
+  set1f(p, u.tween, volume_next_tex_ ? tween_u_ : 0.0);
   set3d(p, u.eyeEarth, frame_.eye);
   set3d(p, u.right, frame_.right);
   set3d(p, u.up, frame_.up);

@@ -49,6 +49,10 @@ class Renderer {
 
   // Uploads the variable's values again (after load_time_step changed the scene's step).
   void reload_volume();
+  // With options().tween > 0: draws the field between the scene's step (u = 0) and `next`, the
+  // variable at the following step (u = 1), interpolated in the shader at set_tween's u.
+  void set_next_step(const Variable& next);
+  void set_tween(double u) { tween_u_ = u; }
 
   double nonlinear_L() const;        // the L in use
   const Variable& variable() const { return scene_.variables[var_]; }
@@ -82,6 +86,8 @@ class Renderer {
   double built_exaggeration_ = -1;
   ProxyKind built_proxy_ = ProxyKind::minimal;
   std::string built_defines_;
+  unsigned volume_next_tex_ = 0;  // the next step's values (tween)
+  double tween_u_ = 0;
   unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, lut_tex_ = 0;
   unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,
            depth_rb_ = 0;

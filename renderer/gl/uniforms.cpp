@@ -41,6 +41,7 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   gridAxes = at("u_gridAxes");
   gridSize = at("u_gridSize");
   depths = at("u_depths");
+  tween = at("u_tween");
   L = at("u_L");
   intervalCount = at("u_intervalCount");
   intervals = at("u_intervals");

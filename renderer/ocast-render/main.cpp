@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.add_option("--save-view", o.save_view, "Write this rendering's view as JSON (window: at the last --exit-after frame; key v saves more)");
   app.add_option("--time", o.time, "Time step(s): index I, inclusive range I:J, all, or an ISO 8601 date; several make an animation (--out NAME.mp4 or DIR/frame_%04d.png)");
   app.add_option("--fps", o.fps, "Frames per second of an MP4 animation (default 4)")->check(CLI::Range(1, 120));
+  app.add_option("--tween", o.tween, "Frames interpolated in time between consecutive steps, on the GPU (default 0)")->check(CLI::Range(0, 1000));
   app.add_option("--camera-path", o.camera_path, "Camera keyframes JSON (schemas/camera-path.schema.json): frame k's camera is the path's at k / fps");
   app.add_option("--frames", o.frames, "Headless: draw this many frames and report the median time (default 1)")->check(CLI::Range(1, 1000));
   app.add_option("--exit-after", o.exit_after, "Window: close after this many frames, saving the last to --out (scripted runs)")

@@ -104,6 +104,37 @@ sed 's/"pitch": 35/"pitch": 95/' path.json > steep.json
 expect_fail 8 "steep.json" bad/f_%d.png -- ocast-render scene.json "${view[@]}" --time 0:3 --camera-path steep.json --out bad/f_%d.png
 echo "ok: camera path frames, a fly-around of one step, bad paths refused"
 
+# --tween: frames between steps are interpolated on the GPU. Two steps of a uniform field, 10 then
+# 20, seen from above through an opaque transfer function on --range 10,20: the middle frame
+# shows viridis(0.5) (matplotlib: 33 145 140); the end frames are the steps' own renderings.
+python3 - <<'PY'
+lon = ', '.join(str(110 + i) for i in range(7)); lat = ', '.join(str(10 + j) for j in range(7))
+cells = 7 * 7 * 3
+print('netcdf two {\ndimensions: time = 2 ; depth = 3 ; lat = 7 ; lon = 7 ;\nvariables:\n'
+      '  double time(time) ; time:units = "days since 2024-01-01" ; time:calendar = "noleap" ;\n'
+      '  double depth(depth) ; depth:units = "m" ; depth:positive = "down" ;\n'
+      '  double lat(lat) ; lat:units = "degrees_north" ;\n  double lon(lon) ; lon:units = "degrees_east" ;\n'
+      '  float v(time, depth, lat, lon) ;\n'
+      f'data: time = 0, 10 ; depth = 0, 50, 100 ; lat = {lat} ; lon = {lon} ;\n'
+      f'  v = {", ".join(["10"] * cells + ["20"] * cells)} ;\n}}', file=open('two.cdl', 'w'))
+PY
+ncgen -o two.nc two.cdl
+ocast-pack two.nc --var v --time all --out two.png 2>/dev/null
+ocast-depthid two.nc --var v --out two_depth.png 2>/dev/null
+ocast-manifest two.png.json two_depth.png.json --out two.json 2>/dev/null
+top=(--proxy shell --terrain off --globe off --opacity 0-1:1 --colormap viridis --range 10,20 --camera 113,13,300,0,0 --width 64 --height 36 --no-legend)
+ocast-render two.json "${top[@]}" --time all --tween 1 --out tw/f_%d.png 2>/dev/null
+ocast-render two.json "${top[@]}" --time 1 --out two_1.png
+centre() { python3 -c "
+import sys; sys.path.insert(0, '$OCAST_TESTS/cli'); from png import read_png
+w, h, ch, rows = read_png(sys.argv[1]); x = (w // 2) * ch
+print(*rows[h // 2][x:x + 3])" "$1"; }
+python3 -c "import sys; a = list(map(int, sys.argv[1].split())); sys.exit(0 if max(abs(x - y) for x, y in zip(a, [33, 145, 140])) <= 3 else f'tween centre {a}')" "$(centre tw/f_1.png)" \
+  || fail "the middle tween frame is not the mean of the steps: $(centre tw/f_1.png)"
+cmp -s tw/f_2.png two_1.png || fail "the last tween frame differs from step 1's rendering"
+[ "$(json_get two.png.json "d['time']['steps'][1]['iso']")" = 2024-01-11T00:00:00 ] || fail "noleap dates"
+echo "ok: --tween 1 middle frame $(centre tw/f_1.png) (viridis(0.5) = 33 145 140), end frames are the steps"
+
 # The window starts at the step --time names (space plays, arrows step) and draws what headless does.
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render scene.json "${view[@]}" --time 6:11 --window --exit-after 2 --out win.png 2>/dev/null
 d=$(ocast-test-imgdiff win.png jul.png 0)

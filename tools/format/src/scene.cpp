@@ -102,6 +102,13 @@ Scene load_scene(const fs::path& manifest, std::size_t step) {
   return s;
 }
 
+Variable load_step_variable(const Scene& s, std::size_t variable, std::size_t step) {
+  if (step >= (s.time ? s.time->steps.size() : 1))
+    throw Error(Exit::selection, s.file.string() + ": time step " + std::to_string(step) + " asked of " +
+                                     std::to_string(s.time ? s.time->steps.size() : 1));
+  return load_variable(s, s.variables_doc.at(variable), variable, step);
+}
+
 void load_time_step(Scene& s, std::size_t step) {
   if (step == s.step) return;
   if (step >= (s.time ? s.time->steps.size() : 1))

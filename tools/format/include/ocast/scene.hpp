@@ -64,6 +64,8 @@ struct Scene {
 // Reads and validates a manifest and everything it references, with the variables' values of
 // time step `step` (a position in Scene::time). Errors name the file and JSON path.
 Scene load_scene(const std::filesystem::path& manifest, std::size_t step = 0);
+// Variable `variable` of the scene at time step `step`, the scene itself unchanged.
+Variable load_step_variable(const Scene& scene, std::size_t variable, std::size_t step);
 // Replaces every variable's values with those of time step `step`; Error(selection) outside the axis.
 void load_time_step(Scene& scene, std::size_t step);
 // The steps (positions in Scene::time) a --time selection names; without a time axis only 0 or
