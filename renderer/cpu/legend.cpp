@@ -272,11 +272,11 @@ int legend_strip_width(const RenderOptions& o, int image_width) {
   return kStripWidth;
 }
 
-std::string scale_note(const Scene& scene, const RenderOptions& o) {
+std::string scale_note(const Scene& scene, const RenderOptions& o, const std::string& date) {
   const Region& r = scene.region;
   return degrees_label(r.west, 'E', 'W') + "-" + degrees_label(r.east, 'E', 'W') + ", " + degrees_label(r.south, 'N', 'S') + "-" +
          degrees_label(r.north, 'N', 'S') + " | " + short_number(scene.depths_m.front()) + "-" + short_number(scene.depth_max()) +
-         " m | depth x" + short_number(o.exaggeration);
+         " m | depth x" + short_number(o.exaggeration) + (date.empty() ? "" : " | " + date);
 }
 
 Image compose_figure(Image scene_image, const RenderOptions& o, const LegendInfo& legend, const std::string& note) {

@@ -49,9 +49,10 @@ int legend_strip_width(const RenderOptions& o, int image_width);
 bool legend_strip_fits(int image_width);
 inline int scene_width(const RenderOptions& o, int image_width) { return image_width - legend_strip_width(o, image_width); }
 
-// "105E-125E, 0-25N | 0-5000 m | depth x100": the scene's extent and the exaggeration; drawn in
-// the bottom-right corner of the data (top-right when the legend is bottom-right).
-std::string scale_note(const Scene& scene, const RenderOptions& o);
+// "105E-125E, 0-25N | 0-5000 m | depth x100 | Jan 16": the scene's extent, the exaggeration and
+// the date (when given); drawn in the bottom-right corner of the data (top-right when the legend
+// is bottom-right).
+std::string scale_note(const Scene& scene, const RenderOptions& o, const std::string& date = "");
 
 // The figure of a rendered scene image: widened by the legend strip when the legend is outside,
 // with the legend, the options' title and (when o.scale_note) the note drawn in.

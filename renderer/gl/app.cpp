@@ -32,7 +32,7 @@ Image figure(Renderer& r, const Scene& scene, Image frame, std::string date = ""
   LegendInfo legend = legend_info(r.variable(), o, r.nonlinear_L(), r.method_line());
   if (date.empty()) date = scene_date(scene);
   if (!date.empty()) legend.title += ", " + date;
-  return compose_figure(std::move(frame), o, legend, scale_note(scene, o));
+  return compose_figure(std::move(frame), o, legend, scale_note(scene, o, date));
 }
 
 json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx, const FrameStats& st,

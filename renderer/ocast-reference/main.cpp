@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     ReferenceStats st;
     LegendInfo legend = legend_info(ref.variable(), o, ref.nonlinear_L(), "reference: CPU double, 1/16 cell and layer sub-steps");
     if (!scene_date(scene).empty()) legend.title += ", " + scene_date(scene);
-    const Image img = compose_figure(ref.render(cam, scene_width(o, o.width), o.height, threads, st), o, legend, scale_note(scene, o));
+    const Image img = compose_figure(ref.render(cam, scene_width(o, o.width), o.height, threads, st), o, legend, scale_note(scene, o, scene_date(scene)));
     if (!o.stats_json.empty()) write_reference_stats(o.stats_json, st, threads);
     write_png_rgba(o.out, img);
     std::cerr << "ocast-reference: wrote " << o.out << " (" << o.width << "x" << o.height << ", " << st.seconds << " s, "
