@@ -70,5 +70,10 @@ foreach(t render_golden render_land render_opacity render_grazing render_precisi
   ocast_cli_test(${t} FIXTURES_REQUIRED render)
 endforeach()
 ocast_cli_test(shaders)
+ocast_cli_test(seasonal_example)
+# The seasonal-cycle workflow on a real single-node Slurm (daemons started and stopped by the
+# script; root needed). Plain build only: the asan test preset excludes the label.
+add_test(NAME slurm.seasonal COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/run.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(slurm.seasonal PROPERTIES LABELS slurm ENVIRONMENT "OCAST_SLURM_LOG=${CMAKE_BINARY_DIR}/tests/work/slurm.txt" TIMEOUT 600)
 ocast_cli_test(function_length)
 ocast_cli_test(bench_quick)

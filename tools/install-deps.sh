@@ -25,7 +25,7 @@ PKGS=(
   clang-14 libclang-rt-14-dev
   ferret-datasets
   gmt gmt-dcw gmt-gshhg-low
-  ffmpeg
+  ffmpeg snakemake slurm-wlm munge
   python3
 )
 [ "$CORPUS" = 0 ] || PKGS+=(gmt-gshhg-full gmt-gshhg-high)
