@@ -281,6 +281,7 @@ std::string scale_note(const Scene& scene, const RenderOptions& o, const std::st
 
 Image compose_figure(Image scene_image, const RenderOptions& o, const LegendInfo& legend, const std::string& note) {
   const int strip = o.legend == LegendPlace::outside_right ? kStripWidth : 0, data_w = scene_image.width;
+  int beside_note = 0;  // width the legend takes along the bottom edge, left of the note
   Image img = std::move(scene_image);
   if (strip > 0) {
     Image wide;
@@ -298,12 +299,17 @@ Image compose_figure(Image scene_image, const RenderOptions& o, const LegendInfo
     const bool left = o.legend == LegendPlace::bottom_left || o.legend == LegendPlace::top_left;
     const bool top = o.legend == LegendPlace::top_left || o.legend == LegendPlace::top_right;
     const Panel panel = corner_panel(legend, data_w);
+    if (o.legend == LegendPlace::bottom_left) beside_note = panel.width + kMargin;
     draw_horizontal(img, legend, panel, left ? kMargin : data_w - kMargin - panel.width, top ? kMargin : img.height - kMargin - panel.height);
   }
   if (!o.title.empty()) draw_label(img, std::max(4, (data_w - text_width(o.title)) / 2), kMargin, o.title, kWhite);
-  if (o.scale_note && !note.empty()) {  // bottom-right, or top-right when the legend is there; wrapped at " | "
-    const bool top = o.legend == LegendPlace::bottom_right;
-    const auto lines = method_lines(note, std::max(8, (data_w - 2 * kMargin) / kFontWidth));
+  if (o.scale_note && !note.empty()) {
+    // Bottom-right, wrapped at " | " to the width the legend leaves; top-right when the legend is
+    // bottom-right or leaves fewer than 16 characters.
+    int chars = (data_w - 2 * kMargin - beside_note) / kFontWidth;
+    const bool top = o.legend == LegendPlace::bottom_right || chars < 16;
+    if (top) chars = (data_w - 2 * kMargin) / kFontWidth;
+    const auto lines = method_lines(note, std::max(8, chars));
     const int n = static_cast<int>(lines.size());
     for (int i = 0; i < n; ++i) {
       const int y = top ? kMargin + i * (kLine + 4) : img.height - kMargin - kFontHeight - (n - 1 - i) * (kLine + 4);
