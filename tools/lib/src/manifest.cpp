@@ -23,7 +23,9 @@ json run_manifest(const ManifestOptions& o) {
                                     [](const std::filesystem::path& p) { return sha256_file(p.string()); });
   validate_document(scene, o.out, "ocast-scene");
   write_text_atomic(o.out, dump_json(scene));
+  const json& pack = scene["variables"][0]["pack"];
   std::cerr << "ocast-manifest: wrote " << o.out << " (" << scene["variables"].size() << " variable(s)"
+            << (pack.contains("time") ? ", " + std::to_string(pack["time"]["steps"].size()) + " time step(s)" : "")
             << (scene.contains("dem") ? ", DEM" : ", no DEM") << (scene.contains("proxy") ? ", proxy" : ", no proxy") << ")\n";
   return scene;
 }
