@@ -6,6 +6,7 @@
 
 #include "ocast/document.hpp"
 #include "ocast/error.hpp"
+#include "view.hpp"
 
 namespace ocast::render {
 namespace {
@@ -73,15 +74,8 @@ CameraPath read_camera_path(const std::filesystem::path& file) {
     if (!t.empty() && !(ti > t.back()))
       throw Error(Exit::descriptor, file.string() + ": keyframes[" + std::to_string(i) + "].t: " + num(ti) +
                                         " does not come after the keyframe before it (" + num(t.back()) + ")");
-    const json& c = k[i].at("camera");
-    Camera cam;
-    cam.lon = c.at("lon").get<double>();
-    cam.lat = c.at("lat").get<double>();
-    cam.range_m = c.at("range_km").get<double>() * 1000.0;
-    cam.heading = c.at("heading").get<double>();
-    cam.pitch = c.at("pitch").get<double>();
     t.push_back(ti);
-    keys.push_back(cam);
+    keys.push_back(camera_from(k[i].at("camera")));
   }
   return CameraPath(std::move(t), std::move(keys));
 }

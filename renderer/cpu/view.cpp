@@ -10,8 +10,6 @@ json read_view(const std::filesystem::path& file) {
   return v;
 }
 
-namespace {
-
 Camera camera_from(const json& c) {
   Camera cam;
   cam.lon = c.at("lon").get<double>();
@@ -21,6 +19,8 @@ Camera camera_from(const json& c) {
   cam.pitch = c.at("pitch").get<double>();
   return cam;
 }
+
+namespace {
 
 void apply_method(const json& m, RenderOptions& o, const std::function<bool(const char*)>& given) {
   if (m.contains("sampling") && !given("--sampling")) {

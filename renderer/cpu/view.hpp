@@ -14,6 +14,9 @@
 
 namespace ocast::render {
 
+// A validated camera object {lon, lat, range_km, heading, pitch} (views and camera paths).
+Camera camera_from(const json& camera);
+
 // A validated view document. Error(descriptor) naming the file and JSON path.
 json read_view(const std::filesystem::path& file);
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "exit_code.hpp"
 #include "nc_fixture.hpp"
 #include "ocast/cf.hpp"
 #include "ocast/error.hpp"
@@ -26,15 +27,7 @@ std::string message_of(F f, Exit expected) {
   return "";
 }
 
-template <class F>
-Exit code_of(F f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.code();
-  }
-  return Exit::ok;
-}
+using test::code_of;
 }  // namespace
 
 TEST(CF, HycomPackedShortsUnpackInTheRightOrder) {

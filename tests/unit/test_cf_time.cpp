@@ -2,6 +2,7 @@
 // CF time decoding (ocast/cf_time.hpp): each calendar against dates worked out by hand from its rules.
 #include <gtest/gtest.h>
 
+#include "exit_code.hpp"
 #include "ocast/cf_time.hpp"
 #include "ocast/error.hpp"
 
@@ -11,14 +12,7 @@ namespace {
 std::string decode(const std::string& units, const std::string& calendar, double v) {
   return decode_time_axis("time", units, calendar, false, {v}, "t.nc").steps.at(0).iso;
 }
-Exit code_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.code();
-  }
-  return Exit::ok;
-}
+using test::code_of;
 }  // namespace
 
 TEST(CfTime, ProlepticGregorianDaysMatchTheUnixEpoch) {
