@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "nc_fixture.hpp"
 #include "ocast/error.hpp"
 #include "ocast/region.hpp"
@@ -68,6 +70,18 @@ TEST(Region, AntimeridianOverMinus180To180Axis) {
   EXPECT_DOUBLE_EQ(p.axis.value(19), 189.5);  // continuous across 180
   EXPECT_EQ(p.source[9], 359u);               // 179.5
   EXPECT_EQ(p.source[10], 0u);                // -179.5
+}
+
+TEST(Region, Float32CyclicColumnIsTheSameMeridian) {
+  // A global 0.08 degree grid stored as float32 with its first column repeated at the end
+  // (20.04 .. 380.04): the two meridians differ by float rounding (7.6e-6 degrees), far
+  // more than 1e-7 but far less than a step.
+  std::vector<double> lons;
+  for (int i = 0; i <= 4500; ++i) lons.push_back(static_cast<float>(20.04 + 0.08 * i));
+  ASSERT_GT(std::fabs(lons.back() - lons.front() - 360.0), 1e-7);
+  AxisPick p = pick_longitudes(lons, Region{-180, -90, 180, 90}, "t", float32_resolution(lons));
+  EXPECT_EQ(p.source.size(), 4500u);
+  EXPECT_NEAR(p.axis.step, 0.08, 1e-9);
 }
 
 TEST(Region, DuplicateMeridianDroppedAndDescendingLatitude) {

@@ -131,9 +131,12 @@ AxisPick pick_longitudes(const std::vector<double>& c, const Region& region, con
                    [&](std::size_t a, std::size_t b) { return region.offset(c[a]) < region.offset(c[b]); });
   AxisPick p;
   std::vector<double> out;
+  // The same meridian twice (a cyclic column): centres closer than a thousandth of the step (a
+  // float32 axis's repeated column differs from the first by its rounding, e.g. 7.6e-6 degrees).
+  const double same = std::max(1e-7, 1e-3 * mean_spacing(c));
   for (std::size_t i : idx) {
     double d = region.offset(c[i]);
-    if (!out.empty() && std::fabs(region.west + d - out.back()) < 1e-7) continue;  // same meridian twice
+    if (!out.empty() && std::fabs(region.west + d - out.back()) < same) continue;
     p.source.push_back(i);
     out.push_back(region.west + d);
   }
