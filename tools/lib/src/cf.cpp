@@ -448,12 +448,7 @@ std::optional<TimeAxis> read_time_axis(const std::string& file, const std::strin
   if (L.t < 0) return std::nullopt;
   const Dimension& t = L.dims[L.t];
   const std::string what = file + ": axis '" + t.name + "'";
-  if (t.varid < 0) {  // a time dimension without a coordinate variable: steps by index only
-    TimeAxis a;
-    a.name = t.name;
-    for (std::size_t i = 0; i < t.size; ++i) a.steps.push_back({i, static_cast<double>(i), static_cast<double>(i), ""});
-    return a;
-  }
+  // (A time axis is recognised by its coordinate variable, so t.varid is valid here.)
   const std::vector<double> values = read_coord(f, t.varid, t.size, what, limit);
   const std::string units = text_att(f.id(), t.varid, "units").value_or("");
   const bool climatology = text_att(f.id(), t.varid, "climatology").has_value() ||
