@@ -35,11 +35,16 @@ done
 echo "ok: ISO date picks its step; stats pool the 12 steps ($n values)"
 
 # 2. Streaming: packing 12 global steps needs about the memory of one (both read one step at a time).
-peak() { /usr/bin/time -f %M "$@" 2>&1 >/dev/null | tail -1; }
-p1=$(peak ocast-pack "$A" --var TEMP --time 0 --out g1.png)
-p12=$(peak ocast-pack "$A" --var TEMP --time all --out g12.png)
-python3 -c "import sys; a, b = int(sys.argv[1]), int(sys.argv[2]); sys.exit(0 if b < 1.3 * a else f'peak {b} kB for 12 steps vs {a} kB for 1')" "$p1" "$p12" || fail "memory grows with steps"
-echo "ok: peak memory 1 step $p1 kB, 12 steps $p12 kB"
+#    Not under AddressSanitizer: its quarantine keeps freed blocks resident (236 MB vs 358 MB there).
+if [ -z "${ASAN_OPTIONS:-}" ]; then
+  peak() { /usr/bin/time -f %M "$@" 2>&1 >/dev/null | tail -1; }
+  p1=$(peak ocast-pack "$A" --var TEMP --time 0 --out g1.png)
+  p12=$(peak ocast-pack "$A" --var TEMP --time all --out g12.png)
+  python3 -c "import sys; a, b = int(sys.argv[1]), int(sys.argv[2]); sys.exit(0 if b < 1.3 * a else f'peak {b} kB for 12 steps vs {a} kB for 1')" "$p1" "$p12" || fail "memory grows with steps"
+  echo "ok: peak memory 1 step $p1 kB, 12 steps $p12 kB"
+else
+  echo "skip: peak memory under AddressSanitizer (its quarantine holds freed memory)"
+fi
 
 # 3. Bad times: outside the file, malformed, an unknown calendar, steps of a file without a time axis.
 expect_fail 5 "--time 12 is out of range (axis 'TIME' has 12 steps" bad.png -- ocast-pack "$A" --var TEMP --region $REG --time 12 --out bad.png
