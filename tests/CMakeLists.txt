@@ -3,7 +3,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(ocast_unit_tests
-  unit/test_region.cpp unit/test_cf.cpp unit/test_cf_time.cpp unit/test_format.cpp unit/test_stats.cpp unit/test_metrics.cpp unit/test_artifacts.cpp)
+  unit/test_region.cpp unit/test_cf.cpp unit/test_cf_time.cpp unit/test_format.cpp unit/test_stats.cpp unit/test_metrics.cpp unit/test_artifacts.cpp
+  unit/test_native_grid.cpp)
 target_link_libraries(ocast_unit_tests PRIVATE ocast_prep netCDF::netcdf ocast_metrics GTest::gtest_main)
 target_compile_definitions(ocast_unit_tests PRIVATE OCAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(ocast_unit_tests DISCOVERY_TIMEOUT 60)

@@ -3,19 +3,28 @@
 #include "ocast/cli.hpp"
 #include "ocast/synth.hpp"
 
+#include <cstdio>
+
 int main(int argc, char** argv) {
   CLI::App app{"Generate deterministic HYCOM-like, ROMS-like, GEBCO-like or land-polygon inputs that agree", "ocast-synth"};
   ocast::SynthOptions o;
   std::optional<ocast::Region> region;
-  app.add_option("--kind", o.kind, "hycom | roms | gebco | land | probe (renderer test field)")
+  app.add_option("--kind", o.kind, "hycom | roms | roms-native (a ROMS history file as ROMS writes it) | gebco | land | probe (renderer test field)")
       ->required()
-      ->check(CLI::IsMember({"hycom", "roms", "gebco", "land", "probe"}));
+      ->check(CLI::IsMember({"hycom", "roms", "roms-native", "gebco", "land", "probe"}));
   app.add_option("--out", o.out, "Output file (NetCDF, or GeoJSON for land)")->required();
   app.add_option("--seed", o.seed, "Seed of the eddy and seamount field (default 1)");
   app.add_flag("--float-axes", o.float_axes, "hycom, roms: store lon and lat as float32, as Copernicus Marine and most regridded products do");
+  std::string size;
+  app.add_option("--size", size, "roms-native: rho points and s-levels NXxNYxNZ (default 160x140x20)")->type_name("NXxNYxNZ");
+  app.add_option("--steps", o.steps, "roms-native: time steps (default 2)")->check(CLI::PositiveNumber);
+  app.add_option("--seabed", o.seabed, "roms-native: regular lon/lat relief sampled for h (default: Ferret's ETOPO5)");
+  app.add_option("--seabed-var", o.seabed_var, "roms-native: its variable (default ROSE)");
   ocast::add_region(app, region, "Extent of the gebco raster (default: the HYCOM region 98.8,-9,130,28)");
   return ocast::cli_main(app, argc, argv, [&] {
     o.region = region;
+    if (!size.empty() && std::sscanf(size.c_str(), "%zux%zux%zu", &o.nx, &o.ny, &o.nz) != 3)
+      throw ocast::Error(ocast::Exit::usage, "--size '" + size + "': expected NXxNYxNZ, e.g. 1000x800x30");
     ocast::run_synth(o);
   });
 }

@@ -13,85 +13,16 @@
 #include <sstream>
 
 #include "ocast/error.hpp"
+#include "ocast/native_grid.hpp"
+#include "netcdf_file.hpp"
 
 namespace ocast {
 
-std::optional<std::uint64_t> classic_expected_size(const std::string& file, std::string* problem = nullptr);  // nc3_size.cpp
-
 namespace {
 
+using namespace nc;
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// RAII netCDF handle; errors name the file.
-class NcFile {
- public:
-  explicit NcFile(const std::string& path) : path_(path) {
-    if (::access(path.c_str(), R_OK) != 0) throw Error(Exit::input, path + ": cannot open file (does it exist?)");
-    std::string problem;
-    (void)classic_expected_size(path, &problem);  // before netCDF-C trusts the header's counts
-    if (!problem.empty()) throw Error(Exit::input, path + ": not a readable NetCDF file (" + problem + ")");
-    int rc = nc_open(path.c_str(), NC_NOWRITE, &id_);
-    if (rc != NC_NOERR)
-      throw Error(Exit::input, path + ": not a readable NetCDF file (" + nc_strerror(rc) + ")");
-    if (auto expected = classic_expected_size(path)) {
-      std::error_code ec;
-      auto actual = std::filesystem::file_size(path, ec);
-      if (!ec && actual < *expected) {
-        nc_close(id_);
-        throw Error(Exit::input, path + ": truncated: its header describes " + std::to_string(*expected) +
-                                     " bytes but the file has " + std::to_string(actual));
-      }
-    }
-  }
-  ~NcFile() { nc_close(id_); }
-  NcFile(const NcFile&) = delete;
-  NcFile& operator=(const NcFile&) = delete;
-  int id() const { return id_; }
-  const std::string& path() const { return path_; }
-  void check(int rc, const std::string& what) const {
-    if (rc != NC_NOERR) throw Error(Exit::input, path_ + ": " + what + ": " + nc_strerror(rc));
-  }
-
- private:
-  std::string path_;
-  int id_ = -1;
-};
-
-std::optional<std::string> text_att(int ncid, int varid, const char* name) {
-  nc_type t;
-  size_t len;
-  if (nc_inq_att(ncid, varid, name, &t, &len) != NC_NOERR || t != NC_CHAR) return std::nullopt;
-  std::string s(len, '\0');
-  if (nc_get_att_text(ncid, varid, name, s.data()) != NC_NOERR) return std::nullopt;
-  while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back())))) s.pop_back();
-  return s;
-}
-
-std::optional<std::vector<double>> num_att(int ncid, int varid, const char* name, nc_type* type = nullptr) {
-  nc_type t;
-  size_t len;
-  if (nc_inq_att(ncid, varid, name, &t, &len) != NC_NOERR || t == NC_CHAR || t == NC_STRING || len == 0)
-    return std::nullopt;
-  std::vector<double> v(len);
-  if (nc_get_att_double(ncid, varid, name, v.data()) != NC_NOERR) return std::nullopt;
-  if (type) *type = t;
-  return v;
-}
-
-bool is_numeric(nc_type t) {
-  switch (t) {
-    case NC_BYTE: case NC_UBYTE: case NC_SHORT: case NC_USHORT: case NC_INT: case NC_UINT:
-    case NC_INT64: case NC_UINT64: case NC_FLOAT: case NC_DOUBLE:
-      return true;
-    default:
-      return false;
-  }
-}
 
 std::optional<double> default_fill(nc_type t) {
   switch (t) {
@@ -104,8 +35,6 @@ std::optional<double> default_fill(nc_type t) {
     default: return std::nullopt;  // NUG: no default fill for bytes; 64-bit ints not exact in double
   }
 }
-
-enum class AxisKind { none, x, y, z, t };
 
 // A dimension of the variable as the file declares it, with its coordinate values and what
 // kind of axis they make (a description of the file, not a grid axis: see RegularAxis).
@@ -132,36 +61,6 @@ std::string type_name(nc_type t) {
     case NC_BYTE: return "byte";
     default: return "type " + std::to_string(t);
   }
-}
-
-bool one_of(const std::string& s, std::initializer_list<const char*> list) {
-  for (const char* x : list)
-    if (s == x) return true;
-  return false;
-}
-
-AxisKind classify(int ncid, int varid, const std::string& name) {
-  if (varid < 0) return AxisKind::none;
-  std::string axis = lower(text_att(ncid, varid, "axis").value_or(""));
-  std::string units = lower(text_att(ncid, varid, "units").value_or(""));
-  std::string sn = lower(text_att(ncid, varid, "standard_name").value_or(""));
-  std::string n = lower(name);
-  if (axis == "x" || one_of(units, {"degrees_east", "degree_east", "degree_e", "degrees_e", "degreee", "degreese"}) ||
-      sn == "longitude")
-    return AxisKind::x;
-  if (axis == "y" || one_of(units, {"degrees_north", "degree_north", "degree_n", "degrees_n", "degreen", "degreesn"}) ||
-      sn == "latitude")
-    return AxisKind::y;
-  if (axis == "t" || units.find(" since ") != std::string::npos || sn == "time") return AxisKind::t;
-  if (axis == "z" || text_att(ncid, varid, "positive") || one_of(sn, {"depth", "height", "altitude"}))
-    return AxisKind::z;
-  if (units.empty()) {
-    if (one_of(n, {"lon", "longitude"})) return AxisKind::x;
-    if (one_of(n, {"lat", "latitude"})) return AxisKind::y;
-    if (one_of(n, {"depth", "z", "lev", "level"})) return AxisKind::z;
-    if (n == "time") return AxisKind::t;
-  }
-  return AxisKind::none;
 }
 
 std::vector<double> read_coord(const NcFile& f, int varid, std::size_t size, const std::string& what,
@@ -202,25 +101,7 @@ struct Layout {
 Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
   Layout L;
   int ncid = f.id();
-  if (nc_inq_varid(ncid, wanted.c_str(), &L.varid) != NC_NOERR) {
-    int nvars = 0;
-    nc_inq_nvars(ncid, &nvars);
-    std::vector<std::string> names;
-    for (int v = 0; v < nvars; ++v) {
-      char nm[NC_MAX_NAME + 1];
-      nc_inq_varname(ncid, v, nm);
-      int ndims = 0;
-      nc_inq_varndims(ncid, v, &ndims);
-      if (ndims >= 2) names.push_back(nm);
-      if (L.varid < 0 && text_att(ncid, v, "standard_name").value_or("") == wanted) L.varid = v;
-    }
-    if (L.varid < 0) {
-      std::string list;
-      for (std::size_t i = 0; i < names.size() && i < 12; ++i) list += (i ? ", " : "") + names[i];
-      throw Error(Exit::variable, f.path() + ": no variable named '" + wanted + "' or with that standard_name" +
-                                      (list.empty() ? "" : " (gridded variables: " + list + ")"));
-    }
-  }
+  L.varid = find_variable(f, wanted);
   char nm[NC_MAX_NAME + 1];
   nc_inq_varname(ncid, L.varid, nm);
   L.name = nm;
@@ -281,6 +162,31 @@ Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
 
 }  // namespace
 
+namespace nc {
+int find_variable(const NcFile& f, const std::string& wanted) {
+  const int ncid = f.id();
+  int varid = -1;
+  if (nc_inq_varid(ncid, wanted.c_str(), &varid) == NC_NOERR) return varid;
+  varid = -1;
+  int nvars = 0;
+  nc_inq_nvars(ncid, &nvars);
+  std::vector<std::string> names;
+  for (int v = 0; v < nvars; ++v) {
+    char nm[NC_MAX_NAME + 1];
+    nc_inq_varname(ncid, v, nm);
+    int ndims = 0;
+    nc_inq_varndims(ncid, v, &ndims);
+    if (ndims >= 2) names.push_back(nm);
+    if (varid < 0 && text_att(ncid, v, "standard_name").value_or("") == wanted) varid = v;
+  }
+  if (varid >= 0) return varid;
+  std::string list;
+  for (std::size_t i = 0; i < names.size() && i < 12; ++i) list += (i ? ", " : "") + names[i];
+  throw Error(Exit::variable, f.path() + ": no variable named '" + wanted + "' or with that standard_name" +
+                                  (list.empty() ? "" : " (gridded variables: " + list + ")"));
+}
+}  // namespace nc
+
 double Unpacker::unpack(double raw) const {
   if (std::isnan(raw)) return kNaN;
   if (fill && raw == *fill) return kNaN;
@@ -326,6 +232,10 @@ Unpacker read_unpacker(int ncid, int varid, const std::string& what) {
 }
 
 Field read_field(const std::string& file, const ReadRequest& req) {
+  if (is_curvilinear(file, req.variable)) return read_native_field(file, req);
+  if (req.resolution || !req.levels.empty())
+    throw Error(Exit::usage, file + ": --resolution and --levels apply to curvilinear (ROMS) grids only; variable '" +
+                                 req.variable + "' lies on a regular grid");
   const std::size_t limit = req.memory_limit ? req.memory_limit : default_memory_limit();
   NcFile f(file);
   Layout L = inspect(f, req.variable, limit);
@@ -441,28 +351,37 @@ Field read_field(const std::string& file, const ReadRequest& req) {
   return out;
 }
 
+namespace nc {
+TimeAxis read_time_variable(const NcFile& f, int varid, const std::string& name, std::size_t size, std::size_t limit) {
+  const std::string what = f.path() + ": axis '" + name + "'";
+  const std::vector<double> values = read_coord(f, varid, size, what, limit);
+  const std::string units = text_att(f.id(), varid, "units").value_or("");
+  const bool climatology = text_att(f.id(), varid, "climatology").has_value() ||
+                           nc_inq_att(f.id(), varid, "modulo", nullptr, nullptr) == NC_NOERR;
+  if (units.find(" since ") == std::string::npos) {
+    TimeAxis a;
+    a.name = name;
+    for (std::size_t i = 0; i < size; ++i) a.steps.push_back({i, values[i], static_cast<double>(i), ""});
+    return a;
+  }
+  return decode_time_axis(name, units, text_att(f.id(), varid, "calendar").value_or(""), climatology, values, what);
+}
+}  // namespace nc
+
 std::optional<TimeAxis> read_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit) {
+  if (is_curvilinear(file, variable)) return read_native_time_axis(file, variable, memory_limit);
   const std::size_t limit = memory_limit ? memory_limit : default_memory_limit();
   NcFile f(file);
   Layout L = inspect(f, variable, limit);
   if (L.t < 0) return std::nullopt;
   const Dimension& t = L.dims[L.t];
-  const std::string what = file + ": axis '" + t.name + "'";
   // (A time axis is recognised by its coordinate variable, so t.varid is valid here.)
-  const std::vector<double> values = read_coord(f, t.varid, t.size, what, limit);
-  const std::string units = text_att(f.id(), t.varid, "units").value_or("");
-  const bool climatology = text_att(f.id(), t.varid, "climatology").has_value() ||
-                           nc_inq_att(f.id(), t.varid, "modulo", nullptr, nullptr) == NC_NOERR;
-  if (units.find(" since ") == std::string::npos) {
-    TimeAxis a;
-    a.name = t.name;
-    for (std::size_t i = 0; i < t.size; ++i) a.steps.push_back({i, values[i], static_cast<double>(i), ""});
-    return a;
-  }
-  return decode_time_axis(t.name, units, text_att(f.id(), t.varid, "calendar").value_or(""), climatology, values, what);
+  return read_time_variable(f, t.varid, t.name, t.size, limit);
 }
 
-std::vector<double> read_layer_depths(const std::string& file, const std::string& variable) {
+std::vector<double> read_layer_depths(const std::string& file, const std::string& variable, const std::vector<double>& levels) {
+  if (auto native = read_native_layer_depths(file, variable, levels)) return *native;
+  if (!levels.empty()) throw Error(Exit::usage, file + ": --levels applies to curvilinear (ROMS) grids only");
   NcFile f(file);
   const std::size_t limit = default_memory_limit();
   if (!variable.empty()) {

@@ -16,6 +16,8 @@
 
 #include "ocast/synth.hpp"
 
+#include "nc_out.hpp"
+
 #include "ocast/document.hpp"
 #include "ocast/earth.hpp"
 #include "ocast/error.hpp"
@@ -157,40 +159,6 @@ class World {
 
  private:
   std::vector<Eddy> eddies_, mounts_;
-};
-
-class NcOut {
- public:
-  NcOut(const std::string& path, const std::string& target) : target_(target) {
-    check(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &id_));
-  }
-  ~NcOut() {
-    if (id_ >= 0) nc_close(id_);
-  }
-  int id() const { return id_; }
-  void check(int rc) const {
-    if (rc != NC_NOERR) throw Error(Exit::output, target_ + ": " + nc_strerror(rc));
-  }
-  void text(int var, const char* name, const std::string& v) const {
-    check(nc_put_att_text(id_, var, name, v.size(), v.c_str()));
-  }
-  int coord(const char* name, int dim, const char* units, const char* axis, const char* standard_name,
-            nc_type type = NC_DOUBLE) {
-    int v;
-    check(nc_def_var(id_, name, type, 1, &dim, &v));
-    text(v, "units", units);
-    text(v, "axis", axis);
-    text(v, "standard_name", standard_name);
-    return v;
-  }
-  void close() {
-    check(nc_close(id_));
-    id_ = -1;
-  }
-
- private:
-  std::string target_;
-  int id_ = -1;
 };
 
 std::vector<double> linspace(double a, double b, std::size_t n) {
@@ -413,7 +381,8 @@ void run_synth(const SynthOptions& o) {
   else if (o.kind == "gebco") write_gebco(o);
   else if (o.kind == "land") write_land(o);
   else if (o.kind == "probe") write_probe(o);
-  else throw Error(Exit::usage, "--kind '" + o.kind + "': expected hycom, roms, gebco, land or probe");
+  else if (o.kind == "roms-native") write_roms_native(o);
+  else throw Error(Exit::usage, "--kind '" + o.kind + "': expected hycom, roms, roms-native, gebco, land or probe");
   std::cerr << "ocast-synth: wrote " << o.out << " (" << o.kind << ", seed " << o.seed << ")\n";
 }
 

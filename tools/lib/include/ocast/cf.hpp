@@ -36,6 +36,24 @@ struct ReadRequest {
   std::optional<double> depth_max;   // metres; layers deeper than this are dropped
   std::size_t time = 0;              // index along the T axis, if any
   std::size_t memory_limit = 0;      // bytes; 0 = default_memory_limit()
+  // Curvilinear (ROMS) grids only (ocast/native_grid.hpp): the regular grid's spacing in degrees
+  // (default: the median native spacing) and depth levels in metres (default: the s-levels'
+  // depths in the deepest column); estimate_error also resamples at the cells' corners.
+  std::optional<double> resolution;
+  std::vector<double> levels;
+  bool estimate_error = false;
+};
+
+// How a field on a curvilinear grid was resampled onto the regular one (ocast/native_grid.hpp).
+struct Resampling {
+  std::string lon_variable, lat_variable, mask_variable, depth_variable, zeta_variable;  // "" when absent
+  std::string vertical;              // CF standard_name of the vertical coordinate, "depth" or "none"
+  std::size_t native_nx = 0, native_ny = 0, native_nz = 0;
+  double resolution_deg = 0;
+  std::string resolution_rule, levels_rule;
+  bool error_estimated = false;      // the next four are set
+  double error_max = 0, error_p99 = 0, error_rms = 0;
+  std::size_t error_samples = 0;
 };
 
 // One variable on the selected regular grid. Row 0 is the northernmost latitude,
@@ -54,6 +72,7 @@ struct Field {
   std::vector<double> depths;    // metres, positive down, increasing
   std::size_t time = 0;
   std::vector<double> values;    // NaN = missing; index (k * lat.count + j) * lon.count + i
+  std::optional<Resampling> resampling;  // set when read from a curvilinear grid
   std::size_t nx() const { return lon.count; }
   std::size_t ny() const { return lat.count; }
   std::size_t nz() const { return depths.size(); }
@@ -68,7 +87,9 @@ Field read_field(const std::string& file, const ReadRequest& request);
 std::optional<TimeAxis> read_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit = 0);
 
 // Depths (metres, positive down, as stored order-normalized to increasing) of the vertical
-// axis of `variable`, or of the only vertical axis in the file when variable is empty.
-std::vector<double> read_layer_depths(const std::string& file, const std::string& variable);
+// axis of `variable`, or of the only vertical axis in the file when variable is empty. On a
+// curvilinear grid: the levels read_field resamples onto (`levels`, else its default).
+std::vector<double> read_layer_depths(const std::string& file, const std::string& variable,
+                                      const std::vector<double>& levels = {});
 
 }  // namespace ocast

@@ -1,0 +1,233 @@
+// SPDX-License-Identifier: MIT
+// Curvilinear (ROMS) grids: the CF s-coordinate formulas, the bilinear inversion, and the
+// resampled ROMS-native file of ocast-synth against the analytic field it was written from.
+#include <gtest/gtest.h>
+#include <netcdf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "exit_code.hpp"
+#include "nc_fixture.hpp"
+#include "ocast/cf.hpp"
+#include "ocast/error.hpp"
+#include "ocast/native_grid.hpp"
+#include "ocast/synth.hpp"
+
+using namespace ocast;
+using test::nc_ok;
+
+namespace {
+const char* kEtopo5 = "/usr/share/ferret-vis/data/etopo5.cdf";
+
+std::string message_of(const std::function<void()>& f, Exit expected) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), expected) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "no ocast::Error thrown";
+  return "";
+}
+
+std::string roms_file(const std::string& name, std::size_t nx = 160, std::size_t ny = 140, std::size_t nz = 20) {
+  SynthOptions o;
+  o.kind = "roms-native";
+  o.out = (test::temp_dir() / name).string();
+  o.nx = nx;
+  o.ny = ny;
+  o.nz = nz;
+  run_synth(o);
+  return o.out;
+}
+
+// Removes variable `drop` by copying every other variable of a classic file (netCDF-C only).
+std::string without(const std::string& src, const std::string& drop, const std::string& name) {
+  const std::string out = (test::temp_dir() / name).string();
+  int in, o;
+  nc_ok(nc_open(src.c_str(), NC_NOWRITE, &in));
+  nc_ok(nc_create(out.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &o));
+  int ndims, nvars, natts, unlim;
+  nc_ok(nc_inq(in, &ndims, &nvars, &natts, &unlim));
+  for (int d = 0; d < ndims; ++d) {
+    char n[NC_MAX_NAME + 1];
+    size_t len;
+    nc_ok(nc_inq_dim(in, d, n, &len));
+    int id;
+    nc_ok(nc_def_dim(o, n, d == unlim ? NC_UNLIMITED : len, &id));
+  }
+  for (int a = 0; a < natts; ++a) {
+    char n[NC_MAX_NAME + 1];
+    nc_ok(nc_inq_attname(in, NC_GLOBAL, a, n));
+    nc_ok(nc_copy_att(in, NC_GLOBAL, n, o, NC_GLOBAL));
+  }
+  std::vector<std::pair<int, int>> copied;
+  for (int v = 0; v < nvars; ++v) {
+    char n[NC_MAX_NAME + 1];
+    nc_type t;
+    int nd, dims[NC_MAX_VAR_DIMS], na;
+    nc_ok(nc_inq_var(in, v, n, &t, &nd, dims, &na));
+    if (drop == n) continue;
+    int id;
+    nc_ok(nc_def_var(o, n, t, nd, dims, &id));
+    for (int a = 0; a < na; ++a) {
+      char an[NC_MAX_NAME + 1];
+      nc_ok(nc_inq_attname(in, v, a, an));
+      nc_ok(nc_copy_att(in, v, an, o, id));
+    }
+    copied.emplace_back(v, id);
+  }
+  nc_ok(nc_enddef(o));
+  for (auto [v, id] : copied) {
+    int nd, dims[NC_MAX_VAR_DIMS];
+    nc_ok(nc_inq_varndims(in, v, &nd));
+    nc_ok(nc_inq_vardimid(in, v, dims));
+    std::size_t n = 1;
+    std::vector<size_t> start(static_cast<std::size_t>(nd), 0), count(static_cast<std::size_t>(nd));
+    for (int d = 0; d < nd; ++d) {
+      nc_ok(nc_inq_dimlen(in, dims[d], &count[static_cast<std::size_t>(d)]));
+      n *= count[static_cast<std::size_t>(d)];
+    }
+    std::vector<double> buf(std::max<std::size_t>(n, 1));
+    nc_ok(nc_get_vara_double(in, v, start.data(), count.data(), buf.data()));
+    nc_ok(nc_put_vara_double(o, id, start.data(), count.data(), buf.data()));
+  }
+  nc_close(in);
+  nc_ok(nc_close(o));
+  return out;
+}
+}  // namespace
+
+TEST(NativeGrid, SCoordinateDepthsFollowCfAppendixD) {
+  // h 100 m, zeta 0.5 m, depth_c 10 m, s -0.5, C -0.3, worked by hand from CF 1.11 Appendix D.
+  SLevels L;
+  L.s = {-0.5};
+  L.C = {-0.3};
+  L.depth_c = 10;
+  L.kind = SCoordinate::g2;  // S = (10 * -0.5 + 100 * -0.3) / 110; z = 0.5 + 100.5 S
+  EXPECT_NEAR(s_level_depth(L, 0, 100, 0.5), -(0.5 + 100.5 * (-35.0 / 110.0)), 1e-12);
+  L.kind = SCoordinate::g1;  // S = 10 * -0.5 + 90 * -0.3 = -32; z = S + 0.5 (1 + S / 100)
+  EXPECT_NEAR(s_level_depth(L, 0, 100, 0.5), 32 - 0.5 * 0.68, 1e-12);
+  L.kind = SCoordinate::sigma;  // z = 0.5 - 0.5 * 100.5
+  EXPECT_NEAR(s_level_depth(L, 0, 100, 0.5), 49.75, 1e-12);
+  L.kind = SCoordinate::classic;  // b = 0: C = sinh(a s) / sinh(a)
+  L.a = 2;
+  L.b = 0;
+  const double C = std::sinh(-1.0) / std::sinh(2.0);
+  EXPECT_NEAR(s_level_depth(L, 0, 100, 0.5), -(0.5 * 0.5 + 10 * -0.5 + 90 * C), 1e-12);
+  // The surface and the seabed: s = 0 at -zeta, s = -1 at h, whatever the stretching.
+  L.kind = SCoordinate::g2;
+  L.s = {-1, 0};
+  L.C = {-1, 0};
+  EXPECT_NEAR(s_level_depth(L, 0, 80, 0.3), 80, 1e-12);
+  EXPECT_NEAR(s_level_depth(L, 1, 80, 0.3), -0.3, 1e-12);
+}
+
+TEST(NativeGrid, BilinearInversionRecoversTheParameters) {
+  const double x[4] = {0, 2, 3, 0}, y[4] = {0, 0, 2, 1};
+  const double u = 0.3, v = 0.6;
+  const double px = (1 - u) * (1 - v) * x[0] + u * (1 - v) * x[1] + u * v * x[2] + (1 - u) * v * x[3];
+  const double py = (1 - u) * (1 - v) * y[0] + u * (1 - v) * y[1] + u * v * y[2] + (1 - u) * v * y[3];
+  auto uv = invert_bilinear(x, y, px, py);
+  ASSERT_TRUE(uv);
+  EXPECT_NEAR(uv->first, u, 1e-12);
+  EXPECT_NEAR(uv->second, v, 1e-12);
+  EXPECT_FALSE(invert_bilinear(x, y, 2.9, 0.1));  // right of the edge (2,0)-(3,2)
+  EXPECT_FALSE(invert_bilinear(x, y, -0.1, 0.5));
+}
+
+// Every resampled cell against the analytic field at its centre and depth: the error is the
+// interpolation's (bilinear in the curvilinear cell, linear between s-levels, held to the
+// surface and seabed) plus float32 storage.
+TEST(NativeGrid, RomsNativeFileResamplesToTheAnalyticField) {
+  const std::string file = roms_file("roms-native.nc");
+  ASSERT_TRUE(is_curvilinear(file, "temp"));
+  for (std::size_t step : {0, 1}) {
+    ReadRequest r;
+    r.variable = "temp";
+    r.time = step;
+    r.estimate_error = true;
+    const Field f = read_field(file, r);
+    ASSERT_TRUE(f.resampling);
+    EXPECT_EQ(f.resampling->vertical, "ocean_s_coordinate_g2");
+    EXPECT_EQ(f.resampling->mask_variable, "mask_rho");
+    EXPECT_EQ(f.resampling->zeta_variable, "zeta");
+    EXPECT_EQ(f.nz(), 20u);
+    // All cells, and those between two valid levels below the first (neither held from the
+    // bottom level down to the seabed nor above a lowered free surface).
+    std::vector<double> err, inner;
+    for (std::size_t k = 0; k < f.nz(); ++k)
+      for (std::size_t j = 0; j < f.ny(); ++j)
+        for (std::size_t i = 0; i < f.nx(); ++i) {
+          const double v = f.at(k, j, i);
+          if (std::isnan(v)) continue;
+          const double e = std::fabs(v - roms_native_temperature(f.lon.value(static_cast<double>(i)), f.lat.value(static_cast<double>(j)), f.depths[k], step));
+          err.push_back(e);
+          if (k > 0 && k + 1 < f.nz() && !std::isnan(f.at(k + 1, j, i))) inner.push_back(e);
+        }
+    ASSERT_GT(err.size(), 100000u);  // most of the Yellow and Bohai Seas is wet
+    std::sort(err.begin(), err.end());
+    std::sort(inner.begin(), inner.end());
+    const double p99 = err[err.size() * 99 / 100], mx = err.back(), inner_p99 = inner[inner.size() * 99 / 100];
+    std::printf("step %zu: %zu cells, error p50 %.4g p99 %.4g max %.4g degC; %zu between levels: p99 %.4g max %.4g; "
+                "midpoint estimate p99 %.4g max %.4g\n",
+                step, err.size(), err[err.size() / 2], p99, mx, inner.size(), inner_p99, inner.back(), f.resampling->error_p99,
+                f.resampling->error_max);
+    EXPECT_LT(p99, 0.25);
+    EXPECT_LT(mx, 0.5);
+    EXPECT_LT(inner_p99, 0.05);
+    EXPECT_GT(mx, 1e-3);  // an interpolation, not the analytic function
+    EXPECT_TRUE(f.resampling->error_estimated);
+    EXPECT_GT(f.resampling->error_samples, 10000u);
+  }
+}
+
+TEST(NativeGrid, RomsVariantsWeCannotReadAreRefusedClearly) {
+  const std::string file = roms_file("roms-variants.nc", 40, 30, 6);
+  // Staggered u points.
+  std::string m = message_of([&] { (void)read_field(file, ReadRequest{"u"}); }, Exit::variable);
+  EXPECT_NE(m.find("staggered ROMS u points"), std::string::npos) << m;
+  // A file without h (e.g. a grid file without bathymetry): the s-levels cannot be placed.
+  const std::string no_h = without(file, "h", "roms-no-h.nc");
+  m = message_of([&] { (void)read_field(no_h, ReadRequest{"temp"}); }, Exit::variable);
+  EXPECT_NE(m.find("'h'"), std::string::npos) << m;
+  // Stretching only from the file: no Cs_r, no guess.
+  const std::string no_cs = without(file, "Cs_r", "roms-no-cs.nc");
+  m = message_of([&] { (void)read_field(no_cs, ReadRequest{"temp"}); }, Exit::variable);
+  EXPECT_NE(m.find("Cs_r"), std::string::npos) << m;
+}
+
+TEST(NativeGrid, RegionAndLevelsAreHonoured) {
+  const std::string file = roms_file("roms-region.nc", 60, 50, 8);
+  ReadRequest r{"salt"};
+  r.region = Region{120, 34, 123, 37};
+  r.levels = {0, 5, 10, 20};
+  r.resolution = 0.1;
+  const Field f = read_field(file, r);
+  EXPECT_EQ(f.depths, (std::vector<double>{0, 5, 10, 20}));
+  EXPECT_NEAR(f.lon.step, 0.1, 1e-12);
+  EXPECT_GE(f.lon.first, 120 - 1e-9);
+  EXPECT_LE(f.lon.last(), 123 + 1e-9);
+  EXPECT_EQ(f.nx(), 31u);
+  EXPECT_EQ(f.ny(), 31u);
+  EXPECT_EQ(read_layer_depths(file, "salt", {0, 5}), (std::vector<double>{0, 5}));
+  EXPECT_EQ(read_layer_depths(file, "", {}).size(), 8u);
+  r.region = Region{10, 10, 11, 11};
+  EXPECT_EQ(test::code_of([&] { (void)read_field(file, r); }), Exit::selection);
+}
+
+TEST(NativeGrid, StatsCellsCarryVolumes) {
+  const std::string file = roms_file("roms-cells.nc", 60, 50, 8);
+  const NativeCells c = read_native_cells(file, ReadRequest{"temp"});
+  ASSERT_FALSE(c.values.empty());
+  EXPECT_EQ(c.values.size(), c.weights.size());
+  // The wet volume: the sum of the weights is the integral of (h + zeta) dA over wet cells,
+  // and cells differ in size (terrain-following layers).
+  const auto [lo, hi] = std::minmax_element(c.weights.begin(), c.weights.end());
+  EXPECT_GT(*lo, 0);
+  EXPECT_GT(*hi / *lo, 10);
+  EXPECT_NE(c.weighting.find("1/(pm pn)"), std::string::npos);
+}
