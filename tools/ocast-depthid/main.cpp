@@ -13,5 +13,6 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--resolution", o.resolution, "Metres per texel (default 1)")->check(CLI::PositiveNumber);
   app.add_option("--var", o.variable, "Use this variable's vertical axis (needed when the file has several)");
+  ocast::add_levels(app, o.levels);
   return ocast::cli_main(app, argc, argv, [&] { ocast::run_depthid(o); });
 }

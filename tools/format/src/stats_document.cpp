@@ -32,6 +32,11 @@ json stats_document(const StatsDocument& s) {
       {"method", "population moments by Terriberry/Pebay one-pass updates in double; percentiles by linear "
                  "interpolation between order statistics"},
   });
+  if (!s.weighting.empty()) {
+    d["weighting"] = s.weighting;
+    d["method"] = "volume-weighted population moments, two passes in double; weighted percentiles by linear interpolation "
+                  "between the midpoints of each value's share of the total weight";
+  }
   return d;
 }
 

@@ -11,8 +11,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "ocast/cf.hpp"
+#include "ocast/native_grid.hpp"
 #include "ocast/dem_texture.hpp"
 #include "ocast/descriptor.hpp"
 #include "ocast/error.hpp"
@@ -214,15 +216,63 @@ RegularAxis coarsen(const RegularAxis& a, std::size_t m) {
   return r;
 }
 
+
+// A ROMS file's seabed: -h resampled from its curvilinear grid onto a regular one over the
+// region (land and outside the grid: nodata). nullopt for anything else, which GDAL reads.
+std::optional<Field> roms_seabed(const DemOptions& o) {
+  if (!is_netcdf_file(o.input)) return std::nullopt;
+  const std::string var = o.variable.empty() ? "h" : o.variable;
+  if (!has_curvilinear_coordinates(o.input)) {
+    if (o.resolution) throw Error(Exit::usage, o.input + ": --resolution applies to ROMS (curvilinear) files only");
+    return std::nullopt;
+  }
+  if (!netcdf_has_variable(o.input, var))
+    throw Error(Exit::variable, o.input + ": a curvilinear (ROMS) file without '" + var +
+                                    "' (the seabed depth); give its bathymetry variable with --var, or a bathymetry raster");
+  if (!is_curvilinear(o.input, var)) return std::nullopt;
+  ReadRequest r;
+  r.variable = var;
+  r.region = o.region;
+  r.resolution = o.resolution;
+  r.memory_limit = o.memory_limit;
+  Field f = read_field(o.input, r);
+  if (f.nz() != 1) throw Error(Exit::variable, o.input + ": '" + var + "' is not a 2-D seabed depth");
+  for (double& v : f.values) v = -v;  // depth positive down -> elevation
+  return f;
+}
+
 }  // namespace
 
 json run_dem(const DemOptions& o) {
   if (o.max_size < 2) throw Error(Exit::usage, "--max-size must be at least 2");
   const std::size_t limit = o.memory_limit ? o.memory_limit : default_memory_limit();
-  Dataset ds = open_raster(o.input, o.variable);
-  Crop crop = pick_crop(*ds, o, limit);
-  read_crop(*ds->GetRasterBand(1), crop, o.input);
-  const std::size_t nx = crop.nx(), ny = crop.ny();
+  std::vector<double> src;
+  std::size_t nx = 0, ny = 0;
+  RegularAxis lon0, lat0;
+  json source;
+  std::optional<Field> roms = roms_seabed(o);
+  if (roms) {
+    src = std::move(roms->values);
+    nx = roms->nx();
+    ny = roms->ny();
+    lon0 = roms->lon;
+    lat0 = roms->lat;
+    source = source_json(o.input);
+    source["width"] = roms->resampling->native_nx;
+    source["height"] = roms->resampling->native_ny;
+  } else {
+    Dataset ds = open_raster(o.input, o.variable);
+    Crop crop = pick_crop(*ds, o, limit);
+    read_crop(*ds->GetRasterBand(1), crop, o.input);
+    src = std::move(crop.values);
+    nx = crop.nx();
+    ny = crop.ny();
+    lon0 = crop.px.axis;
+    lat0 = crop.py.axis;
+    source = source_json(o.input);
+    source["width"] = ds->GetRasterXSize();
+    source["height"] = ds->GetRasterYSize();
+  }
 
   // Reduce by exact area averaging of valid pixels when the crop exceeds --max-size.
   std::size_t ox = nx, oy = ny;
@@ -232,8 +282,8 @@ json run_dem(const DemOptions& o) {
     ox = std::clamp<std::size_t>(static_cast<std::size_t>(std::floor(static_cast<double>(nx) / f)), 1, nx);
     oy = std::clamp<std::size_t>(static_cast<std::size_t>(std::floor(static_cast<double>(ny) / f)), 1, ny);
   }
-  const std::vector<double> dem = ox == nx && oy == ny ? crop.values : area_average(crop.values, nx, ny, ox, oy);
-  const RegularAxis lon_axis = coarsen(crop.px.axis, ox), lat_axis = coarsen(crop.py.axis, oy);
+  const std::vector<double> dem = ox == nx && oy == ny ? src : area_average(src, nx, ny, ox, oy);
+  const RegularAxis lon_axis = coarsen(lon0, ox), lat_axis = coarsen(lat0, oy);
   double vmin = INFINITY, vmax = -INFINITY;
   std::size_t valid = 0;
   for (double v : dem)
@@ -252,7 +302,7 @@ json run_dem(const DemOptions& o) {
   write_png(png, static_cast<int>(ox), static_cast<int>(oy), 4, rgba);
   json d = document_head("ocast-dem", "ocast-dem");
   d.update({
-      {"source", source_json(o.input)},
+      {"source", source},
       {"region", region_json(o.region)},
       {"grid", {{"lon", axis_json(lon_axis)}, {"lat", axis_json(lat_axis)}}},
       {"resampling",
@@ -260,8 +310,7 @@ json run_dem(const DemOptions& o) {
       {"texture", dem_texture_json(out.filename().string(), sha256_file(png.temp_path().string()), ox, oy, vmin, vmax)},
       {"quantization", q.report(dem.size() - valid)},
   });
-  d["source"]["width"] = ds->GetRasterXSize();
-  d["source"]["height"] = ds->GetRasterYSize();
+  if (roms) d["curvilinear"] = resampling_json(*roms->resampling, "m");
   commit_with_descriptor(png, d, "ocast-dem");
   std::cerr << "ocast-dem: wrote " << o.out << " (" << ox << " x " << oy << " from a " << nx << " x " << ny
             << " crop, elevation " << vmin << " .. " << vmax << " m)\n";

@@ -14,7 +14,7 @@
 namespace ocast {
 
 json run_depthid(const DepthIdOptions& o) {
-  std::vector<double> all = read_layer_depths(o.input, o.variable);
+  std::vector<double> all = read_layer_depths(o.input, o.variable, o.levels);
   std::vector<double> depths;
   for (double d : all)
     if (!o.depth_max || d <= *o.depth_max + 1e-9) depths.push_back(d);

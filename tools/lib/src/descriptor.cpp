@@ -58,4 +58,24 @@ void commit_with_descriptor(std::vector<std::unique_ptr<AtomicFile>>& data, cons
   desc.commit();
 }
 
+json resampling_json(const Resampling& r, const std::string& units) {
+  json native = {{"nx", r.native_nx}, {"ny", r.native_ny}, {"nz", r.native_nz}, {"lon", r.lon_variable},
+                 {"lat", r.lat_variable}, {"vertical_coordinate", r.vertical}};
+  if (!r.mask_variable.empty()) native["mask"] = r.mask_variable;
+  if (!r.depth_variable.empty()) native["seabed"] = r.depth_variable;
+  if (!r.zeta_variable.empty()) native["free_surface"] = r.zeta_variable;
+  json j = {{"source_grid", "curvilinear"},
+            {"native", native},
+            {"horizontal", "bilinear inside the curvilinear cell holding each cell centre (its bilinear map inverted), over the wet corners"},
+            {"vertical", "linear in true depth within each corner's column (z from the vertical coordinate's formula_terms and zeta); "
+                         "the top and bottom levels' values held up to the surface and down to the seabed; missing below the local seabed"},
+            {"resolution_deg", r.resolution_deg},
+            {"resolution_rule", r.resolution_rule},
+            {"levels_rule", r.levels_rule}};
+  if (r.error_estimated)
+    j["error_estimate"] = {{"method", "native field resampled at the midpoints between cell centres against the mean of the four surrounding centres"},
+                           {"samples", r.error_samples}, {"max", r.error_max}, {"p99", r.error_p99}, {"rms", r.error_rms}, {"units", units}};
+  return j;
+}
+
 }  // namespace ocast

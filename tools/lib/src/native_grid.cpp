@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -544,8 +545,9 @@ std::vector<double> choose_levels(const Native& g, const ReadRequest& req, std::
   if (!req.levels.empty()) {
     if (g.vertical == Vertical::none) throw Error(Exit::usage, g.what + ": --levels given but the variable has no vertical axis");
     lv = req.levels;
-    require_monotonic(lv, "--levels");
-    if (lv.front() < 0 || lv.front() > lv.back()) throw Error(Exit::usage, "--levels must be increasing depths (m) from 0 or below");
+    for (std::size_t k = 0; k < lv.size(); ++k)
+      if (!std::isfinite(lv[k]) || lv[k] < 0 || (k > 0 && !(lv[k] > lv[k - 1])))
+        throw Error(Exit::usage, "--levels: expected increasing depths in metres from 0 down (value " + num(lv[k]) + " at index " + std::to_string(k) + ")");
     if (rule) *rule = "--levels";
   } else {
     lv = default_levels(g);
@@ -681,6 +683,28 @@ std::optional<std::pair<double, double>> invert_bilinear(const double (&x)[4], c
   constexpr double eps = 1e-9;
   if (!(u >= -eps && u <= 1 + eps && v >= -eps && v <= 1 + eps)) return std::nullopt;
   return std::make_pair(std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0));
+}
+
+bool is_netcdf_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  char m[4] = {};
+  in.read(m, 4);
+  return in && ((m[0] == 'C' && m[1] == 'D' && m[2] == 'F') || (m[0] == '\x89' && m[1] == 'H' && m[2] == 'D' && m[3] == 'F'));
+}
+
+bool has_curvilinear_coordinates(const std::string& file) {
+  NcFile f(file);
+  int nvars = 0;
+  nc_inq_nvars(f.id(), &nvars);
+  for (int v = 0; v < nvars; ++v)
+    if (dim_ids(f.id(), v).size() == 2 && classify(f.id(), v, var_name(f.id(), v)) == AxisKind::x) return true;
+  return false;
+}
+
+bool netcdf_has_variable(const std::string& file, const std::string& name) {
+  NcFile f(file);
+  int v;
+  return nc_inq_varid(f.id(), name.c_str(), &v) == NC_NOERR;
 }
 
 bool is_curvilinear(const std::string& file, const std::string& variable) {

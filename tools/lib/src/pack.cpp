@@ -40,9 +40,10 @@ std::filesystem::path step_file(const std::filesystem::path& out, std::size_t in
   return out.parent_path() / (out.stem().string() + tag + out.extension().string());
 }
 
-Field read_step(const PackOptions& o, std::size_t index) {
+Field read_step(const PackOptions& o, std::size_t index, bool first = false) {
   ReadRequest r = o.read;
   r.time = index;
+  r.estimate_error = first;  // curvilinear grids: the resampling error, once
   return read_field(o.input, r);
 }
 
@@ -68,7 +69,7 @@ json run_pack(const PackOptions& o) {
   Range range;
   std::optional<Field> first;
   for (std::size_t n = 0; n < steps.size(); ++n) {
-    Field f = read_step(o, axis ? axis->steps[steps[n]].index : 0);
+    Field f = read_step(o, axis ? axis->steps[steps[n]].index : 0, n == 0);
     range.add(f);
     if (several) std::cerr << "ocast-pack: range of step " << n + 1 << " of " << steps.size() << " ("
                            << (axis->steps[steps[n]].iso.empty() ? "index " + std::to_string(f.time) : axis->steps[steps[n]].iso) << ")\n";
@@ -125,6 +126,7 @@ json run_pack(const PackOptions& o) {
       {"grid_fit", {{"lon", axis_fit_json(f0.lon_fit)}, {"lat", axis_fit_json(f0.lat_fit)}}},
   });
   d["source"]["time_index"] = f0.time;
+  if (f0.resampling) d["resampling"] = resampling_json(*f0.resampling, f0.units);
   if (axis) {
     d["time"] = {{"axis", axis->name}, {"units", axis->units}, {"calendar", calendar_name(axis->calendar)},
                  {"climatology", axis->climatology}, {"steps", time_steps}};

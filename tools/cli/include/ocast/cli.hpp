@@ -7,6 +7,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <vector>
 
 #include "ocast/error.hpp"
 #include "ocast/memory.hpp"
@@ -46,6 +47,17 @@ inline CLI::Option* add_region(CLI::App& app, std::optional<Region>& region, con
       .add_option_function<std::string>(
           "--region", [&region](const std::string& s) { region = Region::parse(s); }, help)
       ->type_name("W,S,E,N");
+}
+
+// Curvilinear (ROMS) grids: the regular grid's spacing and depth levels (ocast/native_grid.hpp).
+inline CLI::Option* add_grid_resolution(CLI::App& app, std::optional<double>& deg) {
+  return app.add_option("--resolution", deg, "Curvilinear (ROMS) grids: regular grid spacing in degrees (default: the median native spacing)")
+      ->check(CLI::PositiveNumber);
+}
+inline CLI::Option* add_levels(CLI::App& app, std::vector<double>& levels) {
+  return app.add_option("--levels", levels, "Curvilinear (ROMS) grids: depth levels in metres, increasing (default: the s-levels' depths in the deepest column)")
+      ->delimiter(',')
+      ->type_name("Z1,Z2,...");
 }
 
 inline CLI::Option* add_memory_limit(CLI::App& app, std::size_t& limit) {

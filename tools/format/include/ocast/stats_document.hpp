@@ -28,6 +28,7 @@ struct StatsDocument {
   std::vector<std::pair<double, double>> percentiles;  // (p, value)
   std::vector<std::size_t> histogram;                  // equal bins over [min, max]
   double L = 1, normalized_median = 0.5;
+  std::string weighting;  // empty: every cell counts once; else how cells were weighted
 };
 json stats_document(const StatsDocument& s);
 

@@ -3,6 +3,7 @@
 // maximum size and rgb24-encoded (ocast/dem_texture.hpp).
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "ocast/document.hpp"
@@ -15,6 +16,7 @@ struct DemOptions {
   Region region;
   int max_size = 2048;
   std::size_t memory_limit = 0;
+  std::optional<double> resolution;  // ROMS files: degrees (default: the median native spacing)
 };
 json run_dem(const DemOptions& o);
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ocast/document.hpp"
 
@@ -12,6 +13,7 @@ struct DepthIdOptions {
   std::string input, out, variable;
   std::optional<double> depth_max;
   double resolution = 1.0;
+  std::vector<double> levels;  // curvilinear (ROMS) grids: the levels ocast-pack --levels was given
 };
 json run_depthid(const DepthIdOptions& o);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "ocast/cf.hpp"
 #include "ocast/document.hpp"
 
 namespace ocast {
@@ -14,6 +15,8 @@ namespace ocast {
 // Lowercase hex SHA-256 of a file's bytes; Error(input) if unreadable.
 std::string sha256_file(const std::string& file);
 json source_json(const std::string& input);  // {file: basename, sha256}
+// A curvilinear field's resampling (common.schema.json#/definitions/resampling); units of its values.
+json resampling_json(const Resampling& r, const std::string& units);
 
 // Validates the descriptor `d` of kind, writes it to OUT.json under a temporary name, then
 // renames the data file and the descriptor into place (the descriptor last).

@@ -26,6 +26,12 @@ namespace ocast {
 // read_field's for a missing file or variable.
 bool is_curvilinear(const std::string& file, const std::string& variable);
 
+// Whether the file starts like a NetCDF file (classic CDF or HDF5 signature); whether it has
+// 2-D longitude and latitude variables (a curvilinear grid); whether it has a variable `name`.
+bool is_netcdf_file(const std::string& file);
+bool has_curvilinear_coordinates(const std::string& file);
+bool netcdf_has_variable(const std::string& file, const std::string& name);
+
 // read_field for a curvilinear variable. Error(variable) for staggered (u, v, psi) points, for
 // s-coordinates without the seabed depth they need, and for formula_terms naming absent variables.
 Field read_native_field(const std::string& file, const ReadRequest& request);

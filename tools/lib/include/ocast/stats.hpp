@@ -20,6 +20,18 @@ json run_stats(const StatsOptions& o);
 
 // One streaming pass with Terriberry's updates of the central moments (never raw moments).
 Summary summarize(const std::vector<double>& values);
+// Weighted population moments (weights: cell volumes), two passes in double.
+Summary summarize_weighted(const std::vector<double>& values, const std::vector<double>& weights);
+// Weighted percentiles: each value sits at the middle of its share of the total weight, and
+// percentiles interpolate linearly between those positions (held beyond the first and last).
+class WeightedPercentiles {
+ public:
+  WeightedPercentiles(const std::vector<double>& values, const std::vector<double>& weights);
+  double operator()(double p) const;  // p in [0, 100]
+
+ private:
+  std::vector<double> value_, position_;
+};
 // Linear-interpolated percentile (p in [0, 100]) of sorted values.
 double percentile_sorted(const std::vector<double>& sorted, double p);
 
