@@ -33,8 +33,11 @@ std::string message_of(const std::function<void()>& f, Exit expected) {
   return "";
 }
 
-std::string roms_file(const std::string& name, std::size_t nx = 160, std::size_t ny = 140, std::size_t nz = 20) {
+std::string roms_file(const std::string& name, std::size_t nx = 160, std::size_t ny = 140, std::size_t nz = 20,
+                      double centre_lon = 122.3, double centre_lat = 36.4) {
   SynthOptions o;
+  o.centre_lon = centre_lon;
+  o.centre_lat = centre_lat;
   o.kind = "roms-native";
   o.out = (test::temp_dir() / name).string();
   o.nx = nx;
@@ -142,9 +145,25 @@ TEST(NativeGrid, BilinearInversionRecoversTheParameters) {
 // Every resampled cell against the analytic field at its centre and depth: the error is the
 // interpolation's (bilinear in the curvilinear cell, linear between s-levels, held to the
 // surface and seabed) plus float32 storage.
-TEST(NativeGrid, RomsNativeFileResamplesToTheAnalyticField) {
-  const std::string file = roms_file("roms-native.nc");
+// Bounds a little above what was measured: p99 and maximum over all cells, p99 between levels.
+// Between levels the error is the native vertical resolution's: over Fiji's 4000 m deep water
+// the top s-levels lie tens of metres apart while the field's thermocline e-folds in 25 m.
+struct Site {
+  const char* name;
+  double lon, lat;
+  double p99, max, inner_p99;
+};
+class RomsSites : public ::testing::TestWithParam<Site> {};
+
+TEST_P(RomsSites, RomsNativeFileResamplesToTheAnalyticField) {
+  const Site site = GetParam();
+  const std::string file = roms_file(std::string("roms-") + site.name + ".nc", 160, 140, 20, site.lon, site.lat);
   ASSERT_TRUE(is_curvilinear(file, "temp"));
+  if (site.lon > 178) {  // the stored longitudes jump across the antimeridian; the regular grid's are continuous
+    const Field f = read_field(file, ReadRequest{"h"});
+    EXPECT_LT(f.lon.first, 180);
+    EXPECT_GT(f.lon.last(), 180);
+  }
   for (std::size_t step : {0, 1}) {
     ReadRequest r;
     r.variable = "temp";
@@ -168,22 +187,29 @@ TEST(NativeGrid, RomsNativeFileResamplesToTheAnalyticField) {
           err.push_back(e);
           if (k > 0 && k + 1 < f.nz() && !std::isnan(f.at(k + 1, j, i))) inner.push_back(e);
         }
-    ASSERT_GT(err.size(), 100000u);  // most of the Yellow and Bohai Seas is wet
+    ASSERT_GT(err.size(), 100000u);  // most of each site is sea
     std::sort(err.begin(), err.end());
     std::sort(inner.begin(), inner.end());
     const double p99 = err[err.size() * 99 / 100], mx = err.back(), inner_p99 = inner[inner.size() * 99 / 100];
-    std::printf("step %zu: %zu cells, error p50 %.4g p99 %.4g max %.4g degC; %zu between levels: p99 %.4g max %.4g; "
+    std::printf("%s step %zu: %zu cells, error p50 %.4g p99 %.4g max %.4g degC; %zu between levels: p99 %.4g max %.4g; "
                 "midpoint estimate p99 %.4g max %.4g\n",
-                step, err.size(), err[err.size() / 2], p99, mx, inner.size(), inner_p99, inner.back(), f.resampling->error_p99,
+                site.name, step, err.size(), err[err.size() / 2], p99, mx, inner.size(), inner_p99, inner.back(), f.resampling->error_p99,
                 f.resampling->error_max);
-    EXPECT_LT(p99, 0.25);
-    EXPECT_LT(mx, 0.5);
-    EXPECT_LT(inner_p99, 0.05);
+    EXPECT_LT(p99, site.p99);
+    EXPECT_LT(mx, site.max);
+    EXPECT_LT(inner_p99, site.inner_p99);
     EXPECT_GT(mx, 1e-3);  // an interpolation, not the analytic function
     EXPECT_TRUE(f.resampling->error_estimated);
     EXPECT_GT(f.resampling->error_samples, 10000u);
   }
 }
+
+// The Yellow Sea, a grid across the antimeridian (Fiji, stored longitudes jump from 180 to
+// -180) and one at high latitude (the Barents Sea).
+INSTANTIATE_TEST_SUITE_P(NativeGrid, RomsSites,
+                         ::testing::Values(Site{"yellow-sea", 122.3, 36.4, 0.25, 0.5, 0.05}, Site{"fiji", 179.0, -17.5, 0.25, 0.5, 0.25},
+                                           Site{"barents", 35.0, 74.0, 0.15, 0.5, 0.08}),
+                         [](const auto& info) { return std::string(info.param.name == std::string("yellow-sea") ? "YellowSea" : info.param.name == std::string("fiji") ? "FijiAntimeridian" : "BarentsSea"); });
 
 TEST(NativeGrid, RomsVariantsWeCannotReadAreRefusedClearly) {
   const std::string file = roms_file("roms-variants.nc", 40, 30, 6);
@@ -230,4 +256,53 @@ TEST(NativeGrid, StatsCellsCarryVolumes) {
   EXPECT_GT(*lo, 0);
   EXPECT_GT(*hi / *lo, 10);
   EXPECT_NE(c.weighting.find("1/(pm pn)"), std::string::npos);
+  // The layers of each column fill it from the free surface to the seabed: the weights sum to
+  // the integral of (h + zeta) / (pm pn) over the wet points, read here straight from the file.
+  int id, v;
+  nc_ok(nc_open(file.c_str(), NC_NOWRITE, &id));
+  std::vector<double> h(60 * 50), pm(h.size()), pn(h.size()), mask(h.size()), zeta(h.size());
+  for (auto [name, buf] : {std::pair{"h", &h}, {"pm", &pm}, {"pn", &pn}, {"mask_rho", &mask}}) {
+    nc_ok(nc_inq_varid(id, name, &v));
+    nc_ok(nc_get_var_double(id, v, buf->data()));
+  }
+  size_t start[3] = {0, 0, 0}, count[3] = {1, 50, 60};
+  nc_ok(nc_inq_varid(id, "zeta", &v));
+  nc_ok(nc_get_vara_double(id, v, start, count, zeta.data()));
+  nc_close(id);
+  double volume = 0, sum = 0;
+  for (std::size_t p = 0; p < h.size(); ++p)
+    if (mask[p] > 0.5) volume += (h[p] + zeta[p]) / (pm[p] * pn[p]);
+  for (double w : c.weights) sum += w;
+  EXPECT_NEAR(sum / volume, 1.0, 1e-6);
+  EXPECT_EQ(c.cells, 60u * 50u * 8u);
+}
+
+// A grid around the North Pole cannot be unrolled into continuous longitudes.
+TEST(NativeGrid, GridAroundAPoleIsRefused) {
+  const std::string path = (test::temp_dir() / "polar.nc").string();
+  int id, de, dx, vlon, vlat, vt;
+  nc_ok(nc_create(path.c_str(), NC_CLOBBER, &id));
+  nc_ok(nc_def_dim(id, "eta_rho", 8, &de));
+  nc_ok(nc_def_dim(id, "xi_rho", 8, &dx));
+  int dims[2] = {de, dx};
+  nc_ok(nc_def_var(id, "lon_rho", NC_DOUBLE, 2, dims, &vlon));
+  nc_ok(nc_put_att_text(id, vlon, "units", 11, "degree_east"));
+  nc_ok(nc_def_var(id, "lat_rho", NC_DOUBLE, 2, dims, &vlat));
+  nc_ok(nc_put_att_text(id, vlat, "units", 12, "degree_north"));
+  nc_ok(nc_def_var(id, "temp", NC_DOUBLE, 2, dims, &vt));
+  nc_ok(nc_put_att_text(id, vt, "coordinates", 15, "lon_rho lat_rho"));
+  nc_ok(nc_enddef(id));
+  std::vector<double> lon(64), lat(64), t(64, 1.0);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) {  // a polar stereographic patch 100 km a cell, centred on the pole
+      const double x = (i - 3.5) * 100e3, y = (j - 3.5) * 100e3;
+      lon[static_cast<std::size_t>(j * 8 + i)] = std::atan2(y, x) * 180 / M_PI;
+      lat[static_cast<std::size_t>(j * 8 + i)] = 90 - std::hypot(x, y) / 6371e3 * 180 / M_PI;
+    }
+  nc_ok(nc_put_var_double(id, vlon, lon.data()));
+  nc_ok(nc_put_var_double(id, vlat, lat.data()));
+  nc_ok(nc_put_var_double(id, vt, t.data()));
+  nc_ok(nc_close(id));
+  const std::string m = message_of([&] { (void)read_field(path, ReadRequest{"temp"}); }, Exit::variable);
+  EXPECT_NE(m.find("pole"), std::string::npos) << m;
 }

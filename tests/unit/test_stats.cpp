@@ -123,3 +123,21 @@ TEST(DepthId, TexelsOfHycomLevels) {
   EXPECT_EQ(w, 31u);
   EXPECT_EQ(coarse[30 * 3], 24);  // 300 m is layer 24
 }
+
+TEST(Stats, WeightedMomentsAndPercentilesByHand) {
+  // values 1, 2, 3 with weights 1, 1, 2: mean 9/4, variance (1.5625 + 0.0625 + 2 * 0.5625) / 4.
+  const std::vector<double> v{1, 2, 3}, w{1, 1, 2};
+  const Summary s = summarize_weighted(v, w);
+  EXPECT_DOUBLE_EQ(s.mean, 2.25);
+  EXPECT_DOUBLE_EQ(s.variance, 0.6875);
+  EXPECT_NEAR(s.skewness, ((-1.25 * 1.5625) + (-0.25 * 0.0625) + 2 * (0.75 * 0.5625)) / 4 / std::pow(0.6875, 1.5), 1e-12);
+  // Positions 1/8, 3/8, 3/4: the median lies a third of the way from 2 to 3.
+  const WeightedPercentiles p(v, w);
+  EXPECT_NEAR(p(50), 2 + 1.0 / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(p(5), 1);
+  EXPECT_DOUBLE_EQ(p(99), 3);
+  // Equal weights give the unweighted moments.
+  const Summary e = summarize_weighted(v, {1, 1, 1}), u = summarize(v);
+  EXPECT_NEAR(e.mean, u.mean, 1e-15);
+  EXPECT_NEAR(e.variance, u.variance, 1e-15);
+}

@@ -3,6 +3,7 @@
 #include "ocast/cli.hpp"
 #include "ocast/synth.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -20,9 +21,13 @@ int main(int argc, char** argv) {
   app.add_option("--steps", o.steps, "roms-native: time steps (default 2)")->check(CLI::PositiveNumber);
   app.add_option("--seabed", o.seabed, "roms-native: regular lon/lat relief sampled for h (default: Ferret's ETOPO5)");
   app.add_option("--seabed-var", o.seabed_var, "roms-native: its variable (default ROSE)");
+  std::string centre;
+  app.add_option("--centre", centre, "roms-native: grid centre LON,LAT (default 122.3,36.4, the Yellow Sea)")->type_name("LON,LAT");
   ocast::add_region(app, region, "Extent of the gebco raster (default: the HYCOM region 98.8,-9,130,28)");
   return ocast::cli_main(app, argc, argv, [&] {
     o.region = region;
+    if (!centre.empty() && (std::sscanf(centre.c_str(), "%lf,%lf", &o.centre_lon, &o.centre_lat) != 2 || std::fabs(o.centre_lat) > 80))
+      throw ocast::Error(ocast::Exit::usage, "--centre '" + centre + "': expected LON,LAT with |LAT| <= 80");
     if (!size.empty() && std::sscanf(size.c_str(), "%zux%zux%zu", &o.nx, &o.ny, &o.nz) != 3)
       throw ocast::Error(ocast::Exit::usage, "--size '" + size + "': expected NXxNYxNZ, e.g. 1000x800x30");
     ocast::run_synth(o);

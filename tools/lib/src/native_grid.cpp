@@ -283,11 +283,21 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
   const std::size_t n = g.plane();
   g.lon = read_2d(f, vlon, n, f.path() + ": '" + g.info.lon_variable + "'", limit);
   g.lat = read_2d(f, vlat, n, f.path() + ": '" + g.info.lat_variable + "'", limit);
-  for (std::size_t c = 0; c < n; ++c) {
+  for (std::size_t c = 0; c < n; ++c)
     if (!std::isfinite(g.lon[c]) || !std::isfinite(g.lat[c]) || std::fabs(g.lat[c]) > 90)
       throw Error(Exit::variable, f.path() + ": '" + g.info.lon_variable + "'/'" + g.info.lat_variable + "' hold a missing or out-of-range coordinate at point " + std::to_string(c));
-    g.lon[c] = g.lon[0] + std::remainder(g.lon[c] - g.lon[0], 360.0);  // continuous across the antimeridian
-  }
+  // Longitudes made continuous across the antimeridian: down the first column, then along each
+  // row. A grid around a pole cannot be made continuous: some column then jumps by a turn.
+  for (std::size_t j = 0; j < g.ny; ++j)
+    for (std::size_t i = 0; i < g.nx; ++i) {
+      const std::size_t c = j * g.nx + i;
+      if (c == 0) continue;
+      const double ref = i > 0 ? g.lon[c - 1] : g.lon[c - g.nx];
+      g.lon[c] = ref + std::remainder(g.lon[c] - ref, 360.0);
+      if (j > 0 && std::fabs(g.lon[c] - g.lon[c - g.nx]) > 90)
+        throw Error(Exit::variable, f.path() + ": '" + g.info.lon_variable + "' turns around a pole (point " + std::to_string(i) + ", " +
+                                        std::to_string(j) + "); curvilinear grids over a pole are not supported");
+    }
   if (int hv = grid_variable(f, grid_dims, h_name); hv >= 0) {
     g.h = read_2d(f, hv, n, f.path() + ": '" + h_name + "'", limit);
     g.info.depth_variable = h_name;

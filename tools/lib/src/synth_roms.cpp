@@ -19,7 +19,6 @@ namespace ocast {
 
 namespace {
 
-constexpr double kLon0 = 122.3, kLat0 = 36.4;  // grid centre (Yellow Sea)
 constexpr double kAngle = 30.0;                 // degrees from east to the xi axis
 constexpr double kLx = 700e3, kLy = 820e3;      // extent along xi and eta (m)
 constexpr double kHmin = 5.0, kHc = 10.0, kThetaS = 5.0, kThetaB = 0.4;
@@ -32,13 +31,15 @@ double stretching(double s) {
 
 // Rho point (i, j) of an nx x ny grid: rotated by kAngle and bent, so cells are neither aligned
 // with lon/lat nor exactly rectangular.
-std::pair<double, double> rho_point(double i, double j, std::size_t nx, std::size_t ny) {
+std::pair<double, double> rho_point(double i, double j, const SynthOptions& o) {
+  const std::size_t nx = o.nx, ny = o.ny;
+  const double lon0 = o.centre_lon, lat0 = o.centre_lat;
   const double x = (i / static_cast<double>(nx - 1) - 0.5) * kLx, y = (j / static_cast<double>(ny - 1) - 0.5) * kLy;
   const double yb = y + 0.06 * kLy * (x / kLx) * (x / kLx) * 4;  // a gentle bend
   const double a = radians(kAngle);
   const double e = x * std::cos(a) - yb * std::sin(a), n = x * std::sin(a) + yb * std::cos(a);
-  const double lat = kLat0 + degrees(n / kEarthRadius);
-  const double lon = kLon0 + degrees(e / (kEarthRadius * std::cos(radians(lat))));
+  const double lat = lat0 + degrees(n / kEarthRadius);
+  const double lon = lon0 + degrees(e / (kEarthRadius * std::cos(radians(lat))));
   return {lon, lat};
 }
 
@@ -73,7 +74,7 @@ void write_roms_native(const SynthOptions& o) {
   std::vector<double> lon(n), lat(n);
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i)
-      std::tie(lon[j * nx + i], lat[j * nx + i]) = rho_point(static_cast<double>(i), static_cast<double>(j), nx, ny);
+      std::tie(lon[j * nx + i], lat[j * nx + i]) = rho_point(static_cast<double>(i), static_cast<double>(j), o);
   const auto [xlo, xhi] = std::minmax_element(lon.begin(), lon.end());
   const auto [ylo, yhi] = std::minmax_element(lat.begin(), lat.end());
   ReadRequest rq;
@@ -209,14 +210,16 @@ void write_roms_native(const SynthOptions& o) {
   nc.check(nc_put_var_double(id, v_pm, pm.data()));
   nc.check(nc_put_var_double(id, v_pn, pn.data()));
   nc.check(nc_put_var_double(id, v_an, angle.data()));
-  nc.check(nc_put_var_double(id, v_lon, lon.data()));
+  std::vector<double> lon_stored = lon;  // as models write them: in [-180, 180), so a grid across the antimeridian jumps
+  for (double& x : lon_stored) x -= 360.0 * std::floor((x + 180.0) / 360.0);
+  nc.check(nc_put_var_double(id, v_lon, lon_stored.data()));
   nc.check(nc_put_var_double(id, v_lat, lat.data()));
   nc.check(nc_put_var_double(id, v_mask, mask.data()));
   {
     std::vector<double> lu((nx - 1) * ny), la((nx - 1) * ny);
     for (std::size_t j = 0; j < ny; ++j)
       for (std::size_t i = 0; i + 1 < nx; ++i)
-        std::tie(lu[j * (nx - 1) + i], la[j * (nx - 1) + i]) = rho_point(static_cast<double>(i) + 0.5, static_cast<double>(j), nx, ny);
+        std::tie(lu[j * (nx - 1) + i], la[j * (nx - 1) + i]) = rho_point(static_cast<double>(i) + 0.5, static_cast<double>(j), o);
     nc.check(nc_put_var_double(id, v_lonu, lu.data()));
     nc.check(nc_put_var_double(id, v_latu, la.data()));
   }
