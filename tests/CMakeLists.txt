@@ -33,7 +33,7 @@ function(ocast_cli_test name)
 endfunction()
 
 ocast_cli_test(synth FIXTURES_SETUP synth)
-foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults inputs time_series)
+foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults inputs time_series roms_native)
   ocast_cli_test(${t} FIXTURES_REQUIRED synth)
 endforeach()
 add_executable(ocast-test-agree helpers/agree_check.cpp)

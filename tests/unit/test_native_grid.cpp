@@ -12,6 +12,7 @@
 #include "exit_code.hpp"
 #include "nc_fixture.hpp"
 #include "ocast/cf.hpp"
+#include "ocast/dem.hpp"
 #include "ocast/error.hpp"
 #include "ocast/native_grid.hpp"
 #include "ocast/synth.hpp"
@@ -220,6 +221,12 @@ TEST(NativeGrid, RomsVariantsWeCannotReadAreRefusedClearly) {
   const std::string no_h = without(file, "h", "roms-no-h.nc");
   m = message_of([&] { (void)read_field(no_h, ReadRequest{"temp"}); }, Exit::variable);
   EXPECT_NE(m.find("'h'"), std::string::npos) << m;
+  DemOptions d;
+  d.input = no_h;
+  d.out = (test::temp_dir() / "no-h-dem.png").string();
+  d.region = Region{120, 33, 125, 38};
+  m = message_of([&] { (void)run_dem(d); }, Exit::variable);
+  EXPECT_NE(m.find("without 'h'"), std::string::npos) << m;
   // Stretching only from the file: no Cs_r, no guess.
   const std::string no_cs = without(file, "Cs_r", "roms-no-cs.nc");
   m = message_of([&] { (void)read_field(no_cs, ReadRequest{"temp"}); }, Exit::variable);

@@ -739,10 +739,16 @@ Field read_native_field(const std::string& file, const ReadRequest& req) {
   out.depths = choose_levels(g, req, &out.resampling->levels_rule);
   out.lon_fit = {"curvilinear", 0};
   out.lat_fit = {"curvilinear", 0};
-  const double cells = static_cast<double>(out.nx()) * static_cast<double>(out.ny());
-  check_memory(cells * (static_cast<double>(out.nz()) * sizeof(double) + sizeof(Located)), limit,
-               g.what + ": the regular grid (" + std::to_string(out.nx()) + " x " + std::to_string(out.ny()) + " x " +
-                   std::to_string(out.nz()) + " cells)");
+  // Everything resident at once: the native values, the regular grid's values and where its
+  // centres lie, and for the error estimate a second grid at the midpoints plus its errors.
+  const double columns = static_cast<double>(out.nx()) * static_cast<double>(out.ny());
+  const double cells = columns * static_cast<double>(out.nz());
+  const double native = static_cast<double>(g.plane()) * static_cast<double>(g.nz) * sizeof(double);
+  check_memory(native + cells * sizeof(double) + columns * sizeof(Located) +
+                   (req.estimate_error ? cells * (sizeof(double) + sizeof(float)) + columns * sizeof(Located) : 0.0),
+               limit, g.what + ": resampling " + std::to_string(g.nx) + " x " + std::to_string(g.ny) + " x " + std::to_string(g.nz) +
+                          " native cells onto " + std::to_string(out.nx()) + " x " + std::to_string(out.ny()) + " x " +
+                          std::to_string(out.nz()));
   const std::vector<double> values = read_values(f, g, req.time, limit);
   const std::vector<double> zeta = read_zeta(f, g, req.time);
   out.values = resample(g, locate(g, out.lon, out.lat), values, zeta, out.depths);
