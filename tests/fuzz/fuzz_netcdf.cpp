@@ -2,7 +2,7 @@
 // libFuzzer target: whole NetCDF files (classic, 64-bit offset, NetCDF-4/HDF5) through the CF
 // reader the tools use. The input is written to a file and every variable with two or more
 // dimensions is read with read_field (and its layer depths): each must be read or refused with an
-// ocast::Error; a crash, a sanitizer report or any other exception is a finding.
+// ocast::Error (curvilinear ROMS variables also as ocast-stats reads them); a crash, a sanitizer report or any other exception is a finding.
 #include <netcdf.h>
 #include <unistd.h>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ocast/cf.hpp"
+#include "ocast/native_grid.hpp"
 #include "fuzz_expect.hpp"
 #include "ocast/error.hpp"
 
@@ -51,6 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     expect_success_or_refusal([&] {
       (void)ocast::read_field(file, r);
       (void)ocast::read_layer_depths(file, name);
+      if (ocast::is_curvilinear(file, name)) (void)ocast::read_native_cells(file, r);  // ocast-stats on ROMS grids
     });
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -424,8 +425,13 @@ struct Located {
   double u = 0, v = 0;
 };
 
+// A native cell spanning more regular cells than this along either axis is skipped (reported):
+// it is folded or corrupt, and scanning it would cost its area for nothing.
+constexpr double kMaxCellSpan = 256;
+
 std::vector<Located> locate(const Native& g, const RegularAxis& lon, const RegularAxis& lat) {
   std::vector<Located> loc(lon.count * lat.count);
+  std::size_t skipped = 0;
   for (std::size_t j = 0; j + 1 < g.ny; ++j)
     for (std::size_t i = 0; i + 1 < g.nx; ++i) {
       const std::size_t c[4] = {j * g.nx + i, j * g.nx + i + 1, (j + 1) * g.nx + i + 1, (j + 1) * g.nx + i};
@@ -442,6 +448,10 @@ std::vector<Located> locate(const Native& g, const RegularAxis& lon, const Regul
       }
       const double ia = std::ceil(lon.index(x0) - 1e-9), ib = std::floor(lon.index(x1) + 1e-9);
       const double ja = std::ceil(lat.index(y1) - 1e-9), jb = std::floor(lat.index(y0) + 1e-9);  // lat.step < 0
+      if (ib - ia > kMaxCellSpan || jb - ja > kMaxCellSpan) {  // a folded or corrupt cell: not a quadrilateral to interpolate in
+        ++skipped;
+        continue;
+      }
       for (double tj = std::max(0.0, ja); tj <= std::min(jb, static_cast<double>(lat.count) - 1); ++tj)
         for (double ti = std::max(0.0, ia); ti <= std::min(ib, static_cast<double>(lon.count) - 1); ++ti) {
           Located& L = loc[static_cast<std::size_t>(tj) * lon.count + static_cast<std::size_t>(ti)];
@@ -450,6 +460,9 @@ std::vector<Located> locate(const Native& g, const RegularAxis& lon, const Regul
           if (uv) L = {static_cast<std::int64_t>(c[0]), uv->first, uv->second};
         }
     }
+  if (skipped > 0)
+    std::cerr << "ocast: warning: " << g.what << ": skipped " << skipped << " curvilinear cell(s) spanning more than "
+              << kMaxCellSpan << " regular cells (a folded or corrupt grid?); their area is missing\n";
   return loc;
 }
 
