@@ -233,6 +233,57 @@ TEST(NativeGrid, RomsVariantsWeCannotReadAreRefusedClearly) {
   EXPECT_NE(m.find("Cs_r"), std::string::npos) << m;
 }
 
+namespace {
+// Rewrites (or with an empty value deletes) a text attribute of a copy of file.
+std::string with_attribute(const std::string& src, const std::string& var, const std::string& att, const std::string& value,
+                           const std::string& name) {
+  const std::string out = without(src, "", name);
+  int id, v;
+  nc_ok(nc_open(out.c_str(), NC_WRITE, &id));
+  nc_ok(nc_redef(id));
+  nc_ok(nc_inq_varid(id, var.c_str(), &v));
+  if (value.empty()) nc_ok(nc_del_att(id, v, att.c_str()));
+  else nc_ok(nc_put_att_text(id, v, att.c_str(), value.size(), value.c_str()));
+  nc_ok(nc_close(id));
+  return out;
+}
+}  // namespace
+
+// The other CF parametric coordinates and ROMS files without CF attributes.
+TEST(NativeGrid, SigmaCoordinatesAndOlderRomsFiles) {
+  const std::string file = roms_file("roms-sigma-src.nc", 40, 30, 6);
+  // ocean_sigma_coordinate: depth = -sigma (h + eta); the default levels are -sigma * h_max.
+  std::string sigma = with_attribute(file, "s_rho", "standard_name", "ocean_sigma_coordinate", "roms-sigma-1.nc");
+  sigma = with_attribute(sigma, "s_rho", "formula_terms", "sigma: s_rho eta: zeta depth: h", "roms-sigma.nc");
+  const Field f = read_field(sigma, ReadRequest{"temp"});
+  EXPECT_EQ(f.resampling->vertical, "ocean_sigma_coordinate");
+  double hmax = 0;
+  int id, v;
+  nc_ok(nc_open(file.c_str(), NC_NOWRITE, &id));
+  std::vector<double> hv(40 * 30), mask(hv.size()), s(6);
+  nc_ok(nc_inq_varid(id, "h", &v));
+  nc_ok(nc_get_var_double(id, v, hv.data()));
+  nc_ok(nc_inq_varid(id, "mask_rho", &v));
+  nc_ok(nc_get_var_double(id, v, mask.data()));
+  nc_ok(nc_inq_varid(id, "s_rho", &v));
+  nc_ok(nc_get_var_double(id, v, s.data()));
+  nc_close(id);
+  for (std::size_t p = 0; p < hv.size(); ++p)
+    if (mask[p] > 0.5) hmax = std::max(hmax, hv[p]);
+  ASSERT_EQ(f.depths.size(), 6u);
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(f.depths[k], std::round(-s[5 - k] * hmax * 100) / 100, 1e-9) << k;
+  // No coordinates attribute: the 2-D lon/lat on the variable's last two dimensions are found.
+  const std::string bare = with_attribute(file, "temp", "coordinates", "", "roms-no-coordinates.nc");
+  const Field b = read_field(bare, ReadRequest{"temp"});
+  const Field a = read_field(file, ReadRequest{"temp"});
+  EXPECT_EQ(b.values.size(), a.values.size());
+  EXPECT_EQ(b.resampling->lon_variable, "lon_rho");
+  // No standard_name on s_rho (ROMS before CF-1.4): dimensionless levels are refused, not read as metres.
+  const std::string old = with_attribute(file, "s_rho", "standard_name", "", "roms-no-standard-name.nc");
+  const std::string m = message_of([&] { (void)read_field(old, ReadRequest{"temp"}); }, Exit::variable);
+  EXPECT_NE(m.find("formula_terms"), std::string::npos) << m;
+}
+
 TEST(NativeGrid, RegionAndLevelsAreHonoured) {
   const std::string file = roms_file("roms-region.nc", 60, 50, 8);
   ReadRequest r{"salt"};

@@ -271,6 +271,12 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
       g.s.depth_c = read_1d(term("depth_c", true), 1, "depth_c")[0];
     }
   } else if (g.vertical == Vertical::depth) {
+    const std::string units = lower(text_att(ncid, zvar, "units").value_or(""));
+    if (!one_of(units, {"m", "meter", "meters", "metre", "metres"}))
+      throw Error(Exit::variable, f.path() + ": vertical coordinate '" + var_name(ncid, zvar) + "' has units '" + units +
+                                      "', not metres, and no standard_name of a CF parametric coordinate (ocean_s_coordinate_g1/g2, "
+                                      "ocean_s_coordinate, ocean_sigma_coordinate) with formula_terms, so its levels cannot be placed "
+                                      "(ROMS files before CF-1.4 lack them: add standard_name and formula_terms, e.g. with ncatted)");
     std::vector<double> z(g.nz);
     f.check(nc_get_var_double(ncid, zvar, z.data()), "reading the vertical axis");
     auto pos = text_att(ncid, zvar, "positive");
