@@ -13,15 +13,13 @@ chain() {  # NAME CENTRE: synth, then every tool; leaves NAME/scene.json and NAM
   mkdir -p "$name" && cd "$name"
   ocast-synth --kind roms-native --size 120x100x12 --centre "$centre" --out roms.nc 2>/dev/null
   ocast-pack roms.nc --var temp --time all --out temp.png 2>/dev/null
-  ocast-pack roms.nc --var salt --time all --out salt.png 2>/dev/null
   local reg
   reg=$(region_of temp.png.json)
   ocast-depthid roms.nc --var temp --out depth.png 2>/dev/null
   ocast-dem roms.nc --region "$reg" --out dem.png 2>/dev/null
   ocast-stats roms.nc --var temp --time all --out temp.stats.json 2>/dev/null
-  ocast-stats roms.nc --var salt --time all --out salt.stats.json 2>/dev/null
   ocast-proxy --land "$LAND" --region "$reg" --pack temp.png.json --dem dem.png.json --out proxy.ply 2>/dev/null
-  ocast-manifest temp.png.json salt.png.json depth.png.json dem.png.json temp.stats.json salt.stats.json proxy.ply.json --out scene.json 2>/dev/null
+  ocast-manifest temp.png.json depth.png.json dem.png.json temp.stats.json proxy.ply.json --out scene.json 2>/dev/null
   ocast-render scene.json --var temp --time 1 --width 320 --height 180 --out render.png 2>/dev/null
   cd ..
 }

@@ -163,6 +163,16 @@ Layout inspect(const NcFile& f, const std::string& wanted, std::size_t limit) {
 }  // namespace
 
 namespace nc {
+Field field_head(const NcFile& f, int varid, const std::string& name) {
+  Field out;
+  out.file = f.path();
+  out.variable = name;
+  out.units = text_att(f.id(), varid, "units").value_or("");
+  out.long_name = text_att(f.id(), varid, "long_name").value_or(name);
+  out.standard_name = text_att(f.id(), varid, "standard_name").value_or("");
+  return out;
+}
+
 int find_variable(const NcFile& f, const std::string& wanted) {
   const int ncid = f.id();
   int varid = -1;
@@ -240,12 +250,7 @@ Field read_field(const std::string& file, const ReadRequest& req) {
   NcFile f(file);
   Layout L = inspect(f, req.variable, limit);
   const std::string what = file + ": variable '" + L.name + "'";
-  Field out;
-  out.file = file;
-  out.variable = L.name;
-  out.units = text_att(f.id(), L.varid, "units").value_or("");
-  out.long_name = text_att(f.id(), L.varid, "long_name").value_or(L.name);
-  out.standard_name = text_att(f.id(), L.varid, "standard_name").value_or("");
+  Field out = field_head(f, L.varid, L.name);
 
   const Dimension& ax = L.dims[L.x];
   const Dimension& ay = L.dims[L.y];

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "netcdf_file.hpp"
 #include "ocast/earth.hpp"
@@ -47,6 +48,9 @@ struct Native {
   SLevels s;
   std::vector<double> z_depths;     // Vertical::depth: the axis in metres, positive down
   std::vector<double> pm, pn;       // 1 / metres; empty when absent
+  std::vector<int> dims, grid_dims; // netCDF ids: the variable's and the 2-D coordinates' dimensions
+  int vlon = -1, vlat = -1, zvar = -1;
+  std::string h_name = "h", zeta_name;
 
   std::size_t plane() const { return nx * ny; }
   // Depth of level k in column c at surface elevation zeta.
@@ -138,54 +142,53 @@ int grid_variable(const NcFile& f, const std::vector<int>& grid_dims, const std:
   return dim_ids(f.id(), v) == grid_dims ? v : -1;
 }
 
-std::optional<Native> inspect_native(const NcFile& f, const std::string& variable, bool read_grid, std::size_t limit) {
+// The variable's dimensions, its 2-D longitudes and latitudes and its time and vertical axes;
+// false when it has none (a regular grid or no horizontal coordinates: cf.cpp's to read).
+bool inspect_layout(const NcFile& f, const std::string& variable, Native& g) {
   const int ncid = f.id();
-  Native g;
   g.varid = find_variable(f, variable);
   g.name = var_name(ncid, g.varid);
   g.what = f.path() + ": variable '" + g.name + "'";
-  const std::vector<int> dims = dim_ids(ncid, g.varid);
-  g.ndims = dims.size();
-  for (int d : dims) {  // a 1-D longitude or latitude axis: a regular grid, read by cf.cpp
+  g.dims = dim_ids(ncid, g.varid);
+  g.ndims = g.dims.size();
+  for (int d : g.dims) {  // a 1-D longitude or latitude axis: a regular grid, read by cf.cpp
     int cv;
     const std::string dn = dim_name(ncid, d);
     if (nc_inq_varid(ncid, dn.c_str(), &cv) == NC_NOERR && dim_ids(ncid, cv).size() == 1) {
       AxisKind k = classify(ncid, cv, dn);
-      if (k == AxisKind::x || k == AxisKind::y) return std::nullopt;
+      if (k == AxisKind::x || k == AxisKind::y) return false;
     }
   }
-  const auto [vlon, vlat] = find_lon_lat(ncid, g.varid, dims);
-  if (vlon < 0 || vlat < 0) return std::nullopt;
-  g.info.lon_variable = var_name(ncid, vlon);
-  g.info.lat_variable = var_name(ncid, vlat);
-  const std::vector<int> grid_dims = dim_ids(ncid, vlon);
-  for (int d : grid_dims) {
+  std::tie(g.vlon, g.vlat) = find_lon_lat(ncid, g.varid, g.dims);
+  if (g.vlon < 0 || g.vlat < 0) return false;
+  g.info.lon_variable = var_name(ncid, g.vlon);
+  g.info.lat_variable = var_name(ncid, g.vlat);
+  g.grid_dims = dim_ids(ncid, g.vlon);
+  for (int d : g.grid_dims) {
     const std::string dn = lower(dim_name(ncid, d));
     for (const char* stagger : {"_u", "_v", "_psi"})
       if (dn.size() > std::string(stagger).size() && dn.compare(dn.size() - std::string(stagger).size(), std::string::npos, stagger) == 0)
         throw Error(Exit::variable, g.what + ": lies on the staggered ROMS " + std::string(stagger + 1) + " points (dimension '" +
                                         dim_name(ncid, d) + "'); destaggering is not supported: average it to rho points first, or use a rho-point variable (temp, salt)");
   }
-  if (dim_ids(ncid, vlat) != grid_dims)
+  if (dim_ids(ncid, g.vlat) != g.grid_dims)
     throw Error(Exit::variable, g.what + ": its longitudes '" + g.info.lon_variable + "' and latitudes '" + g.info.lat_variable + "' lie on different dimensions");
-  if (dims.size() < 2 || dims[dims.size() - 2] != grid_dims[0] || dims.back() != grid_dims[1])
+  if (g.dims.size() < 2 || g.dims[g.dims.size() - 2] != g.grid_dims[0] || g.dims.back() != g.grid_dims[1])
     throw Error(Exit::variable, g.what + ": its last two dimensions must be those of '" + g.info.lon_variable + "' (" +
-                                    dim_name(ncid, grid_dims[0]) + ", " + dim_name(ncid, grid_dims[1]) + ")");
-  g.py = static_cast<int>(dims.size()) - 2;
-  g.px = static_cast<int>(dims.size()) - 1;
-  nc_inq_dimlen(ncid, grid_dims[0], &g.ny);
-  nc_inq_dimlen(ncid, grid_dims[1], &g.nx);
+                                    dim_name(ncid, g.grid_dims[0]) + ", " + dim_name(ncid, g.grid_dims[1]) + ")");
+  g.py = static_cast<int>(g.dims.size()) - 2;
+  g.px = static_cast<int>(g.dims.size()) - 1;
+  nc_inq_dimlen(ncid, g.grid_dims[0], &g.ny);
+  nc_inq_dimlen(ncid, g.grid_dims[1], &g.nx);
   if (g.nx < 2 || g.ny < 2) throw Error(Exit::variable, g.what + ": a curvilinear grid needs at least 2 x 2 points");
   f.check(nc_inq_vartype(ncid, g.varid, &g.type), "variable '" + g.name + "'");
   if (!is_numeric(g.type)) throw Error(Exit::variable, g.what + ": not numeric");
 
   // The other dimensions: time, the vertical coordinate, or of length 1.
-  std::map<std::string, std::string> terms;
-  int zvar = -1;
-  for (std::size_t p = 0; p + 2 < dims.size(); ++p) {
-    const std::string dn = dim_name(ncid, dims[p]);
+  for (std::size_t p = 0; p + 2 < g.dims.size(); ++p) {
+    const std::string dn = dim_name(ncid, g.dims[p]);
     std::size_t len = 0;
-    nc_inq_dimlen(ncid, dims[p], &len);
+    nc_inq_dimlen(ncid, g.dims[p], &len);
     int cv = -1;
     if (nc_inq_varid(ncid, dn.c_str(), &cv) != NC_NOERR || dim_ids(ncid, cv).size() != 1) cv = -1;
     const std::string sn = cv >= 0 ? text_att(ncid, cv, "standard_name").value_or("") : "";
@@ -195,7 +198,7 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
       if (g.pz >= 0) throw Error(Exit::variable, g.what + ": two vertical axes");
       g.pz = static_cast<int>(p);
       g.nz = len;
-      zvar = cv;
+      g.zvar = cv;
       g.info.vertical = parametric ? sn : "depth";
       g.vertical = parametric ? Vertical::parametric : Vertical::depth;
     } else if (k == AxisKind::t) {
@@ -214,11 +217,17 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
   g.info.native_ny = g.ny;
   g.info.native_nz = g.nz;
 
+  return true;
+}
+
+// The vertical coordinate: its formula terms name the seabed, the free surface and the stretching.
+void inspect_vertical(const NcFile& f, Native& g) {
   // The vertical coordinate's formula terms name the seabed, the free surface and the stretching.
-  std::string h_name = "h", zeta_name;
+  const int ncid = f.id();
+  std::map<std::string, std::string> terms;
   if (g.vertical == Vertical::parametric) {
-    const std::string zwhat = f.path() + ": vertical coordinate '" + var_name(ncid, zvar) + "'";
-    auto ft = text_att(ncid, zvar, "formula_terms");
+    const std::string zwhat = f.path() + ": vertical coordinate '" + var_name(ncid, g.zvar) + "'";
+    auto ft = text_att(ncid, g.zvar, "formula_terms");
     if (!ft) throw Error(Exit::variable, zwhat + ": standard_name " + g.info.vertical + " but no formula_terms attribute");
     terms = parse_formula_terms(*ft, zwhat);
     auto term = [&](const char* t, bool required) -> std::string {
@@ -234,11 +243,11 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
     };
     const bool sigma = g.info.vertical == "ocean_sigma_coordinate";
     const std::string s_name = term(sigma ? "sigma" : "s", true);
-    h_name = term("depth", false);
-    if (h_name.empty())
+    g.h_name = term("depth", false);
+    if (g.h_name.empty())
       throw Error(Exit::variable, zwhat + ": formula_terms has no 'depth' term: s-levels cannot be placed without the seabed depth h "
                                           "(a ROMS grid file without h is not supported)");
-    zeta_name = term("eta", false);
+    g.zeta_name = term("eta", false);
     g.s.kind = sigma ? SCoordinate::sigma
                : g.info.vertical == "ocean_s_coordinate" ? SCoordinate::classic
                : g.info.vertical == "ocean_s_coordinate_g1" ? SCoordinate::g1 : SCoordinate::g2;
@@ -271,25 +280,29 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
       g.s.depth_c = read_1d(term("depth_c", true), 1, "depth_c")[0];
     }
   } else if (g.vertical == Vertical::depth) {
-    const std::string units = lower(text_att(ncid, zvar, "units").value_or(""));
+    const std::string units = lower(text_att(ncid, g.zvar, "units").value_or(""));
     if (!one_of(units, {"m", "meter", "meters", "metre", "metres"}))
-      throw Error(Exit::variable, f.path() + ": vertical coordinate '" + var_name(ncid, zvar) + "' has units '" + units +
+      throw Error(Exit::variable, f.path() + ": vertical coordinate '" + var_name(ncid, g.zvar) + "' has units '" + units +
                                       "', not metres, and no standard_name of a CF parametric coordinate (ocean_s_coordinate_g1/g2, "
                                       "ocean_s_coordinate, ocean_sigma_coordinate) with formula_terms, so its levels cannot be placed "
                                       "(ROMS files before CF-1.4 lack them: add standard_name and formula_terms, e.g. with ncatted)");
     std::vector<double> z(g.nz);
-    f.check(nc_get_var_double(ncid, zvar, z.data()), "reading the vertical axis");
-    auto pos = text_att(ncid, zvar, "positive");
+    f.check(nc_get_var_double(ncid, g.zvar, z.data()), "reading the vertical axis");
+    auto pos = text_att(ncid, g.zvar, "positive");
     const bool up = pos ? lower(*pos) == "up" : std::all_of(z.begin(), z.end(), [](double v) { return v <= 0; });
     for (double& v : z) v = up ? -v : v;
-    require_monotonic(z, f.path() + ": axis '" + var_name(ncid, zvar) + "'");
+    require_monotonic(z, f.path() + ": axis '" + var_name(ncid, g.zvar) + "'");
     g.z_depths = z;
   }
-  if (!read_grid) return g;
+}
+
+// The grid's arrays: longitudes (made continuous), latitudes, seabed, wet mask, free surface and metrics.
+void read_grid_arrays(const NcFile& f, Native& g, std::size_t limit) {
+  const int ncid = f.id();
 
   const std::size_t n = g.plane();
-  g.lon = read_2d(f, vlon, n, f.path() + ": '" + g.info.lon_variable + "'", limit);
-  g.lat = read_2d(f, vlat, n, f.path() + ": '" + g.info.lat_variable + "'", limit);
+  g.lon = read_2d(f, g.vlon, n, f.path() + ": '" + g.info.lon_variable + "'", limit);
+  g.lat = read_2d(f, g.vlat, n, f.path() + ": '" + g.info.lat_variable + "'", limit);
   for (std::size_t c = 0; c < n; ++c)
     if (!std::isfinite(g.lon[c]) || !std::isfinite(g.lat[c]) || std::fabs(g.lat[c]) > 90)
       throw Error(Exit::variable, f.path() + ": '" + g.info.lon_variable + "'/'" + g.info.lat_variable + "' hold a missing or out-of-range coordinate at point " + std::to_string(c));
@@ -305,16 +318,16 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
         throw Error(Exit::variable, f.path() + ": '" + g.info.lon_variable + "' turns around a pole (point " + std::to_string(i) + ", " +
                                         std::to_string(j) + "); curvilinear grids over a pole are not supported");
     }
-  if (int hv = grid_variable(f, grid_dims, h_name); hv >= 0) {
-    g.h = read_2d(f, hv, n, f.path() + ": '" + h_name + "'", limit);
-    g.info.depth_variable = h_name;
+  if (int hv = grid_variable(f, g.grid_dims, g.h_name); hv >= 0) {
+    g.h = read_2d(f, hv, n, f.path() + ": '" + g.h_name + "'", limit);
+    g.info.depth_variable = g.h_name;
   } else if (g.vertical == Vertical::parametric) {
-    throw Error(Exit::variable, f.path() + ": '" + h_name + "' (the seabed depth of the s-levels) is not a 2-D variable on the grid's dimensions");
+    throw Error(Exit::variable, f.path() + ": '" + g.h_name + "' (the seabed depth of the s-levels) is not a 2-D variable on the grid's dimensions");
   }
   // The wet mask: ROMS names it after the longitudes (lon_rho -> mask_rho).
   g.wet.assign(n, 1);
   const std::string suffix = g.info.lon_variable.rfind("lon", 0) == 0 ? g.info.lon_variable.substr(3) : "";
-  if (int mv = grid_variable(f, grid_dims, "mask" + suffix); mv >= 0) {
+  if (int mv = grid_variable(f, g.grid_dims, "mask" + suffix); mv >= 0) {
     const std::vector<double> m = read_2d(f, mv, n, f.path() + ": 'mask" + suffix + "'", limit);
     for (std::size_t c = 0; c < n; ++c) g.wet[c] = !std::isnan(m[c]) && m[c] > 0.5;
     g.info.mask_variable = "mask" + suffix;
@@ -322,25 +335,32 @@ std::optional<Native> inspect_native(const NcFile& f, const std::string& variabl
   for (std::size_t c = 0; c < g.h.size(); ++c)
     if (std::isnan(g.h[c])) g.wet[c] = 0;
     else if (g.wet[c] && g.h[c] <= 0 && g.vertical == Vertical::parametric)
-      throw Error(Exit::variable, f.path() + ": '" + h_name + "' is " + num(g.h[c]) + " m at a wet point; the seabed depth must be positive");
-  if (!zeta_name.empty()) {
+      throw Error(Exit::variable, f.path() + ": '" + g.h_name + "' is " + num(g.h[c]) + " m at a wet point; the seabed depth must be positive");
+  if (!g.zeta_name.empty()) {
     int zv = -1;
-    nc_inq_varid(ncid, zeta_name.c_str(), &zv);
+    nc_inq_varid(ncid, g.zeta_name.c_str(), &zv);
     std::vector<int> zd = dim_ids(ncid, zv);
-    if (zd.size() >= 2 && zd[zd.size() - 2] == grid_dims[0] && zd.back() == grid_dims[1] &&
-        (zd.size() == 2 || (zd.size() == 3 && g.pt >= 0 && zd[0] == dims[static_cast<std::size_t>(g.pt)]))) {
+    if (zd.size() >= 2 && zd[zd.size() - 2] == g.grid_dims[0] && zd.back() == g.grid_dims[1] &&
+        (zd.size() == 2 || (zd.size() == 3 && g.pt >= 0 && zd[0] == g.dims[static_cast<std::size_t>(g.pt)]))) {
       g.zeta_varid = zv;
       g.zeta_has_time = zd.size() == 3;
-      g.info.zeta_variable = zeta_name;
+      g.info.zeta_variable = g.zeta_name;
     } else {
-      throw Error(Exit::variable, f.path() + ": free surface '" + zeta_name + "' must lie on (time,) " +
-                                      dim_name(ncid, grid_dims[0]) + ", " + dim_name(ncid, grid_dims[1]));
+      throw Error(Exit::variable, f.path() + ": free surface '" + g.zeta_name + "' must lie on (time,) " +
+                                      dim_name(ncid, g.grid_dims[0]) + ", " + dim_name(ncid, g.grid_dims[1]));
     }
   }
-  if (int a = grid_variable(f, grid_dims, "pm"), b = grid_variable(f, grid_dims, "pn"); a >= 0 && b >= 0) {
+  if (int a = grid_variable(f, g.grid_dims, "pm"), b = grid_variable(f, g.grid_dims, "pn"); a >= 0 && b >= 0) {
     g.pm = read_2d(f, a, n, f.path() + ": 'pm'", limit);
     g.pn = read_2d(f, b, n, f.path() + ": 'pn'", limit);
   }
+}
+
+std::optional<Native> inspect_native(const NcFile& f, const std::string& variable, bool read_grid, std::size_t limit) {
+  Native g;
+  if (!inspect_layout(f, variable, g)) return std::nullopt;
+  inspect_vertical(f, g);
+  if (read_grid) read_grid_arrays(f, g, limit);
   return g;
 }
 
@@ -746,12 +766,7 @@ Field read_native_field(const std::string& file, const ReadRequest& req) {
   NcFile f(file);
   Native g = open_grid(f, req.variable, limit);
   check_step(g, req.time);
-  Field out;
-  out.file = file;
-  out.variable = g.name;
-  out.units = text_att(f.id(), g.varid, "units").value_or("");
-  out.long_name = text_att(f.id(), g.varid, "long_name").value_or(g.name);
-  out.standard_name = text_att(f.id(), g.varid, "standard_name").value_or("");
+  Field out = field_head(f, g.varid, g.name);
   out.time = req.time;
   out.resampling = g.info;
   choose_axes(g, req, out);
@@ -817,11 +832,7 @@ NativeCells read_native_cells(const std::string& file, const ReadRequest& req) {
   Native g = open_grid(f, req.variable, limit);
   check_step(g, req.time);
   NativeCells nc;
-  nc.field.file = file;
-  nc.field.variable = g.name;
-  nc.field.units = text_att(f.id(), g.varid, "units").value_or("");
-  nc.field.long_name = text_att(f.id(), g.varid, "long_name").value_or(g.name);
-  nc.field.standard_name = text_att(f.id(), g.varid, "standard_name").value_or("");
+  nc.field = field_head(f, g.varid, g.name);
   nc.field.time = req.time;
   nc.field.resampling = g.info;
   choose_axes(g, req, nc.field);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ocast/cf.hpp"
 #include "ocast/cf_time.hpp"
 #include "ocast/error.hpp"
 
@@ -131,6 +132,9 @@ inline AxisKind classify(int ncid, int varid, const std::string& name) {
 // The variable named `wanted`, or else the first with that standard_name; Error(variable)
 // listing the gridded variables when there is none.
 int find_variable(const NcFile& f, const std::string& wanted);
+
+// A Field with the variable's names and units filled in (no grid, no values).
+Field field_head(const NcFile& f, int varid, const std::string& name);
 
 // The time coordinate variable `varid` (dimension `name` of `size` steps) decoded by its CF
 // units and calendar (cf.cpp).

@@ -92,6 +92,7 @@ json run_pack(const PackOptions& o) {
   Quantizer q(range.min, range.max);
   const std::filesystem::path out(o.out);
   std::vector<std::unique_ptr<AtomicFile>> pngs;
+  std::vector<std::string> hashes;  // of each step's atlas, once
   json time_steps = json::array();
   std::size_t cells = 0;
   for (std::size_t n = 0; n < steps.size(); ++n) {
@@ -103,10 +104,11 @@ json run_pack(const PackOptions& o) {
     const std::vector<std::uint8_t> px = encode_atlas(layout, f.values, q);
     pngs.push_back(std::make_unique<AtomicFile>(step_file(out, f.time, several)));
     write_png(*pngs.back(), static_cast<int>(width), static_cast<int>(height), 4, px);
+    hashes.push_back(sha256_file(pngs.back()->temp_path().string()));
     if (axis) {
       const TimeStep& t = axis->steps[steps[n]];
       json st = {{"index", t.index}, {"value", t.value}, {"path", pngs.back()->target().filename().string()},
-                 {"sha256", sha256_file(pngs.back()->temp_path().string())},
+                 {"sha256", hashes.back()},
                  {"missing_cells", static_cast<std::size_t>(std::count_if(f.values.begin(), f.values.end(), [](double v) { return std::isnan(v); }))}};
       if (!t.iso.empty()) st["iso"] = t.iso;
       time_steps.push_back(st);
@@ -120,8 +122,7 @@ json run_pack(const PackOptions& o) {
        {{"name", f0.variable}, {"units", f0.units}, {"long_name", f0.long_name}, {"standard_name", f0.standard_name}}},
       {"region", region_json(f0.region)},
       {"grid", {{"lon", axis_json(f0.lon)}, {"lat", axis_json(f0.lat)}, {"depths_m", f0.depths}}},
-      {"texture", atlas_texture_json(layout, pngs.front()->target().filename().string(),
-                                     sha256_file(pngs.front()->temp_path().string()), range.min, range.max)},
+      {"texture", atlas_texture_json(layout, pngs.front()->target().filename().string(), hashes.front(), range.min, range.max)},
       {"quantization", q.report(cells - range.valid)},
       {"grid_fit", {{"lon", axis_fit_json(f0.lon_fit)}, {"lat", axis_fit_json(f0.lat_fit)}}},
   });

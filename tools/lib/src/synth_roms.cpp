@@ -67,10 +67,16 @@ double roms_native_zeta(double lon, double lat, std::size_t step) {
   return 0.4 * std::sin(2 * kPi * (lon - 118.0) / 6.0 + static_cast<double>(step)) * std::cos(2 * kPi * (lat - 33.0) / 8.0);
 }
 
-void write_roms_native(const SynthOptions& o) {
-  const std::size_t nx = o.nx, ny = o.ny, nz = o.nz, nt = o.steps, n = nx * ny;
-  if (nx < 3 || ny < 3 || nz < 1 || nt < 1) throw Error(Exit::usage, "--size needs at least 3 x 3 x 1 points and --steps at least 1");
-  // Rho points, then h and the mask from the seabed raster (h at least kHmin, land where the relief is at or above 0 m).
+namespace {
+
+// The rho grid: points, then h and the mask from the seabed raster (h at least kHmin, land where
+// the relief is at or above 0 m), the metrics, and the s-levels with their stretching.
+struct RomsGrid {
+  std::vector<double> lon, lat, h, mask, pm, pn, angle, s_rho, cs_r, s_w, cs_w;
+};
+
+RomsGrid make_grid(const SynthOptions& o) {
+  const std::size_t nx = o.nx, ny = o.ny, nz = o.nz, n = nx * ny;
   std::vector<double> lon(n), lat(n);
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i)
@@ -110,7 +116,59 @@ void write_roms_native(const SynthOptions& o) {
     s_w[k] = (static_cast<double>(k) - static_cast<double>(nz)) / static_cast<double>(nz);
     cs_w[k] = stretching(s_w[k]);
   }
+  return {lon, lat, h, mask, pm, pn, angle, s_rho, cs_r, s_w, cs_w};
+}
 
+// The u points' longitudes and latitudes, half a cell along xi from the rho points.
+void write_u_points(const NcOut& nc, const SynthOptions& o, int v_lonu, int v_latu) {
+  const std::size_t nx = o.nx, ny = o.ny;
+  std::vector<double> lu((nx - 1) * ny), la((nx - 1) * ny);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i + 1 < nx; ++i)
+      std::tie(lu[j * (nx - 1) + i], la[j * (nx - 1) + i]) = rho_point(static_cast<double>(i) + 0.5, static_cast<double>(j), o);
+  nc.check(nc_put_var_double(nc.id(), v_lonu, lu.data()));
+  nc.check(nc_put_var_double(nc.id(), v_latu, la.data()));
+}
+
+// Each time step's free surface and fields (temp and salt analytic at each rho point's depth).
+void write_steps(const NcOut& nc, const SynthOptions& o, const RomsGrid& g, int v_t, int v_zeta, int v_temp, int v_salt, int v_u) {
+  const int id = nc.id();
+  const std::size_t nx = o.nx, ny = o.ny, nz = o.nz, nt = o.steps, n = nx * ny;
+  const auto &lon = g.lon, &lat = g.lat, &h = g.h, &mask = g.mask;
+  std::vector<float> zeta(n), temp(n), salt(n), u((nx - 1) * ny, 0.1f);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const double time = 86400.0 * static_cast<double>(t);
+    size_t t1[1] = {t}, one[1] = {1};
+    nc.check(nc_put_vara_double(id, v_t, t1, one, &time));
+    for (std::size_t c = 0; c < n; ++c) zeta[c] = mask[c] > 0 ? static_cast<float>(roms_native_zeta(lon[c], lat[c], t)) : 1e37f;
+    size_t zs[3] = {t, 0, 0}, zc[3] = {1, ny, nx};
+    nc.check(nc_put_vara_float(id, v_zeta, zs, zc, zeta.data()));
+    SLevels L;
+    L.s = g.s_rho;
+    L.C = g.cs_r;
+    L.depth_c = kHc;
+    for (std::size_t k = 0; k < nz; ++k) {
+      for (std::size_t c = 0; c < n; ++c) {
+        const double d = s_level_depth(L, k, h[c], mask[c] > 0 ? zeta[c] : 0.0);
+        temp[c] = mask[c] > 0 ? static_cast<float>(roms_native_temperature(lon[c], lat[c], d, t)) : 1e37f;
+        salt[c] = mask[c] > 0 ? static_cast<float>(roms_native_salinity(lon[c], lat[c], d, t)) : 1e37f;
+      }
+      size_t st[4] = {t, k, 0, 0}, ct[4] = {1, 1, ny, nx}, cu[4] = {1, 1, ny, nx - 1};
+      nc.check(nc_put_vara_float(id, v_temp, st, ct, temp.data()));
+      nc.check(nc_put_vara_float(id, v_salt, st, ct, salt.data()));
+      nc.check(nc_put_vara_float(id, v_u, st, cu, u.data()));
+    }
+  }
+}
+
+}  // namespace
+
+void write_roms_native(const SynthOptions& o) {
+  const std::size_t nx = o.nx, ny = o.ny, nz = o.nz;
+  if (nx < 3 || ny < 3 || nz < 1 || o.steps < 1) throw Error(Exit::usage, "--size needs at least 3 x 3 x 1 points and --steps at least 1");
+  const RomsGrid grid = make_grid(o);
+  const auto &lon = grid.lon, &lat = grid.lat, &h = grid.h, &mask = grid.mask, &pm = grid.pm, &pn = grid.pn, &angle = grid.angle;
+  const auto &s_rho = grid.s_rho, &cs_r = grid.cs_r, &s_w = grid.s_w, &cs_w = grid.cs_w;
   AtomicFile af(o.out);
   NcOut nc(af.temp_path().string(), o.out);
   const int id = nc.id();
@@ -215,38 +273,8 @@ void write_roms_native(const SynthOptions& o) {
   nc.check(nc_put_var_double(id, v_lon, lon_stored.data()));
   nc.check(nc_put_var_double(id, v_lat, lat.data()));
   nc.check(nc_put_var_double(id, v_mask, mask.data()));
-  {
-    std::vector<double> lu((nx - 1) * ny), la((nx - 1) * ny);
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i + 1 < nx; ++i)
-        std::tie(lu[j * (nx - 1) + i], la[j * (nx - 1) + i]) = rho_point(static_cast<double>(i) + 0.5, static_cast<double>(j), o);
-    nc.check(nc_put_var_double(id, v_lonu, lu.data()));
-    nc.check(nc_put_var_double(id, v_latu, la.data()));
-  }
-  std::vector<float> zeta(n), temp(n), salt(n), u((nx - 1) * ny, 0.1f);
-  for (std::size_t t = 0; t < nt; ++t) {
-    const double time = 86400.0 * static_cast<double>(t);
-    size_t t1[1] = {t}, one[1] = {1};
-    nc.check(nc_put_vara_double(id, v_t, t1, one, &time));
-    for (std::size_t c = 0; c < n; ++c) zeta[c] = mask[c] > 0 ? static_cast<float>(roms_native_zeta(lon[c], lat[c], t)) : 1e37f;
-    size_t zs[3] = {t, 0, 0}, zc[3] = {1, ny, nx};
-    nc.check(nc_put_vara_float(id, v_zeta, zs, zc, zeta.data()));
-    SLevels L;
-    L.s = s_rho;
-    L.C = cs_r;
-    L.depth_c = kHc;
-    for (std::size_t k = 0; k < nz; ++k) {
-      for (std::size_t c = 0; c < n; ++c) {
-        const double d = s_level_depth(L, k, h[c], mask[c] > 0 ? zeta[c] : 0.0);
-        temp[c] = mask[c] > 0 ? static_cast<float>(roms_native_temperature(lon[c], lat[c], d, t)) : 1e37f;
-        salt[c] = mask[c] > 0 ? static_cast<float>(roms_native_salinity(lon[c], lat[c], d, t)) : 1e37f;
-      }
-      size_t st[4] = {t, k, 0, 0}, ct[4] = {1, 1, ny, nx}, cu[4] = {1, 1, ny, nx - 1};
-      nc.check(nc_put_vara_float(id, v_temp, st, ct, temp.data()));
-      nc.check(nc_put_vara_float(id, v_salt, st, ct, salt.data()));
-      nc.check(nc_put_vara_float(id, v_u, st, cu, u.data()));
-    }
-  }
+  write_u_points(nc, o, v_lonu, v_latu);
+  write_steps(nc, o, grid, v_t, v_zeta, v_temp, v_salt, v_u);
   nc.close();
   af.commit();
 }
