@@ -278,6 +278,9 @@ TEST(NativeGrid, SigmaCoordinatesAndOlderRomsFiles) {
   const Field a = read_field(file, ReadRequest{"temp"});
   EXPECT_EQ(b.values.size(), a.values.size());
   EXPECT_EQ(b.resampling->lon_variable, "lon_rho");
+  // ROMS writes h:coordinates = "x_rho y_rho" in some files (Cartesian names) while lon_rho exists.
+  const std::string xy = with_attribute(file, "h", "coordinates", "x_rho y_rho", "roms-h-xy.nc");
+  EXPECT_EQ(read_field(xy, ReadRequest{"h"}).values.size(), read_field(file, ReadRequest{"h"}).values.size());
   // No standard_name on s_rho (ROMS before CF-1.4): dimensionless levels are refused, not read as metres.
   const std::string old = with_attribute(file, "s_rho", "standard_name", "", "roms-no-standard-name.nc");
   const std::string m = message_of([&] { (void)read_field(old, ReadRequest{"temp"}); }, Exit::variable);

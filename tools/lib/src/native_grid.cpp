@@ -101,29 +101,34 @@ std::map<std::string, std::string> parse_formula_terms(const std::string& text, 
   return terms;
 }
 
-// The 2-D longitude and latitude variables of varid: from its coordinates attribute, else any
-// 2-D variables on its last two dimensions classified as longitude and latitude.
+// The 2-D longitude and latitude variables of varid: from its coordinates attribute, else (no
+// attribute, or one naming Cartesian x_rho/y_rho as ROMS writes for h) any 2-D variables on its
+// last two dimensions classified as longitude and latitude.
 std::pair<int, int> find_lon_lat(int ncid, int varid, const std::vector<int>& dims) {
-  std::vector<int> candidates;
-  if (auto c = text_att(ncid, varid, "coordinates")) {
+  auto pick = [&](const std::vector<int>& candidates) {
+    int lon = -1, lat = -1;
+    for (int v : candidates) {
+      if (dim_ids(ncid, v).size() != 2) continue;
+      AxisKind k = classify(ncid, v, var_name(ncid, v));
+      if (k == AxisKind::x && lon < 0) lon = v;
+      if (k == AxisKind::y && lat < 0) lat = v;
+    }
+    return std::make_pair(lon, lat);
+  };
+  std::vector<int> named;
+  if (auto c = text_att(ncid, varid, "coordinates"))
     for (const std::string& n : words(*c)) {
       int v;
-      if (nc_inq_varid(ncid, n.c_str(), &v) == NC_NOERR) candidates.push_back(v);
+      if (nc_inq_varid(ncid, n.c_str(), &v) == NC_NOERR) named.push_back(v);
     }
-  } else if (dims.size() >= 2) {
-    int nvars = 0;
-    nc_inq_nvars(ncid, &nvars);
-    for (int v = 0; v < nvars; ++v)
-      if (dim_ids(ncid, v) == std::vector<int>{dims[dims.size() - 2], dims.back()}) candidates.push_back(v);
-  }
-  int lon = -1, lat = -1;
-  for (int v : candidates) {
-    if (dim_ids(ncid, v).size() != 2) continue;
-    AxisKind k = classify(ncid, v, var_name(ncid, v));
-    if (k == AxisKind::x && lon < 0) lon = v;
-    if (k == AxisKind::y && lat < 0) lat = v;
-  }
-  return {lon, lat};
+  if (auto found = pick(named); found.first >= 0 && found.second >= 0) return found;
+  if (dims.size() < 2) return {-1, -1};
+  std::vector<int> on_grid;
+  int nvars = 0;
+  nc_inq_nvars(ncid, &nvars);
+  for (int v = 0; v < nvars; ++v)
+    if (dim_ids(ncid, v) == std::vector<int>{dims[dims.size() - 2], dims.back()}) on_grid.push_back(v);
+  return pick(on_grid);
 }
 
 std::vector<double> read_2d(const NcFile& f, int varid, std::size_t n, const std::string& what, std::size_t limit) {
