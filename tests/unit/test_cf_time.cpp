@@ -87,3 +87,11 @@ TEST(CfTime, SelectionsByIndexRangeAllAndNearestInstant) {
   EXPECT_EQ(code_of([] { parse_time_selection("yesterday"); }), Exit::usage);
   EXPECT_EQ(display_date(a.steps[1], a), "2024-01-01 03:00");
 }
+
+TEST(CfTime, RomsLegacyCalendarStringsMapToCfCalendars) {
+  EXPECT_EQ(parse_calendar("360.0 days in every year"), Calendar::day360);
+  EXPECT_EQ(parse_calendar("360 days in every year, 30 days in each month"), Calendar::day360);
+  EXPECT_EQ(parse_calendar("365.0 days in every year"), Calendar::noleap);
+  EXPECT_EQ(parse_calendar("365.25 days in every year"), Calendar::julian);
+  EXPECT_FALSE(parse_calendar("365.2425 days in every year"));
+}

@@ -12,6 +12,7 @@
 #include "exit_code.hpp"
 #include "nc_fixture.hpp"
 #include "ocast/cf.hpp"
+#include "ocast/cf_time.hpp"
 #include "ocast/dem.hpp"
 #include "ocast/error.hpp"
 #include "ocast/native_grid.hpp"
@@ -366,4 +367,89 @@ TEST(NativeGrid, GridAroundAPoleIsRefused) {
   nc_ok(nc_close(id));
   const std::string m = message_of([&] { (void)read_field(path, ReadRequest{"temp"}); }, Exit::variable);
   EXPECT_NE(m.find("pole"), std::string::npos) << m;
+}
+
+// The layout of ROMS's initial-conditions files (Data/ROMS/CDL/ini_hydro.cdl in the ROMS
+// repository, rewritten here): the time dimension is named "time" but its coordinate is
+// ocean_time(time); the calendar is ROMS's legacy "360.0 days in every year"; no mask_rho; no
+// _FillValue. An affine grid, h linear in xi and linear stretching (Cs_r = s_rho) make every
+// level's depth linear in h, so a field linear in depth resamples exactly.
+TEST(NativeGrid, RomsInitialFileLayout) {
+  const std::string path = (test::temp_dir() / "roms-ini.nc").string();
+  const std::size_t nx = 30, ny = 20, nz = 10;
+  int id, dx, dy, ds, dt;
+  nc_ok(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &id));
+  nc_ok(nc_def_dim(id, "xi_rho", nx, &dx));
+  nc_ok(nc_def_dim(id, "eta_rho", ny, &dy));
+  nc_ok(nc_def_dim(id, "s_rho", nz, &ds));
+  nc_ok(nc_def_dim(id, "time", NC_UNLIMITED, &dt));
+  auto text = [&](int v, const char* a, const std::string& t) { nc_ok(nc_put_att_text(id, v, a, t.size(), t.c_str())); };
+  auto def = [&](const char* name, std::vector<int> dims) {
+    int v;
+    nc_ok(nc_def_var(id, name, NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &v));
+    return v;
+  };
+  const int v_hc = def("hc", {}), v_s = def("s_rho", {ds}), v_c = def("Cs_r", {ds}), v_h = def("h", {dy, dx});
+  const int v_lon = def("lon_rho", {dy, dx}), v_lat = def("lat_rho", {dy, dx}), v_t = def("ocean_time", {dt});
+  const int v_z = def("zeta", {dt, dy, dx}), v_T = def("temp", {dt, ds, dy, dx});
+  text(v_s, "positive", "up");
+  text(v_s, "standard_name", "ocean_s_coordinate_g1");
+  text(v_s, "formula_terms", "s: s_rho C: Cs_r eta: zeta depth: h depth_c: hc");
+  text(v_h, "units", "meter");
+  text(v_h, "coordinates", "lon_rho lat_rho");
+  text(v_lon, "units", "degree_east");
+  text(v_lat, "units", "degree_north");
+  text(v_t, "units", "seconds since 0000-01-01 00:00:00");
+  text(v_t, "calendar", "360.0 days in every year");
+  text(v_z, "time", "ocean_time");
+  text(v_T, "time", "ocean_time");
+  text(v_T, "coordinates", "lon_rho lat_rho s_rho ocean_time");
+  text(v_T, "units", "Celsius");
+  nc_ok(nc_enddef(id));
+  const double hc = 5;
+  std::vector<double> s(nz), h(nx * ny), lon(nx * ny), lat(nx * ny), zeta(nx * ny, 0.0), T(nx * ny * nz);
+  for (std::size_t k = 0; k < nz; ++k) s[k] = (static_cast<double>(k) - static_cast<double>(nz) + 0.5) / static_cast<double>(nz);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::size_t c = j * nx + i;
+      lon[c] = 120 + 0.05 * static_cast<double>(i) + 0.02 * static_cast<double>(j);  // sheared: not orthogonal
+      lat[c] = 30 + 0.05 * static_cast<double>(j) - 0.01 * static_cast<double>(i);
+      h[c] = 10 + 2.0 * static_cast<double>(i);
+      for (std::size_t k = 0; k < nz; ++k) T[k * nx * ny + c] = 20 - 0.1 * (-s[k] * h[c]);  // depth = -s h (g1, C = s, zeta 0)
+    }
+  nc_ok(nc_put_var_double(id, v_hc, &hc));
+  nc_ok(nc_put_var_double(id, v_s, s.data()));
+  nc_ok(nc_put_var_double(id, v_c, s.data()));
+  nc_ok(nc_put_var_double(id, v_h, h.data()));
+  nc_ok(nc_put_var_double(id, v_lon, lon.data()));
+  nc_ok(nc_put_var_double(id, v_lat, lat.data()));
+  for (std::size_t t = 0; t < 2; ++t) {
+    const double time = 86400.0 * 45 * static_cast<double>(t);
+    size_t st[4] = {t, 0, 0, 0}, c1[1] = {1}, cz[3] = {1, ny, nx}, cT[4] = {1, nz, ny, nx};
+    nc_ok(nc_put_vara_double(id, v_t, st, c1, &time));
+    nc_ok(nc_put_vara_double(id, v_z, st, cz, zeta.data()));
+    nc_ok(nc_put_vara_double(id, v_T, st, cT, T.data()));
+  }
+  nc_ok(nc_close(id));
+
+  const auto axis = read_time_axis(path, "temp");
+  ASSERT_TRUE(axis);
+  ASSERT_EQ(axis->steps.size(), 2u);
+  EXPECT_EQ(axis->calendar, Calendar::day360);
+  EXPECT_EQ(axis->steps[1].iso, "0000-02-16T00:00:00");  // 45 days of 30-day months
+  ReadRequest r{"temp"};
+  r.time = 1;
+  const Field f = read_field(path, r);
+  std::size_t n = 0, exact = 0;
+  for (std::size_t k = 0; k < f.nz(); ++k)
+    for (std::size_t j = 0; j < f.ny(); ++j)
+      for (std::size_t i = 0; i < f.nx(); ++i) {
+        const double v = f.at(k, j, i);
+        if (std::isnan(v)) continue;
+        ++n;
+        if (std::fabs(v - (20 - 0.1 * f.depths[k])) < 1e-9) ++exact;
+      }
+  EXPECT_GT(n, 2000u);
+  EXPECT_GT(static_cast<double>(exact), 0.9 * static_cast<double>(n));  // the rest: held above the top or below the bottom level
+  EXPECT_EQ(f.resampling->mask_variable, "");  // no mask: every point wet
 }

@@ -2,6 +2,7 @@
 #include "ocast/cf_time.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -184,6 +185,15 @@ std::optional<Calendar> parse_calendar(const std::string& name) {
   if (n == "noleap" || n == "365_day") return Calendar::noleap;
   if (n == "all_leap" || n == "366_day") return Calendar::all_leap;
   if (n == "360_day") return Calendar::day360;
+  // ROMS before CF calendars wrote the year's length: "360.0 days in every year" (its
+  // time_ref -1, "360 days in every year, 30 days in each month"), "365.0 days in every year",
+  // and "365.25 days in every year" (time_ref 0: the Julian year).
+  if (n.find("days in every year") != std::string::npos) {
+    const double days = std::atof(n.c_str());
+    if (days == 360) return Calendar::day360;
+    if (days == 365) return Calendar::noleap;
+    if (days == 365.25) return Calendar::julian;
+  }
   return std::nullopt;
 }
 

@@ -131,6 +131,20 @@ std::pair<int, int> find_lon_lat(int ncid, int varid, const std::vector<int>& di
   return pick(on_grid);
 }
 
+// A 1-D variable on dimension dimid named by varid's coordinates or time attribute: ROMS
+// initial files put ocean_time(time) on a dimension named time, with no variable of that name.
+int coordinate_on(int ncid, int varid, int dimid) {
+  std::vector<std::string> names;
+  for (const char* att : {"coordinates", "time"})
+    if (auto a = text_att(ncid, varid, att))
+      for (const std::string& w : words(*a)) names.push_back(w);
+  for (const std::string& n : names) {
+    int v;
+    if (nc_inq_varid(ncid, n.c_str(), &v) == NC_NOERR && dim_ids(ncid, v) == std::vector<int>{dimid}) return v;
+  }
+  return -1;
+}
+
 std::vector<double> read_2d(const NcFile& f, int varid, std::size_t n, const std::string& what, std::size_t limit) {
   check_memory(static_cast<double>(n) * sizeof(double), limit, what);
   std::vector<double> v(n);
@@ -195,7 +209,7 @@ bool inspect_layout(const NcFile& f, const std::string& variable, Native& g) {
     std::size_t len = 0;
     nc_inq_dimlen(ncid, g.dims[p], &len);
     int cv = -1;
-    if (nc_inq_varid(ncid, dn.c_str(), &cv) != NC_NOERR || dim_ids(ncid, cv).size() != 1) cv = -1;
+    if (nc_inq_varid(ncid, dn.c_str(), &cv) != NC_NOERR || dim_ids(ncid, cv).size() != 1) cv = coordinate_on(ncid, g.varid, g.dims[p]);
     const std::string sn = cv >= 0 ? text_att(ncid, cv, "standard_name").value_or("") : "";
     const AxisKind k = cv >= 0 ? classify(ncid, cv, dn) : AxisKind::none;
     const bool parametric = one_of(sn, {"ocean_s_coordinate_g1", "ocean_s_coordinate_g2", "ocean_s_coordinate", "ocean_sigma_coordinate"});

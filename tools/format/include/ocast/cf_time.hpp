@@ -16,7 +16,8 @@ namespace ocast {
 // Ferret's climatologies ("hour since 0000-01-01") use them.
 enum class Calendar { standard, proleptic_gregorian, julian, noleap, all_leap, day360 };
 
-// A CF calendar attribute (case-insensitive; absent = standard); nullopt when CF has no such calendar.
+// A CF calendar attribute (case-insensitive; absent = standard; ROMS's legacy "360.0 days in
+// every year" strings mapped); nullopt when CF has no such calendar.
 std::optional<Calendar> parse_calendar(const std::string& name);
 const char* calendar_name(Calendar c);  // the CF name: "standard", "noleap", "360_day", ...
 
