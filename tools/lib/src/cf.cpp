@@ -242,12 +242,12 @@ Unpacker read_unpacker(int ncid, int varid, const std::string& what) {
 }
 
 Field read_field(const std::string& file, const ReadRequest& req) {
-  if (is_curvilinear(file, req.variable)) return read_native_field(file, req);
+  NcFile f(file);
+  if (std::optional<Field> native = read_curvilinear(f, req)) return std::move(*native);
   if (req.resolution || !req.levels.empty())
     throw Error(Exit::usage, file + ": --resolution and --levels apply to curvilinear (ROMS) grids only; variable '" +
                                  req.variable + "' lies on a regular grid");
   const std::size_t limit = req.memory_limit ? req.memory_limit : default_memory_limit();
-  NcFile f(file);
   Layout L = inspect(f, req.variable, limit);
   const std::string what = file + ": variable '" + L.name + "'";
   Field out = field_head(f, L.varid, L.name);

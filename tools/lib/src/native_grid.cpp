@@ -780,10 +780,12 @@ bool is_curvilinear(const std::string& file, const std::string& variable) {
   return inspect_native(f, variable, false, 0).has_value();
 }
 
-Field read_native_field(const std::string& file, const ReadRequest& req) {
+namespace nc {
+std::optional<Field> read_curvilinear(const NcFile& f, const ReadRequest& req) {
   const std::size_t limit = req.memory_limit ? req.memory_limit : default_memory_limit();
-  NcFile f(file);
-  Native g = open_grid(f, req.variable, limit);
+  std::optional<Native> grid = inspect_native(f, req.variable, true, limit);
+  if (!grid) return std::nullopt;
+  const Native& g = *grid;
   check_step(g, req.time);
   Field out = field_head(f, g.varid, g.name);
   out.time = req.time;
@@ -810,6 +812,14 @@ Field read_native_field(const std::string& file, const ReadRequest& req) {
   const double shift = 360.0 * std::floor((out.lon.first + 180.0) / 360.0);
   out.lon.first -= shift;
   return out;
+}
+}  // namespace nc
+
+Field read_native_field(const std::string& file, const ReadRequest& req) {
+  NcFile f(file);
+  std::optional<Field> out = read_curvilinear(f, req);
+  if (!out) throw Error(Exit::internal, file + ": variable '" + req.variable + "' is not on a curvilinear grid");
+  return std::move(*out);
 }
 
 std::optional<TimeAxis> read_native_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit) {

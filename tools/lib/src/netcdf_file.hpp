@@ -133,6 +133,9 @@ inline AxisKind classify(int ncid, int varid, const std::string& name) {
 // listing the gridded variables when there is none.
 int find_variable(const NcFile& f, const std::string& wanted);
 
+// read_field for a variable on a curvilinear grid (native_grid.cpp); nullopt for any other.
+std::optional<Field> read_curvilinear(const NcFile& f, const ReadRequest& request);
+
 // A Field with the variable's names and units filled in (no grid, no values).
 Field field_head(const NcFile& f, int varid, const std::string& name);
 
