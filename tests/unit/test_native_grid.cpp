@@ -22,8 +22,6 @@ using namespace ocast;
 using test::nc_ok;
 
 namespace {
-const char* kEtopo5 = "/usr/share/ferret-vis/data/etopo5.cdf";
-
 std::string message_of(const std::function<void()>& f, Exit expected) {
   try {
     f();

@@ -374,9 +374,9 @@ TimeAxis read_time_variable(const NcFile& f, int varid, const std::string& name,
 }  // namespace nc
 
 std::optional<TimeAxis> read_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit) {
-  if (is_curvilinear(file, variable)) return read_native_time_axis(file, variable, memory_limit);
   const std::size_t limit = memory_limit ? memory_limit : default_memory_limit();
   NcFile f(file);
+  if (std::optional<TimeAxis> axis; read_curvilinear_time_axis(f, variable, limit, axis)) return axis;
   Layout L = inspect(f, variable, limit);
   if (L.t < 0) return std::nullopt;
   const Dimension& t = L.dims[L.t];

@@ -815,20 +815,14 @@ std::optional<Field> read_curvilinear(const NcFile& f, const ReadRequest& req) {
 }
 }  // namespace nc
 
-Field read_native_field(const std::string& file, const ReadRequest& req) {
-  NcFile f(file);
-  std::optional<Field> out = read_curvilinear(f, req);
-  if (!out) throw Error(Exit::internal, file + ": variable '" + req.variable + "' is not on a curvilinear grid");
-  return std::move(*out);
-}
-
-std::optional<TimeAxis> read_native_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit) {
-  const std::size_t limit = memory_limit ? memory_limit : default_memory_limit();
-  NcFile f(file);
+namespace nc {
+bool read_curvilinear_time_axis(const NcFile& f, const std::string& variable, std::size_t limit, std::optional<TimeAxis>& axis) {
   std::optional<Native> g = inspect_native(f, variable, false, limit);
-  if (!g || g->pt < 0) return std::nullopt;
-  return read_time_variable(f, g->tvarid, g->tname, g->nt, limit);
+  if (!g) return false;
+  if (g->pt >= 0) axis = read_time_variable(f, g->tvarid, g->tname, g->nt, limit);
+  return true;
 }
+}  // namespace nc
 
 std::optional<std::vector<double>> read_native_layer_depths(const std::string& file, const std::string& variable,
                                                             const std::vector<double>& levels) {
@@ -847,8 +841,9 @@ std::optional<std::vector<double>> read_native_layer_depths(const std::string& f
     }
     if (name.empty()) return std::nullopt;
   }
-  if (!inspect_native(f, name, false, limit)) return std::nullopt;
-  Native g = open_grid(f, name, limit);
+  std::optional<Native> grid = inspect_native(f, name, true, limit);
+  if (!grid) return std::nullopt;
+  const Native& g = *grid;
   if (g.vertical == Vertical::none) throw Error(Exit::variable, g.what + " has no vertical axis");
   ReadRequest r;
   r.levels = levels;

@@ -136,6 +136,9 @@ int find_variable(const NcFile& f, const std::string& wanted);
 // read_field for a variable on a curvilinear grid (native_grid.cpp); nullopt for any other.
 std::optional<Field> read_curvilinear(const NcFile& f, const ReadRequest& request);
 
+// Whether variable lies on a curvilinear grid, and then its time axis (none without one).
+bool read_curvilinear_time_axis(const NcFile& f, const std::string& variable, std::size_t limit, std::optional<TimeAxis>& axis);
+
 // A Field with the variable's names and units filled in (no grid, no values).
 Field field_head(const NcFile& f, int varid, const std::string& name);
 

@@ -32,12 +32,10 @@ bool is_netcdf_file(const std::string& file);
 bool has_curvilinear_coordinates(const std::string& file);
 bool netcdf_has_variable(const std::string& file, const std::string& name);
 
-// read_field for a curvilinear variable. Error(variable) for staggered (u, v, psi) points, for
-// s-coordinates without the seabed depth they need, and for formula_terms naming absent variables.
-Field read_native_field(const std::string& file, const ReadRequest& request);
-std::optional<TimeAxis> read_native_time_axis(const std::string& file, const std::string& variable, std::size_t memory_limit);
-// The levels read_native_field resamples onto; nullopt when the variable (or, when variable is
-// empty, every variable on a parametric vertical coordinate) is not curvilinear.
+// The levels read_field resamples a curvilinear variable onto; nullopt when the variable (or,
+// when variable is empty, every variable on a parametric vertical coordinate) is not curvilinear.
+// read_field refuses (Error(variable)) staggered points, s-coordinates without h and
+// formula_terms naming absent variables.
 std::optional<std::vector<double>> read_native_layer_depths(const std::string& file, const std::string& variable,
                                                             const std::vector<double>& levels);
 
