@@ -96,12 +96,12 @@ void main() {
     vec2 ll = lon_lat(positionEarth, u_west);
     ++samples;
 
+    float interval;
+    int k = layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), interval);
     float ds;
 #if SAMPLING == SAMPLING_UNIFORM
     ds = u_step;
 #else
-    float interval;
-    layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), interval);
     float cosA = abs(dot(dir, positionEarth / r));
     ds = u_exaggeration * interval / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2)
 #if SAMPLING == SAMPLING_ADAPTIVE
@@ -118,7 +118,7 @@ void main() {
     float segment = min(ds, sEnd - s);
 
     float value;
-    if (field_sample(ll, depth, value)) {
+    if (field_sample(ll, depth, k, value)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
       float a = value_alpha(v);
 #if OPACITY_CORRECTION

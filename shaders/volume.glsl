@@ -12,11 +12,16 @@
 #error "volume.glsl needs INTERP, HAS_DEM and TWEEN"
 #endif
 
-layout(binding = 4) uniform sampler3D u_volume;   // RG32F: value, valid (texelFetch only)
+// RG16 (unorm), premultiplied: r = valid x (value - min) / span, g = valid, with the step's
+// (min, span) in u_volumeScale. A linear-filtered fetch at (x, y, layer k + w) gives the
+// valid-weighted sums over the eight cells around the sample, at (x, y, k) those over the four
+// of layer k: r / g is the valid-renormalized value.
+layout(binding = 4) uniform sampler3D u_volume;
 #if TWEEN
 layout(binding = 8) uniform sampler3D u_volumeNext;  // the next time step, as u_volume
 uniform float u_tween;                                // 0: u_volume's step .. 1: u_volumeNext's
 #endif
+uniform vec4 u_volumeScale;       // min, span of u_volume's values; the same for u_volumeNext
 layout(binding = 5) uniform sampler1D u_depthid;  // RG32F: layer index, interval to the next layer (m); texel = depth / resolution
 uniform float u_depthidResolution;
 layout(binding = 6) uniform sampler2D u_dem;      // R32F elevation (m), linear filtering
@@ -25,32 +30,6 @@ uniform vec4 u_gridAxes;          // same for the data grid
 uniform ivec3 u_gridSize;         // lon count, lat count, layers
 const int kMaxLayers = 256;
 uniform float u_depths[kMaxLayers];
-
-struct Layer { float value; float weight; };
-
-// Bilinear in layer k of one step's volume at fractional cell coordinates (x, y).
-Layer layer_sample(sampler3D volume, vec2 xy, int k) {
-  ivec2 i0 = ivec2(floor(xy));
-  vec2 f = xy - vec2(i0);
-  ivec2 size = u_gridSize.xy;
-  Layer r = Layer(0.0, 0.0);
-  for (int c = 0; c < 4; ++c) {
-    ivec2 o = ivec2(c & 1, c >> 1);
-    ivec2 ij = clamp(i0 + o, ivec2(0), size - 1);
-    float w = (o.x == 1 ? f.x : 1.0 - f.x) * (o.y == 1 ? f.y : 1.0 - f.y);
-    vec2 cell = texelFetch(volume, ivec3(ij, k), 0).rg;
-#if INTERP == INTERP_SEABED
-    w *= cell.g;
-#endif
-    r.value += w * cell.r;
-    r.weight += w;
-  }
-#if INTERP == INTERP_SEABED
-  if (r.weight > 1e-6) r.value /= r.weight;
-  else r.weight = 0.0;
-#endif
-  return r;
-}
 
 // Seabed depth (m, positive down) under (lon, lat).
 float seabed_depth(vec2 ll) {
@@ -76,23 +55,37 @@ int layer_index(float depth, out float interval) {
   return k;
 }
 
-// One step's value between layers k and k + 1 (weight w of k + 1) at cell coordinates xy; false
-// where neither layer has valid neighbours (seabed interpolation).
-bool step_value(sampler3D volume, vec2 xy, int k, float w, out float value) {
-  Layer upper = layer_sample(volume, xy, k);
-  Layer lower = w > 0.0 ? layer_sample(volume, xy, k + 1) : upper;
-  value = 0.0;
+// One step's value at cell coordinates xy between layers k and k + 1 (weight w of k + 1); false
+// where neither layer has a valid neighbour (seabed interpolation). scale: the step's min, span.
+// Where all eight cells are valid (g = 1: the open water, nearly every sample) the one trilinear
+// fetch is the answer. Elsewhere each layer is renormalized on its own, as the reference does:
+// one fetch per layer, and a layer without valid neighbours gives way to the other.
+bool step_value(sampler3D volume, vec2 scale, vec2 xy, int k, float w, out float value) {
+  vec3 at = (vec3(xy, float(k) + w) + 0.5) / vec3(u_gridSize);
+  vec2 rg = texture(volume, at).rg;
+  value = scale.x;
 #if INTERP == INTERP_SEABED
-  if (upper.weight == 0.0 && lower.weight == 0.0) return false;
-  if (upper.weight == 0.0) { value = lower.value; return true; }
-  if (lower.weight == 0.0) { value = upper.value; return true; }  // above the seabed: the upper value
+  if (rg.g < 0.9999) {
+    if (rg.g <= 1e-6) return false;
+    at.z = (float(k) + 0.5) / float(u_gridSize.z);
+    vec2 upper = texture(volume, at).rg;
+    at.z += 1.0 / float(u_gridSize.z);
+    vec2 lower = w > 0.0 ? texture(volume, at).rg : upper;
+    float a = upper.g > 1e-6 ? upper.r / upper.g : lower.r / lower.g;
+    float b = lower.g > 1e-6 ? lower.r / lower.g : a;
+    rg = vec2(mix(a, b, w), 1.0);
+  }
+  value += scale.y * min(rg.r / rg.g, 1.0);
+#else
+  value += scale.y * rg.r;  // plain weights: a missing cell counts as the minimum
 #endif
-  value = mix(upper.value, lower.value, w);
   return true;
 }
 
-// Field value at (lon, lat, depth); false where the sample must not contribute.
-bool field_sample(vec2 ll, float depth, out float value) {
+// Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
+// (layer_index's, which the caller also needs for its step); false where the sample must not
+// contribute.
+bool field_sample(vec2 ll, float depth, int k, out float value) {
   value = 0.0;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
@@ -101,8 +94,6 @@ bool field_sample(vec2 ll, float depth, out float value) {
   if (depth < -0.05 || depth > u_depths[u_gridSize.z - 1]) return false;
   depth = max(depth, 0.0);
   xy = clamp(xy, vec2(0.0), size - 1.0);
-  float interval;
-  int k = layer_index(depth, interval);
   float w = 0.0;
   if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
 #if INTERP == INTERP_SEABED
@@ -111,13 +102,13 @@ bool field_sample(vec2 ll, float depth, out float value) {
 #if TWEEN
   // Each step with its own validity; a cell valid in one step only takes the nearer step's rule.
   float a, b;
-  bool va = step_value(u_volume, xy, k, w, a), vb = step_value(u_volumeNext, xy, k, w, b);
+  bool va = step_value(u_volume, u_volumeScale.xy, xy, k, w, a), vb = step_value(u_volumeNext, u_volumeScale.zw, xy, k, w, b);
   if (va && vb) { value = mix(a, b, u_tween); return true; }
   if (va && u_tween < 0.5) { value = a; return true; }
   if (vb && u_tween >= 0.5) { value = b; return true; }
   return false;
 #else
-  return step_value(u_volume, xy, k, w, value);
+  return step_value(u_volume, u_volumeScale.xy, xy, k, w, value);
 #endif
 }
 

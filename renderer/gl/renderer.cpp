@@ -123,22 +123,28 @@ void Renderer::upload_scene() {
   upload_lookup_tables();
 }
 
-// The variable as RG32F (value, valid) on the grid's cells.
 namespace {
-// The volume texture's texels: value and valid flag of each cell.
-std::vector<float> volume_texels(const Variable& v) {
-  std::vector<float> rg(v.values.size() * 2);
+// The volume texture's texels, RG16 premultiplied: valid x the value scaled to [0, 1] over the
+// packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value).
+std::vector<std::uint16_t> volume_texels(const Variable& v) {
+  std::vector<std::uint16_t> rg(v.values.size() * 2);
+  const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   for (std::size_t i = 0; i < v.values.size(); ++i) {
-    rg[2 * i] = v.values[i];
-    rg[2 * i + 1] = v.valid[i];
+    const double n = v.valid[i] ? std::clamp((v.values[i] - v.tex_min) / span, 0.0, 1.0) : 0.0;
+    rg[2 * i] = static_cast<std::uint16_t>(std::lround(n * 65535.0));
+    rg[2 * i + 1] = v.valid[i] ? 65535 : 0;
   }
   return rg;
+}
+std::array<float, 2> volume_scale(const Variable& v) {
+  return {static_cast<float>(v.tex_min), static_cast<float>(v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0)};
 }
 }  // namespace
 
 void Renderer::reload_volume() {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, volume_texels(scene_.variables[var_]).data());
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, volume_texels(scene_.variables[var_]).data());
+  volume_scale_ = volume_scale(scene_.variables[var_]);
   check_gl("uploading a time step");
 }
 
@@ -146,21 +152,23 @@ void Renderer::set_next_step(const Variable& next) {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   if (next.values.size() != scene_.variables[var_].values.size())
     throw Error(Exit::internal, "set_next_step: the next step's volume has another size");
-  if (!volume_next_tex_) volume_next_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
-  glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, volume_texels(next).data());
+  if (!volume_next_tex_) volume_next_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
+  glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, volume_texels(next).data());
+  volume_next_scale_ = volume_scale(next);
   check_gl("uploading the next time step");
 }
 
 void Renderer::upload_volume() {
   const Variable& v = scene_.variables[var_];
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  const std::vector<float> rg = volume_texels(v);
+  const std::vector<std::uint16_t> rg = volume_texels(v);
   const std::string what = "the volume of '" + v.name + "'";
-  const double bytes = static_cast<double>(rg.size()) * sizeof(float);
+  const double bytes = static_cast<double>(rg.size()) * sizeof(std::uint16_t);
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
-  volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG32F, nx, ny, nz, GL_NEAREST);
-  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_FLOAT, rg.data());
-  check_allocation(bytes, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG32F)");
+  volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
+  volume_scale_ = volume_scale(v);
+  check_allocation(bytes, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 
 // The depth-identification table, the DEM (or one deep texel) and the colormap.
@@ -491,6 +499,8 @@ void Renderer::set_volume_uniforms(int width, int height) {
   const double K = options_.exaggeration;
   const Variable& var = variable();
   set1f(p, u.tween, volume_next_tex_ ? tween_u_ : 0.0);
+  const std::array<float, 2> next = volume_next_tex_ ? volume_next_scale_ : volume_scale_;
+  glProgramUniform4f(p, u.volumeScale, volume_scale_[0], volume_scale_[1], next[0], next[1]);
   set3d(p, u.eyeEarth, frame_.eye);
   set3d(p, u.right, frame_.right);
   set3d(p, u.up, frame_.up);

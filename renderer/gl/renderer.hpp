@@ -4,6 +4,7 @@
 // back faces -> ray entry and exit distances; (3) ray casting between them, composited over
 // the surface by depth. Every pass draws into the renderer's own framebuffer.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,7 @@ class Renderer {
   ProxyKind built_proxy_ = ProxyKind::minimal;
   std::string built_defines_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
+  std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;
   unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, lut_tex_ = 0;
   unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,

@@ -42,6 +42,7 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   gridSize = at("u_gridSize");
   depths = at("u_depths");
   tween = at("u_tween");
+  volumeScale = at("u_volumeScale");
   L = at("u_L");
   intervalCount = at("u_intervalCount");
   intervals = at("u_intervals");
