@@ -44,6 +44,8 @@ target_link_libraries(ocast-reference PRIVATE ocast_render_cpu ocast_render_cli)
 add_executable(ocast-shader-source ocast-shader-source/main.cpp)
 target_link_libraries(ocast-shader-source PRIVATE ocast_render_gl ocast_cli)
 # The benchmark spans both sides: it prepares scenes with the preprocessing library.
-add_executable(ocast-bench ocast-bench/main.cpp ocast-bench/bench.cpp)
+add_executable(ocast-bench ocast-bench/main.cpp ocast-bench/bench.cpp ocast-bench/peer.cpp)
+# The VTK peer script, run from the source tree (or --vtk-peer).
+target_compile_definitions(ocast-bench PRIVATE OCAST_VTK_PEER="${CMAKE_CURRENT_SOURCE_DIR}/ocast-bench/vtk_peer.py")
 target_link_libraries(ocast-bench PRIVATE ocast_render_gl ocast_prep ocast_metrics ocast_cli)
 install(TARGETS ocast-render ocast-reference ocast-bench)

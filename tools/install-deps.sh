@@ -26,7 +26,7 @@ PKGS=(
   ferret-datasets
   gmt gmt-dcw gmt-gshhg-low
   ffmpeg snakemake slurm-wlm munge
-  python3
+  python3 python3-vtk9
 )
 [ "$CORPUS" = 0 ] || PKGS+=(gmt-gshhg-full gmt-gshhg-high)
 

@@ -23,6 +23,7 @@
 #include "ocast/stats.hpp"
 #include "ocast/synth.hpp"
 #include "reference.hpp"
+#include "peer.hpp"
 #include "renderer.hpp"
 #include "scene_geometry.hpp"
 #include "view.hpp"
@@ -380,6 +381,14 @@ void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::
     c4.push_back({"no opacity correction, " + tf.name, series(rows, is(main, "oblique", tf.name, "adaptive-nocorrection"), sfx, psnr)});
   }
   chart(out, "4_psnr_sf_correction", main + ", oblique, adaptive: opacity correction against sf", "sf", "PSNR (dB)", c4, "set logscale x 2\n");
+  // The paper's Fig 14: frame rate against sf (its 35.4 FPS: DataSet2's shape, sf 20, RTX 2060, 1920x1080).
+  std::vector<Curve> c5;
+  auto fps = [](const Row& r) { return 1000.0 / r.frame_ms; };
+  for (const View& v : w.views)
+    if (is_main_view(v))
+      for (const char* m : {"paper", "adaptive"}) c5.push_back({std::string(m) + ", " + v.name, series(rows, is(main, v.name, "default", m), sfx, fps)});
+  chart(out, "5_fps_sf", main + ": frame rate against sf (the paper's Fig 14), " + size + ", " + gl, "sf", "frames per second", c5,
+        "set logscale x 2\nset logscale y\n");
 }
 
 // The cheapest adaptive and uniform rows of a view reaching a PSNR target, in markdown and JSON.
@@ -412,7 +421,7 @@ void equal_psnr_rows(const std::vector<Row>& rows, const std::string& main, cons
 
 // Summary: equal accuracy (40, 45, 50 dB), and the default settings everywhere.
 void write_summary(const fs::path& out, const std::vector<Row>& rows, const std::string& main, const Sweep& w,
-                   const std::string& gl_description, const BenchOptions& o) {
+                   const std::string& gl_description, const BenchOptions& o, const std::optional<PeerResult>& peer) {
   std::ostringstream md;
   md << "# ocast-bench summary\n\n" << gl_description << ", " << o.width << "x" << o.height << ", median of " << o.frames
      << " frame(s) after one warm-up.\n";
@@ -428,8 +437,12 @@ void write_summary(const fs::path& out, const std::vector<Row>& rows, const std:
       summary["defaults"].push_back({{"scene", r.scene}, {"view", r.view}, {"tf", r.tf}, {"psnr", r.psnr}, {"ssim", r.ssim}, {"samples", r.samples_mean},
                                      {"over_nyquist", r.samples_mean / r.nyquist}, {"frame_ms", r.frame_ms}});
     }
+  if (peer) {
+    md << peer_markdown(*peer);
+    summary["peer"] = peer_json(*peer);
+  }
   md << "\nCharts: 1_speed_accuracy.png and 1_speed_accuracy_warm-pool.png (1b_*: samples per ray), 2_fps_layers.png, "
-        "3_error_angle.png, 4_psnr_sf_correction.png; data: bench.csv.\n";
+        "3_error_angle.png, 4_psnr_sf_correction.png, 5_fps_sf.png; data: bench.csv.\n";
   validate_document(summary, (out / "summary.json").string(), "ocast-bench-summary");
   write_file(out / "summary.md", md.str());
   write_file(out / "summary.json", dump_json(summary));
@@ -439,6 +452,17 @@ void write_summary(const fs::path& out, const std::vector<Row>& rows, const std:
 }  // namespace
 
 void run_bench(const BenchOptions& o) {
+  if (!o.peer_scene.empty()) {
+    fs::create_directories(o.out);
+    auto ctx = GlContext::headless();
+    const PeerResult peer = measure_peer(o.peer_scene, o.vtk_peer, (fs::path(o.out) / "peer").string(), std::max(o.peer_width, 16),
+                                         std::max(o.peer_height, 16), std::max(3, o.frames));
+    const std::string md = "# ocast-bench --peer-only " + o.peer_scene + "\n\n" + ctx->description() + "\n" + peer_markdown(peer);
+    write_file(fs::path(o.out) / "peer.md", md);
+    write_file(fs::path(o.out) / "peer.json", dump_json(peer_json(peer)));
+    std::cout << md;
+    return;
+  }
   const fs::path out(o.out), scenes_dir = out / "scenes", src = scenes_dir / "src", refs = out / "references";
   fs::create_directories(refs);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -456,7 +480,13 @@ void run_bench(const BenchOptions& o) {
   gl = gl.substr(0, gl.find(" |"));
   const std::string main = w.specs.front().name;
   write_charts(out, rows, main, w, gl, o);
-  write_summary(out, rows, main, w, ctx->description(), o);
+  std::optional<PeerResult> peer;
+  if (o.peer_width > 0) {
+    std::cerr << "ocast-bench: against VTK at " << o.peer_width << "x" << o.peer_height << "\n";
+    peer = measure_peer((scenes_dir / main / "scene.json").string(), o.vtk_peer, (out / "peer").string(), o.peer_width, o.peer_height,
+                        std::max(3, o.frames));
+  }
+  write_summary(out, rows, main, w, ctx->description(), o, peer);
 }
 
 }  // namespace ocast::render

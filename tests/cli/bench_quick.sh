@@ -32,7 +32,7 @@ cat > v.json <<'JSON'
 {"kind": "ocast-view", "format_version": "1.0.0", "camera": {"lon": 0, "lat": 0, "range_km": 1000, "heading": 40, "pitch": 60},
  "range": [14, 30], "intervals": [{"from": 0.5, "to": 0.8, "alpha": 0.4}]}
 JSON
-mkdir -p viewed && ocast-bench --quick --out viewed --view v.json > viewed/summary.out 2>viewed/err.log
+mkdir -p viewed && ocast-bench --quick --out viewed --view v.json --peer off > viewed/summary.out 2>viewed/err.log
 [ "$(head -c 4 viewed/1_speed_accuracy_view.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "no chart for the view's transfer function"
 python3 - <<'PY'
 import csv
@@ -42,3 +42,24 @@ assert ("oblique", "view") in pairs and ("view", "default") in pairs, sorted(pai
 print("bench --view:", len(rows), "rows, views and transfer functions", sorted(pairs))
 PY
 ls viewed/references | grep -q '_view[0-9a-f]\{16\}\.png$' || fail "references of a view are not keyed by it"
+# The side-by-side with VTK's GPU ray caster (python3-vtk9 from tools/install-deps.sh): both
+# renderers measured in this run at 320x180 on the main scene, with consistent per-pixel and
+# per-sample costs and a VTK image that shows the volume.
+python3 - <<'PY'
+import json
+p = json.load(open("summary.json"))["peer"]
+assert "vtk" in p, p["note"]
+for side in ("ours", "ours_defaults", "vtk"):
+    s = p[side]
+    assert s["frame_ms"] > 0 and s["covered_pixels"] > 1000 and s["samples_per_ray"] > 5, (side, s)
+    assert abs(s["us_per_pixel"] - 1e3 * s["frame_ms"] / s["covered_pixels"]) < 1e-6 * s["us_per_pixel"], (side, s)
+# The box fills a share of the image comparable to the proxy's (the same camera range and field of view).
+assert 0.5 < p["vtk"]["covered_pixels"] / p["ours"]["covered_pixels"] < 2, p
+assert abs(p["pixel_ratio"] - p["ours"]["us_per_pixel"] / p["vtk"]["us_per_pixel"]) < 1e-9 * p["pixel_ratio"], p
+print("peer:", {k: round(v["us_per_pixel"], 2) for k, v in p.items() if isinstance(v, dict)}, "us per pixel")
+PY
+grep -q "## Against VTK's GPU ray caster (320x180" summary.md || fail "no VTK section in summary.md"
+[ "$(head -c 4 peer/vtk.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "no VTK image"
+python3 -c "import json; assert 'peer' not in json.load(open('viewed/summary.json'))" || fail "--peer off still measured the peer"
+set +e; ocast-bench --quick --out bad --peer 320x180x 2> bad.err; rc=$?; set -e
+[ $rc = 2 ] && grep -q -- "--peer: expected WxH" bad.err || fail "--peer 320x180x: exit $rc, $(cat bad.err)"
