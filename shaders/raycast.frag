@@ -1,8 +1,8 @@
 #version 450 core
 // SPDX-License-Identifier: MIT
 // Ray casting between the proxy's entry and exit distances, composited over the surface pass.
-// Outside symbols: volume.glsl (field_sample, layer_index), transfer.glsl (value_color,
-// value_alpha), geo.glsl (lon_lat), defines.glsl. Uniforms set by Renderer::set_volume_uniforms
+// Outside symbols: volume.glsl (field_sample, layer_index), transfer.glsl
+// (transfer), geo.glsl (lon_lat), defines.glsl. Uniforms set by Renderer::set_volume_uniforms
 // (renderer/gl/renderer.cpp). Defines (required): SAMPLING (SAMPLING_UNIFORM, _PAPER or
 // _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; and
 // volume.glsl's.
@@ -120,11 +120,12 @@ void main() {
     float value;
     if (field_sample(ll, depth, k, value)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
-      float a = value_alpha(v);
+      vec4 tf = transfer(v);
+      float a = tf.a;
 #if OPACITY_CORRECTION
       a = 1.0 - pow(1.0 - min(a, 0.9999), segment / u_dsRef);
 #endif
-      color += (1.0 - alpha) * a * value_color(v);
+      color += (1.0 - alpha) * a * tf.rgb;
       alpha += (1.0 - alpha) * a;
 #if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {

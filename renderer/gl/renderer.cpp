@@ -108,7 +108,7 @@ Renderer::~Renderer() {
   for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
     if (p) glDeleteProgram(p);
-  GLuint tex[] = {volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -171,7 +171,7 @@ void Renderer::upload_volume() {
   check_allocation(bytes, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 
-// The depth-identification table, the DEM (or one deep texel) and the colormap.
+// The depth-identification table, the DEM (or one deep texel) and the transfer table's texture.
 void Renderer::upload_lookup_tables() {
   const DepthIdTable& did = scene_.depthid;
   const int n = static_cast<int>(did.layer.size());
@@ -193,14 +193,30 @@ void Renderer::upload_lookup_tables() {
     dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, 1, 1, 1, GL_LINEAR);
     glTextureSubImage2D(dem_tex_, 0, 0, 0, 1, 1, GL_RED, GL_FLOAT, &deep);
   }
-  const Colormap cm = variable_colormap(scene_.variables[var_], options_);
-  std::vector<std::uint8_t> lut(256 * 4);
-  for (int i = 0; i < 256; ++i) {
-    std::memcpy(&lut[4 * i], cm[i].data(), 3);
-    lut[4 * i + 3] = 255;
+  transfer_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_NEAREST);
+}
+
+// The transfer table: texel i holds the colour and opacity of V = i / (kTransferSize - 1), the
+// colormap at V' = nonlinear_map(V, L) filtered as a 256-texel linear texture would be, and the
+// interval transfer function's alpha at V (opacity_at). Rebuilt when L or the intervals change.
+void Renderer::update_transfer_table() {
+  const double L = nonlinear_L();
+  const std::vector<Interval> tf = opacity();
+  std::vector<double> key{L};
+  for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
+  if (key == transfer_key_) return;
+  transfer_key_ = key;
+  const Colormap cm = variable_colormap(variable(), options_);
+  std::vector<float> table(4 * kTransferSize);
+  for (int i = 0; i < kTransferSize; ++i) {
+    const double v = static_cast<double>(i) / (kTransferSize - 1);
+    const double c = std::clamp(nonlinear_map(v, L), 0.0, 1.0) * 255.0;
+    const int c0 = std::min(static_cast<int>(c), 254);
+    const double f = c - c0;
+    for (int ch = 0; ch < 3; ++ch) table[4 * i + ch] = static_cast<float>(((1 - f) * cm[c0][ch] + f * cm[c0 + 1][ch]) / 255.0);
+    table[4 * i + 3] = static_cast<float>(opacity_at(tf, v));
   }
-  lut_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA8, 256, 1, 1, GL_LINEAR);
-  glTextureSubImage1D(lut_tex_, 0, 0, 256, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
+  glTextureSubImage1D(transfer_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, table.data());
 }
 
 void Renderer::free_mesh(MeshBuffers& m) {
@@ -484,9 +500,10 @@ void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
 void Renderer::draw_volume(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, volume_fbo_);
   // Texture units as the shaders' layout(binding = N) declare them.
-  GLuint units[] = {entry_tex_,   exit_tex_, surface_color_tex_, surface_hit_tex_, volume_tex_, depthid_tex_, dem_tex_, lut_tex_,
+  GLuint units[] = {entry_tex_,   exit_tex_, surface_color_tex_, surface_hit_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_,
                     volume_next_tex_ ? volume_next_tex_ : volume_tex_};
   glBindTextures(0, 9, units);
+  update_transfer_table();
   set_volume_uniforms(width, height);
   glUseProgram(raycast_prog_);
   glBindVertexArray(empty_vao_);
@@ -530,12 +547,6 @@ void Renderer::set_volume_uniforms(int width, int height) {
   glProgramUniform3i(p, u.gridSize, scene_.lon.size(), scene_.lat.size(), static_cast<int>(scene_.depths_m.size()));
   std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
   glProgramUniform1fv(p, u.depths, static_cast<GLsizei>(depths.size()), depths.data());
-  set1f(p, u.L, nonlinear_L());
-  const auto tf = opacity();
-  std::vector<float> iv;
-  for (const auto& i : tf) iv.insert(iv.end(), {float(i.from), float(i.to), float(i.alpha)});
-  set1i(p, u.intervalCount, static_cast<int>(tf.size()));
-  glProgramUniform3fv(p, u.intervals, static_cast<GLsizei>(tf.size()), iv.data());
 }
 
 Image Renderer::read_image(FrameStats& st) {

@@ -77,6 +77,7 @@ class Renderer {
   void draw_proxy(const dmat4& view, const dmat4& proj);
   void draw_volume(int width, int height);
   void set_volume_uniforms(int width, int height);
+  void update_transfer_table();
 
   const Scene& scene_;
   RenderOptions options_;
@@ -90,7 +91,9 @@ class Renderer {
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
   std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;
-  unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, lut_tex_ = 0;
+  unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, transfer_tex_ = 0;
+  static constexpr int kTransferSize = 16384;  // texels of the transfer table (V steps of 1/16383)
+  std::vector<double> transfer_key_;         // the L and intervals the table was built for
   unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,
            depth_rb_ = 0;
   unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0, timers_[2] = {0, 0};

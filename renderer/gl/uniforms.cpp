@@ -43,9 +43,6 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   depths = at("u_depths");
   tween = at("u_tween");
   volumeScale = at("u_volumeScale");
-  L = at("u_L");
-  intervalCount = at("u_intervalCount");
-  intervals = at("u_intervals");
 }
 
 }  // namespace ocast::render

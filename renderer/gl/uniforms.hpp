@@ -30,7 +30,6 @@ struct RaycastUniforms {
   // volume.glsl: the grid, depth identification and DEM.
   int depthidResolution = -1, demAxes = -1, gridAxes = -1, gridSize = -1, depths = -1, tween = -1, volumeScale = -1;
   // transfer.glsl: colour mapping and transfer function.
-  int L = -1, intervalCount = -1, intervals = -1;
   RaycastUniforms() = default;
   explicit RaycastUniforms(unsigned program);
 };
