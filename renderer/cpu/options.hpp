@@ -38,6 +38,7 @@ struct RenderOptions {
   int fps = 4;       // frames per second of an animation
   std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)
   int tween = 0;            // frames interpolated in time (on the GPU) between consecutive steps
+  int max_texture = 0;      // largest 3D texture side the volume may take (0: the GL's own limit)
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

@@ -62,6 +62,9 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
       {"volume_pixels", st.volume_pixels},
       {"opaque_pixels", st.opaque_pixels},
       {"land", {{"pixels", st.land_pixels}, {"pixels_with_volume", st.land_pixels_with_volume}}},
+      {"volume_texture", {{"size", {r.volume_grid().lon.size(), r.volume_grid().lat.size(), static_cast<int>(scene.depths_m.size())}},
+                          {"lod", r.volume_grid().lod},
+                          {"bytes", r.volume_bytes()}}},
   });
   if (st.depth_checked > 0)
     j["depth_check"] = {{"samples", st.depth_checked},

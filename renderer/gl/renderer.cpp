@@ -125,15 +125,28 @@ void Renderer::upload_scene() {
 
 namespace {
 // The volume texture's texels, RG16 premultiplied: valid x the value scaled to [0, 1] over the
-// packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value).
-std::vector<std::uint16_t> volume_texels(const Variable& v) {
-  std::vector<std::uint16_t> rg(v.values.size() * 2);
+// packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value). At level of
+// detail f > 1 each texel is an f x f block of cells in one layer: the mean of its valid cells,
+// valid where any is (the DEM's seabed test still clips what the coarser mask lets through).
+std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g, int nx, int ny) {
+  const int f = g.lod, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
+  std::vector<std::uint16_t> rg(static_cast<std::size_t>(cx) * cy * nz * 2);
   const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
-  for (std::size_t i = 0; i < v.values.size(); ++i) {
-    const double n = v.valid[i] ? std::clamp((v.values[i] - v.tex_min) / span, 0.0, 1.0) : 0.0;
-    rg[2 * i] = static_cast<std::uint16_t>(std::lround(n * 65535.0));
-    rg[2 * i + 1] = v.valid[i] ? 65535 : 0;
-  }
+  for (int k = 0; k < nz; ++k)
+    for (int J = 0; J < cy; ++J)
+      for (int I = 0; I < cx; ++I) {
+        double sum = 0;
+        int n = 0;
+        for (int j = J * f; j < std::min(ny, J * f + f); ++j)
+          for (int i = I * f; i < std::min(nx, I * f + f); ++i) {
+            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+            if (v.valid[at]) sum += v.values[at], ++n;
+          }
+        const std::size_t out = 2 * ((static_cast<std::size_t>(k) * cy + J) * cx + I);
+        const double value = n ? std::clamp((sum / n - v.tex_min) / span, 0.0, 1.0) : 0.0;
+        rg[out] = static_cast<std::uint16_t>(std::lround(value * 65535.0));
+        rg[out + 1] = n ? 65535 : 0;
+      }
   return rg;
 }
 std::array<float, 2> volume_scale(const Variable& v) {
@@ -141,34 +154,58 @@ std::array<float, 2> volume_scale(const Variable& v) {
 }
 }  // namespace
 
+// The coarsest level the volume needs: 1 (every cell) unless a side exceeds the largest 3D
+// texture (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then f x f blocks, f the
+// smallest factor that fits. The block's centre is the mean of its cells' centres.
+VolumeGrid volume_grid(const Scene& scene, int max_side) {
+  VolumeGrid g;
+  const int nx = scene.lon.size(), ny = scene.lat.size();
+  g.lod = std::max({1, (nx + max_side - 1) / max_side, (ny + max_side - 1) / max_side});
+  auto coarse = [&](const RegularAxis& a) {
+    return RegularAxis{a.first + 0.5 * (g.lod - 1) * a.step, a.step * g.lod, (a.count + g.lod - 1) / g.lod};
+  };
+  g.lon = coarse(scene.lon);
+  g.lat = coarse(scene.lat);
+  return g;
+}
+
 void Renderer::reload_volume() {
-  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, volume_texels(scene_.variables[var_]).data());
+  const int nz = static_cast<int>(scene_.depths_m.size());
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
+                      volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size()).data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
   check_gl("uploading a time step");
 }
 
 void Renderer::set_next_step(const Variable& next) {
-  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  const int nz = static_cast<int>(scene_.depths_m.size());
   if (next.values.size() != scene_.variables[var_].values.size())
     throw Error(Exit::internal, "set_next_step: the next step's volume has another size");
-  if (!volume_next_tex_) volume_next_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
-  glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, volume_texels(next).data());
+  if (!volume_next_tex_) volume_next_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, grid_.lon.size(), grid_.lat.size(), nz, GL_LINEAR);
+  glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
+                      volume_texels(next, grid_, scene_.lon.size(), scene_.lat.size()).data());
   volume_next_scale_ = volume_scale(next);
   check_gl("uploading the next time step");
 }
 
 void Renderer::upload_volume() {
   const Variable& v = scene_.variables[var_];
-  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  const std::vector<std::uint16_t> rg = volume_texels(v);
+  GLint max = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);
+  if (options_.max_texture > 0) max = max > 0 ? std::min(max, options_.max_texture) : options_.max_texture;
+  grid_ = render::volume_grid(scene_, max > 0 ? max : 1 << 30);
+  if (grid_.lod > 1)
+    std::fprintf(stderr, "ocast-render: the volume's %d x %d cells exceed the largest 3D texture side (%d): drawn as %d x %d blocks of %d x %d\n",
+                 scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.lod, grid_.lod);
+  const int nx = grid_.lon.size(), ny = grid_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  const std::vector<std::uint16_t> rg = volume_texels(v, grid_, scene_.lon.size(), scene_.lat.size());
   const std::string what = "the volume of '" + v.name + "'";
-  const double bytes = static_cast<double>(rg.size()) * sizeof(std::uint16_t);
+  volume_bytes_ = static_cast<double>(rg.size()) * sizeof(std::uint16_t);
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
   volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(v);
-  check_allocation(bytes, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
+  check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 
 // The depth-identification table, the DEM (or one deep texel) and the transfer table's texture.
@@ -537,14 +574,14 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set1f(p, u.minStep, 1e-3 * K * scene_.min_interval());
   set1i(p, u.maxSamples, kMaxSamples);
   set1f(p, u.rateThreshold, options_.rate_threshold);
-  set2f(p, u.cellAngle, radians(std::fabs(scene_.lon.step)), radians(std::fabs(scene_.lat.step)));
+  set2f(p, u.cellAngle, radians(std::fabs(grid_.lon.step)), radians(std::fabs(grid_.lat.step)));
   set3f(p, u.background, kBackground);
   set1f(p, u.depthidResolution, scene_.depthid.resolution_m);
   const RegularAxis none{0, 1, 1};
   const RegularAxis dlon = scene_.dem ? scene_.dem->lon : none, dlat = scene_.dem ? scene_.dem->lat : none;
   set4f(p, u.demAxes, dlon.first, dlon.step, dlat.first, dlat.step);
-  set4f(p, u.gridAxes, scene_.lon.first, scene_.lon.step, scene_.lat.first, scene_.lat.step);
-  glProgramUniform3i(p, u.gridSize, scene_.lon.size(), scene_.lat.size(), static_cast<int>(scene_.depths_m.size()));
+  set4f(p, u.gridAxes, grid_.lon.first, grid_.lon.step, grid_.lat.first, grid_.lat.step);
+  glProgramUniform3i(p, u.gridSize, grid_.lon.size(), grid_.lat.size(), static_cast<int>(scene_.depths_m.size()));
   std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
   glProgramUniform1fv(p, u.depths, static_cast<GLsizei>(depths.size()), depths.data());
 }

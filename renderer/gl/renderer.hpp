@@ -31,6 +31,14 @@ struct FrameStats {
   double depth_naive_float_max_error_m = 0;  // the same samples through length(vec3) - R in float
 };
 
+// The grid the volume texture holds: the scene's cells, or lod x lod blocks of them where the
+// scene exceeds the largest 3D texture.
+struct VolumeGrid {
+  RegularAxis lon, lat;
+  int lod = 1;
+};
+VolumeGrid volume_grid(const Scene& scene, int max_side);
+
 class Renderer {
  public:
   Renderer(const Scene& scene, const RenderOptions& options);
@@ -56,6 +64,8 @@ class Renderer {
   void set_tween(double u) { tween_u_ = u; }
 
   double nonlinear_L() const;        // the L in use
+  const VolumeGrid& volume_grid() const { return grid_; }
+  double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   const Variable& variable() const { return scene_.variables[var_]; }
   std::vector<Interval> opacity() const { return effective_opacity(options_); }
   std::string method_line() const;
@@ -89,6 +99,8 @@ class Renderer {
   ProxyKind built_proxy_ = ProxyKind::minimal;
   std::string built_defines_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
+  VolumeGrid grid_;          // what volume_tex_ holds
+  double volume_bytes_ = 0;  // its size
   std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;
   unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, transfer_tex_ = 0;

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--fps", o.fps, "Frames per second of an MP4 animation (default 4)")->check(CLI::Range(1, 120));
   app.add_option("--tween", o.tween, "Frames interpolated in time between consecutive steps, on the GPU (default 0)")->check(CLI::Range(0, 1000));
   app.add_option("--camera-path", o.camera_path, "Camera keyframes JSON (schemas/camera-path.schema.json): frame k's camera is the path's at k / fps");
+  app.add_option("--max-texture", o.max_texture, "Largest 3D texture side the volume may take (default: the GL's); a larger grid is drawn as blocks of f x f cells")
+      ->check(CLI::Range(16, 65536));
   app.add_option("--frames", o.frames, "Headless: draw this many frames and report the median time (default 1)")->check(CLI::Range(1, 1000));
   app.add_option("--exit-after", o.exit_after, "Window: close after this many frames, saving the last to --out (scripted runs)")
       ->check(CLI::Range(1, 100000));

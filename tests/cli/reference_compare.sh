@@ -23,3 +23,20 @@ assert same["psnr"] == 999 and same["rmse"] == 0 and same["ssim"] == 1, same
 print(f"reference vs renderer: PSNR {cmp['psnr']:.2f} dB, SSIM {cmp['ssim']:.4f}")
 PY
 grep -q "PSNR" cmp.txt || fail "ocast-compare's text output"
+# Level of detail: with the largest 3D texture side capped at 64 the 151 x 150-cell volume is
+# drawn as 3 x 3 blocks (51 x 50 texels of 4 bytes), says so, and stays as close to the reference.
+ocast-render "$S" "${view[@]}" --terrain off --globe off --max-texture 64 --out lod.png --stats-json lod.json 2> lod.err
+grep -q "drawn as 51 x 50 blocks of 3 x 3" lod.err || fail "no level-of-detail message: $(cat lod.err)"
+ocast-compare lod.png ref.png --json-out lodcmp.json > /dev/null
+ocast-test-validate lod.json
+python3 - <<'PY'
+import json
+gpu, lod, cmp, full = (json.load(open(f)) for f in ("gpu.json", "lod.json", "lodcmp.json", "cmp.json"))
+nz = gpu["volume_texture"]["size"][2]
+assert gpu["volume_texture"] == {"size": [151, 150, nz], "lod": 1, "bytes": 151 * 150 * nz * 4}, gpu["volume_texture"]
+assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "bytes": 51 * 50 * nz * 4}, lod["volume_texture"]
+# Block averages prefilter what a pixel covers: no worse than every cell by more than 0.5 dB
+# (blocks misplaced by one cell lose 1.1 dB here).
+assert cmp["psnr"] >= full["psnr"] - 0.5, (cmp["psnr"], full["psnr"])
+print(f"level of detail 3: PSNR {cmp['psnr']:.2f} dB against the reference (every cell: {full['psnr']:.2f})")
+PY

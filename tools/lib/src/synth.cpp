@@ -176,9 +176,11 @@ const std::vector<double> kRomsLevels = {0, 5, 10, 15, 20, 30, 40, 50, 75, 100, 
 // negative heights, descending latitude).
 void write_ocean(const SynthOptions& o, bool hycom) {
   World w(o.seed);
-  const auto lons = hycom ? linspace(98.8, 130.0, 391) : linspace(117.6, 127.1, 287);
-  const auto lats = hycom ? linspace(-9.0, 27.96, 463) : linspace(41.0, 31.9, 274);
-  const auto& levels = hycom ? kHycomLevels : kRomsLevels;
+  const bool sized = hycom && o.size_given;
+  const auto lons = hycom ? linspace(98.8, 130.0, sized ? o.nx : 391) : linspace(117.6, 127.1, 287);
+  const auto lats = hycom ? linspace(-9.0, 27.96, sized ? o.ny : 463) : linspace(41.0, 31.9, 274);
+  const std::vector<double> levels =
+      !hycom ? kRomsLevels : std::vector<double>(kHycomLevels.begin(), kHycomLevels.begin() + (sized ? o.nz : kHycomLevels.size()));
   const std::size_t nx = lons.size(), ny = lats.size(), nz = levels.size();
   AtomicFile af(o.out);
   NcOut nc(af.temp_path().string(), o.out);

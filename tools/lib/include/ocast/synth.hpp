@@ -18,6 +18,7 @@ struct SynthOptions {
   // grid's size (rho points and s-levels) and number of time steps.
   std::string seabed = "/usr/share/ferret-vis/data/etopo5.cdf", seabed_var = "ROSE";
   std::size_t nx = 160, ny = 140, nz = 20, steps = 2;
+  bool size_given = false;  // hycom: nx x ny points over its region and HYCOM's first nz levels (size benchmarks)
   double centre_lon = 122.3, centre_lat = 36.4;  // the Yellow Sea
 };
 void run_synth(const SynthOptions& o);
