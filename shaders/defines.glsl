@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The values of the feature defines the host injects (renderer/gl/renderer.cpp,
 // Renderer::build_programs), each as NAME VALUE and tested with #if: SAMPLING, INTERP and
-// SURFACE take the constants below (their C++ enums mirror them), OPACITY_CORRECTION, REFINE
-// and HAS_DEM are 0 or 1. Outside symbols: none.
+// SURFACE take the constants below (their C++ enums mirror them), OPACITY_CORRECTION, REFINE,
+// HAS_DEM, TWEEN and SKIP are 0 or 1. Outside symbols: none.
 #ifndef OCAST_DEFINES_GLSL
 #define OCAST_DEFINES_GLSL
 

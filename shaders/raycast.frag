@@ -4,12 +4,13 @@
 // Outside symbols: volume.glsl (field_sample, layer_index), transfer.glsl
 // (transfer), geo.glsl (lon_lat), defines.glsl. Uniforms set by Renderer::set_volume_uniforms
 // (renderer/gl/renderer.cpp). Defines (required): SAMPLING (SAMPLING_UNIFORM, _PAPER or
-// _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; and
-// volume.glsl's.
+// _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; SKIP
+// 0/1 (step over the macrocells the transfer function hides: the host asks for it where the
+// transfer function is zero somewhere on [0, 1], and never while tweening); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
 #include "defines.glsl"
-#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION)
-#error "raycast.frag needs SAMPLING, REFINE and OPACITY_CORRECTION"
+#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP)
+#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION and SKIP"
 #endif
 #include "geo.glsl"
 #include "volume.glsl"
@@ -43,8 +44,33 @@ uniform float u_rateThreshold;    // change of V between samples that halves the
 uniform vec2 u_cellAngle;         // |lon step|, |lat step| in radians
 uniform vec3 u_background;
 
+// Transfer-function skipping: R8 per macrocell of u_macro x u_macro cells of one layer interval,
+// 0 where the transfer function hides every value it can produce (Renderer::update_occupancy).
+#if SKIP
+layout(binding = 9) uniform sampler3D u_occupancy;
+uniform int u_macro;
+#endif
+
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_aux;  // samples, volume opacity, debug depth, debug s
+
+#if SKIP
+// The first s from `after` on where the ray reaches true depth d (m, below the surface), or 3e38:
+// |P_e + s dir| = R - K d, that is s^2 + 2 b s + c = 0 with c = (K d - h_e)(|P_e| + R - K d), in
+// the form without cancellation (h_e, b and |P_e| as in main).
+float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry, float R) {
+  float hd = u_exaggeration * d;
+  float c = (hd - hEntry) * (rEntry + R - hd);
+  float disc = b * b - c;
+  if (disc < 0.0) return 3e38;
+  float q = -b + (b < 0.0 ? sqrt(disc) : -sqrt(disc));  // -b +- sqrt, the larger in size
+  float s1 = q, s2 = q != 0.0 ? c / q : 0.0;
+  float lo = min(s1, s2), hi = max(s1, s2);
+  // A root within a render metre before `after` is the bound the sample sits on (rounding): it
+  // counts, so that the ray is not sent on to the far root through the layers beyond.
+  return lo > after - 1.0 ? lo : (hi > after - 1.0 ? hi : 3e38);
+}
+#endif
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -115,10 +141,36 @@ void main() {
 #endif
 #endif
     ds = max(ds, u_minStep);
+
+    // In a macrocell the transfer function hides, nothing is sampled: the step goes on to where
+    // the ray leaves it (never less than the normal step).
+    bool hidden = false;
+#if SKIP
+    if (depth >= 0.0) {
+      vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
+      ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
+      // Outside the cells nothing is hidden: a macrocell's bounds hold only the samples inside it.
+      hidden = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy))) && texelFetch(u_occupancy, mc, 0).r == 0.0;
+      if (hidden) {
+        // Across the cells: the rates of lon and lat along the ray here, in cells per render metre.
+        float rxy2 = dot(positionEarth.xy, positionEarth.xy);
+        vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
+                        (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
+        vec2 rate = dll * kDegrees / u_gridAxes.yw;
+        vec2 lo = vec2(mc.xy * u_macro), hi = vec2((mc.xy + 1) * u_macro);
+        vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+        // Down to the layer interval's bounds: exactly, since the depth along the ray is not
+        // linear (over a macrocell the Earth's curve moves it by more than the thinnest layers).
+        float sz = next_s_at_depth(u_depths[k], s, hEntry, bf, rEntry, float(u_earthRadius));
+        if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(u_depths[k + 1], s, hEntry, bf, rEntry, float(u_earthRadius)));
+        ds = max(ds, min(0.98 * min(t.x, t.y), sz - s));
+      }
+    }
+#endif
     float segment = min(ds, sEnd - s);
 
     float value;
-    if (field_sample(ll, depth, k, value)) {
+    if (!hidden && field_sample(ll, depth, k, value)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
       vec4 tf = transfer(v);
       float a = tf.a;

@@ -108,7 +108,7 @@ Renderer::~Renderer() {
   for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
     if (p) glDeleteProgram(p);
-  GLuint tex[] = {volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -154,6 +154,30 @@ std::array<float, 2> volume_scale(const Variable& v) {
 }
 }  // namespace
 
+// Per macrocell (kMacro x kMacro texels of one layer k, the cells a sample between layers k
+// and k + 1 interpolates from: texels kMacro M .. kMacro M + kMacro in x and y, layers k and
+// k + 1) the range of the normalized values it can produce: the valid texels' min and max, and
+// 0 too where trilinear reads missing texels as the minimum. Empty (min > max) without water.
+std::vector<std::array<float, 2>> macrocell_ranges(const std::vector<std::uint16_t>& rg, int nx, int ny, int nz, bool trilinear) {
+  const int mx = (nx + kMacro - 1) / kMacro, my = (ny + kMacro - 1) / kMacro;
+  std::vector<std::array<float, 2>> out(static_cast<std::size_t>(mx) * my * nz, {2.0f, -1.0f});
+  for (int k = 0; k < nz; ++k)
+    for (int M = 0; M < my; ++M)
+      for (int N = 0; N < mx; ++N) {
+        std::array<float, 2>& r = out[(static_cast<std::size_t>(k) * my + M) * mx + N];
+        for (int kk = k; kk <= std::min(k + 1, nz - 1); ++kk)
+          for (int j = M * kMacro; j <= std::min(ny - 1, M * kMacro + kMacro); ++j)
+            for (int i = N * kMacro; i <= std::min(nx - 1, N * kMacro + kMacro); ++i) {
+              const std::size_t at = 2 * ((static_cast<std::size_t>(kk) * ny + j) * nx + i);
+              float v = rg[at + 1] ? rg[at] / 65535.0f : 0.0f;
+              if (!rg[at + 1] && !trilinear) continue;
+              r[0] = std::min(r[0], v);
+              r[1] = std::max(r[1], v);
+            }
+      }
+  return out;
+}
+
 // The coarsest level the volume needs: 1 (every cell) unless a side exceeds the largest 3D
 // texture (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then f x f blocks, f the
 // smallest factor that fits. The block's centre is the mean of its cells' centres.
@@ -171,9 +195,11 @@ VolumeGrid volume_grid(const Scene& scene, int max_side) {
 
 void Renderer::reload_volume() {
   const int nz = static_cast<int>(scene_.depths_m.size());
-  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
-                      volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size()).data());
+  const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
+  macro_ranges_ = macrocell_ranges(rg, grid_.lon.size(), grid_.lat.size(), nz, options_.interp == Interp::trilinear);
+  occupancy_key_.clear();
   check_gl("uploading a time step");
 }
 
@@ -205,6 +231,8 @@ void Renderer::upload_volume() {
   volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(v);
+  macro_ranges_ = macrocell_ranges(rg, nx, ny, nz, options_.interp == Interp::trilinear);
+  occupancy_key_.clear();
   check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 
@@ -254,6 +282,51 @@ void Renderer::update_transfer_table() {
     table[4 * i + 3] = static_cast<float>(opacity_at(tf, v));
   }
   glTextureSubImage1D(transfer_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, table.data());
+}
+
+// The macrocells the transfer function hides: 1 where the largest opacity over the values a
+// macrocell can produce is above zero, else 0 (the ray caster steps over those). The values are
+// mapped to V through the colour range as the ray caster maps them (texture range first).
+void Renderer::update_occupancy() {
+  const Variable& var = variable();
+  const ColourRange range = colour_range(var, options_);
+  const std::vector<Interval> tf = opacity();
+  // While tweening the next step's values count too: nothing is hidden then.
+  const bool tween = volume_next_tex_ != 0;
+  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1], tween ? 1.0 : 0.0};
+  for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
+  if (key == occupancy_key_) return;
+  occupancy_key_ = key;
+  const int mx = (grid_.lon.size() + kMacro - 1) / kMacro, my = (grid_.lat.size() + kMacro - 1) / kMacro;
+  const int nz = static_cast<int>(scene_.depths_m.size());
+  std::vector<std::uint8_t> occ(macro_ranges_.size());
+  long hidden = 0;
+  for (std::size_t m = 0; m < occ.size(); ++m) {
+    const auto [lo, hi] = macro_ranges_[m];
+    if (tween) {
+      occ[m] = 255;
+      continue;
+    }
+    if (lo > hi) {
+      ++hidden;
+      continue;
+    }
+    auto to_v = [&](double n) {
+      return std::clamp((volume_scale_[0] + n * volume_scale_[1] - range.min) / (range.max - range.min), 0.0, 1.0);
+    };
+    // Widened by half a transfer-table step: a V the table rounds into a visible texel counts.
+    const double half = 0.5 / (kTransferSize - 1), a = to_v(lo) - half, b = to_v(hi) + half;
+    bool visible = false;
+    for (const Interval& i : tf) visible = visible || (i.alpha > 0 && i.to >= a && i.from <= b);
+    occ[m] = visible ? 255 : 0;
+    hidden += !visible;
+  }
+  hidden_macrocells_ = occ.empty() ? 0.0 : static_cast<double>(hidden) / occ.size();
+
+  if (!occupancy_tex_) occupancy_tex_ = make_texture(GL_TEXTURE_3D, GL_R8, mx, my, nz, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of mx bytes
+  glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RED, GL_UNSIGNED_BYTE, occ.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 
 void Renderer::free_mesh(MeshBuffers& m) {
@@ -381,6 +454,17 @@ Renderer::MeshBuffers Renderer::terrain_mesh() const {
   return upload_mesh(v, idx);
 }
 
+// Whether the ray caster steps over hidden macrocells (SKIP): where the transfer function is
+// zero somewhere on [0, 1] (the default, faint everywhere, hides only dry macrocells, which rays
+// pass cheaply, and the skipping code costs the default 18% on llvmpipe), never while tweening.
+bool Renderer::skips() const {
+  if (options_.tween > 0) return false;
+  const std::vector<Interval> tf = opacity();
+  for (int i = 0; i < 1024; ++i)
+    if (opacity_at(tf, i / 1023.0) == 0.0) return true;
+  return false;
+}
+
 // Feature defines as NAME VALUE (shaders/defines.glsl): the enums' values are the shaders' constants.
 void Renderer::build_programs() {
   auto define = [](const char* name, int value) { return std::string(name) + " " + std::to_string(value); };
@@ -388,7 +472,7 @@ void Renderer::build_programs() {
                                             define("INTERP", static_cast<int>(options_.interp)),
                                             define("OPACITY_CORRECTION", options_.opacity_correction),
                                             define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value()),
-                                            define("TWEEN", options_.tween > 0)};
+                                            define("TWEEN", options_.tween > 0), define("SKIP", skips())};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;
@@ -541,6 +625,10 @@ void Renderer::draw_volume(int width, int height) {
                     volume_next_tex_ ? volume_next_tex_ : volume_tex_};
   glBindTextures(0, 9, units);
   update_transfer_table();
+  if (skips()) {
+    update_occupancy();
+    glBindTextureUnit(9, occupancy_tex_);
+  }
   set_volume_uniforms(width, height);
   glUseProgram(raycast_prog_);
   glBindVertexArray(empty_vao_);
@@ -553,6 +641,8 @@ void Renderer::set_volume_uniforms(int width, int height) {
   const double K = options_.exaggeration;
   const Variable& var = variable();
   set1f(p, u.tween, volume_next_tex_ ? tween_u_ : 0.0);
+  set1i(p, u.macro, kMacro);
+  set1i(p, u.macro, kMacro);
   const std::array<float, 2> next = volume_next_tex_ ? volume_next_scale_ : volume_scale_;
   glProgramUniform4f(p, u.volumeScale, volume_scale_[0], volume_scale_[1], next[0], next[1]);
   set3d(p, u.eyeEarth, frame_.eye);

@@ -31,6 +31,9 @@ struct FrameStats {
   double depth_naive_float_max_error_m = 0;  // the same samples through length(vec3) - R in float
 };
 
+// Macrocell side in volume texels: the unit of transfer-function skipping (u_macro).
+inline constexpr int kMacro = 8;
+
 // The grid the volume texture holds: the scene's cells, or lod x lod blocks of them where the
 // scene exceeds the largest 3D texture.
 struct VolumeGrid {
@@ -88,6 +91,8 @@ class Renderer {
   void draw_volume(int width, int height);
   void set_volume_uniforms(int width, int height);
   void update_transfer_table();
+  void update_occupancy();
+  bool skips() const;
 
   const Scene& scene_;
   RenderOptions options_;
@@ -100,6 +105,10 @@ class Renderer {
   std::string built_defines_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
   VolumeGrid grid_;          // what volume_tex_ holds
+  std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell
+  std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
+  unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
+  double hidden_macrocells_ = 0;                    // their share
   double volume_bytes_ = 0;  // its size
   std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;

@@ -43,6 +43,7 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   depths = at("u_depths");
   tween = at("u_tween");
   volumeScale = at("u_volumeScale");
+  macro = at("u_macro");
 }
 
 }  // namespace ocast::render
