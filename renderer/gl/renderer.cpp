@@ -152,8 +152,6 @@ std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g,
 std::array<float, 2> volume_scale(const Variable& v) {
   return {static_cast<float>(v.tex_min), static_cast<float>(v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0)};
 }
-}  // namespace
-
 // Per macrocell (kMacro x kMacro texels of one layer k, the cells a sample between layers k
 // and k + 1 interpolates from: texels kMacro M .. kMacro M + kMacro in x and y, layers k and
 // k + 1) the range of the normalized values it can produce: the valid texels' min and max, and
@@ -177,6 +175,8 @@ std::vector<std::array<float, 2>> macrocell_ranges(const std::vector<std::uint16
       }
   return out;
 }
+
+}  // namespace
 
 // The coarsest level the volume needs: 1 (every cell) unless a side exceeds the largest 3D
 // texture (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then f x f blocks, f the
@@ -286,31 +286,22 @@ void Renderer::update_transfer_table() {
 
 // The macrocells the transfer function hides: 1 where the largest opacity over the values a
 // macrocell can produce is above zero, else 0 (the ray caster steps over those). The values are
-// mapped to V through the colour range as the ray caster maps them (texture range first).
+// mapped to V through the colour range as the ray caster maps them (texture range first). Only
+// for the SKIP program, which is never built while tweening (the next step's values differ).
 void Renderer::update_occupancy() {
   const Variable& var = variable();
   const ColourRange range = colour_range(var, options_);
   const std::vector<Interval> tf = opacity();
-  // While tweening the next step's values count too: nothing is hidden then.
-  const bool tween = volume_next_tex_ != 0;
-  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1], tween ? 1.0 : 0.0};
+  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1]};
   for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
   if (key == occupancy_key_) return;
   occupancy_key_ = key;
   const int mx = (grid_.lon.size() + kMacro - 1) / kMacro, my = (grid_.lat.size() + kMacro - 1) / kMacro;
   const int nz = static_cast<int>(scene_.depths_m.size());
   std::vector<std::uint8_t> occ(macro_ranges_.size());
-  long hidden = 0;
   for (std::size_t m = 0; m < occ.size(); ++m) {
     const auto [lo, hi] = macro_ranges_[m];
-    if (tween) {
-      occ[m] = 255;
-      continue;
-    }
-    if (lo > hi) {
-      ++hidden;
-      continue;
-    }
+    if (lo > hi) continue;  // no water
     auto to_v = [&](double n) {
       return std::clamp((volume_scale_[0] + n * volume_scale_[1] - range.min) / (range.max - range.min), 0.0, 1.0);
     };
@@ -319,10 +310,7 @@ void Renderer::update_occupancy() {
     bool visible = false;
     for (const Interval& i : tf) visible = visible || (i.alpha > 0 && i.to >= a && i.from <= b);
     occ[m] = visible ? 255 : 0;
-    hidden += !visible;
   }
-  hidden_macrocells_ = occ.empty() ? 0.0 : static_cast<double>(hidden) / occ.size();
-
   if (!occupancy_tex_) occupancy_tex_ = make_texture(GL_TEXTURE_3D, GL_R8, mx, my, nz, GL_NEAREST);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of mx bytes
   glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RED, GL_UNSIGNED_BYTE, occ.data());

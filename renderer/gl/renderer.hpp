@@ -108,7 +108,6 @@ class Renderer {
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
-  double hidden_macrocells_ = 0;                    // their share
   double volume_bytes_ = 0;  // its size
   std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;

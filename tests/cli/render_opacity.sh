@@ -19,3 +19,20 @@ for cam in 113.15,13.15,900,20,40 113.15,13.15,700,0,0; do
   done
   [ "$(json_get u_2_on.json 'd["volume_pixels"]')" -gt 10000 ] || fail "the field should cover the view"
 done
+# Transfer-function skipping: a transfer function with zeros (the SKIP program steps over the
+# macrocells it hides) draws the same picture as one with 1e-9 in place of every zero (no zero:
+# the plain program samples everything), with fewer samples per ray. A jump past a visible cell
+# would show here (jumps bounded across the cells only, not down to the layer bounds: rmse 10.6).
+H="$OCAST_WORK/render_scenes/hycom/scene.json"
+ocast-render "$H" --width 320 --height 180 --no-legend --opacity "0.4-0.7:0.4,0.95-1:1" --stats-json skip.json --out skip.png
+ocast-render "$H" --width 320 --height 180 --no-legend --opacity "0-0.4:0.000000001,0.4-0.7:0.4,0.7-0.95:0.000000001,0.95-1:1" \
+  --stats-json noskip.json --out noskip.png
+d=$(ocast-test-imgdiff skip.png noskip.png 16)
+echo "skipping against sampling everything: $d"
+[ "$(echo "$d" | json_get /dev/stdin 'int(d["rmse"] < 1.0 and d["pixels_over"] == 0)')" = 1 ] || fail "skipping changes the picture: $d"
+python3 - <<'PY'
+import json
+a, b = (json.load(open(f))["samples_per_ray"]["mean"] for f in ("skip.json", "noskip.json"))
+assert a < 0.95 * b, (a, b)
+print(f"samples per ray: {a:.2f} skipping, {b:.2f} without")
+PY
