@@ -70,6 +70,30 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
   // counts, so that the ray is not sent on to the far root through the layers beyond.
   return lo > after - 1.0 ? lo : (hi > after - 1.0 ? hi : 3e38);
 }
+
+// Where the transfer function hides the macrocell holding the sample (hidden true), the length
+// of the jump to where the ray leaves it: across the cells from the rates of lon and lat along
+// the ray (98% of the way), down or up to the layer interval's bounds exactly, since the depth
+// along the ray is not linear (over a macrocell the Earth's curve moves it by more than the
+// thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
+// samples inside it. 0 where not hidden.
+float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, float hEntry, float b,
+                float rEntry, out bool hidden) {
+  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
+  ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
+  hidden = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy))) && texelFetch(u_occupancy, mc, 0).r == 0.0;
+  if (!hidden) return 0.0;
+  float rxy2 = dot(positionEarth.xy, positionEarth.xy);
+  vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
+                  (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
+  vec2 rate = dll * kDegrees / u_gridAxes.yw;  // cells per render metre
+  vec2 lo = vec2(mc.xy * u_macro), hi = vec2((mc.xy + 1) * u_macro);
+  vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+  float R = float(u_earthRadius);
+  float sz = next_s_at_depth(u_depths[k], s, hEntry, b, rEntry, R);
+  if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(u_depths[k + 1], s, hEntry, b, rEntry, R));
+  return min(0.98 * min(t.x, t.y), sz - s);
+}
 #endif
 
 void main() {
@@ -146,26 +170,7 @@ void main() {
     // the ray leaves it (never less than the normal step).
     bool hidden = false;
 #if SKIP
-    if (depth >= 0.0) {
-      vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
-      ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
-      // Outside the cells nothing is hidden: a macrocell's bounds hold only the samples inside it.
-      hidden = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy))) && texelFetch(u_occupancy, mc, 0).r == 0.0;
-      if (hidden) {
-        // Across the cells: the rates of lon and lat along the ray here, in cells per render metre.
-        float rxy2 = dot(positionEarth.xy, positionEarth.xy);
-        vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
-                        (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
-        vec2 rate = dll * kDegrees / u_gridAxes.yw;
-        vec2 lo = vec2(mc.xy * u_macro), hi = vec2((mc.xy + 1) * u_macro);
-        vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
-        // Down to the layer interval's bounds: exactly, since the depth along the ray is not
-        // linear (over a macrocell the Earth's curve moves it by more than the thinnest layers).
-        float sz = next_s_at_depth(u_depths[k], s, hEntry, bf, rEntry, float(u_earthRadius));
-        if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(u_depths[k + 1], s, hEntry, bf, rEntry, float(u_earthRadius)));
-        ds = max(ds, min(0.98 * min(t.x, t.y), sz - s));
-      }
-    }
+    if (depth >= 0.0) ds = max(ds, skip_jump(positionEarth, r, dir, ll, k, s, hEntry, bf, rEntry, hidden));
 #endif
     float segment = min(ds, sEnd - s);
 
