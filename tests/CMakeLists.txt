@@ -71,6 +71,10 @@ foreach(t render_golden render_land render_opacity render_grazing render_precisi
   ocast_cli_test(${t} FIXTURES_REQUIRED render)
 endforeach()
 ocast_cli_test(shaders)
+# glslangValidator and the GL driver compile and link the 147 programs; the only instrumented
+# binary is ocast-shader-source printing strings, so the asan preset skips it (label plain-only:
+# about 70 s there).
+set_tests_properties(cli.shaders PROPERTIES LABELS plain-only)
 ocast_cli_test(seasonal_example)
 # The seasonal-cycle workflow on a real single-node Slurm (daemons started and stopped by the
 # script; root needed). Plain build only: the asan test preset excludes the label.
