@@ -106,22 +106,23 @@ print(f"ok: GSHHG crude: {land['closed_lines']} closed rings, {land['joined_line
       f"{land['edge_closed_lines']} closed along the edge; sea {fg:.0f} km2 against Natural Earth 50m {fn:.0f} km2")
 PY
 
-# A volume wider than the GL's largest 3D texture: the limit and the sizes are named.
+# A volume wider than the GL's largest 3D texture (llvmpipe: 2048) draws as blocks of f x f cells,
+# f the smallest factor that fits, and says so in one line naming the sizes; --max-texture
+# lowers the limit on any GL.
 ocast-pack "$OCAST_ETOPO5" --var ROSE --region 0,0,180,1 --out wide.png
 ocast-synth --kind probe --out probe.nc
 ocast-depthid probe.nc --depth-max 0 --out d0.png
 ocast-manifest wide.png.json d0.png.json --out wide.json
-rc=0
-ocast-render wide.json --proxy shell --width 64 --height 36 --out wide_render.png --stats-json wide_stats.json 2> err.txt || rc=$?
-if [ "$rc" -eq 0 ]; then
-  # A GL whose 3D textures take 2161 texels a side (NVIDIA: 16384) draws it.
-  ! grep -q llvmpipe wide_stats.json || fail "llvmpipe (largest 3D texture 2048) drew a $(json_get wide.png.json 'd["grid"]["lon"]["count"]')-wide volume"
-else
-  [ "$rc" -eq 10 ] || fail "exit $rc, expected 10: $(cat err.txt)"
-  nx=$(json_get wide.png.json 'd["grid"]["lon"]["count"]')
-  grep -q "($nx x 13 x 1 texels) exceeds this GL's largest texture side (GL_MAX_3D_TEXTURE_SIZE = 2048)" err.txt ||
-    fail "the message does not name the limit: $(cat err.txt)"
-  [ "$(wc -l < err.txt)" -eq 1 ] || fail "more than one line: $(cat err.txt)"
-  [ ! -e wide_render.png ] || fail "left wide_render.png"
-  echo "ok: $(cat err.txt)"
+nx=$(json_get wide.png.json 'd["grid"]["lon"]["count"]')
+ocast-render wide.json --proxy shell --width 64 --height 36 --out wide_render.png --stats-json wide_stats.json 2> err.txt ||
+  fail "the $nx-wide volume did not render: $(cat err.txt)"
+lod=$(json_get wide_stats.json 'd["volume_texture"]["lod"]')
+if grep -q llvmpipe wide_stats.json; then [ "$lod" -eq 2 ] || fail "llvmpipe (largest 3D texture 2048): level $lod for $nx cells, expected 2"; fi
+if [ "$lod" -gt 1 ]; then
+  grep -q "the volume's $nx x 13 cells exceed the largest 3D texture side" err.txt || fail "no level-of-detail line: $(cat err.txt)"
 fi
+ocast-render wide.json --proxy shell --width 64 --height 36 --max-texture 1000 --out wide3.png --stats-json wide3.json 2> err3.txt
+grep -q "the volume's $nx x 13 cells exceed the largest 3D texture side (1000): drawn as 720 x 5 blocks of 3 x 3" err3.txt ||
+  fail "--max-texture 1000: $(cat err3.txt)"
+[ "$(json_get wide3.json 'd["volume_texture"]["size"]')" = "[720, 5, 1]" ] || fail "texture size: $(json_get wide3.json 'd["volume_texture"]')"
+echo "ok: $nx x 13 cells drawn at level $lod here; $(cat err3.txt)"
