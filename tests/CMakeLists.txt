@@ -33,6 +33,7 @@ function(ocast_cli_test name)
 endfunction()
 
 ocast_cli_test(synth FIXTURES_SETUP synth)
+ocast_cli_test(proxy_globe)
 foreach(t pack_roundtrip levitus_roundtrip depthid dem stats manifest determinism help proxy faults inputs time_series roms_native)
   ocast_cli_test(${t} FIXTURES_REQUIRED synth)
 endforeach()

@@ -95,20 +95,21 @@ echo "ok: closed LineStrings as land rings, open line warned, zero-area islet dr
 # A coast cut by the region's edge, as gmt coast -R -M -W writes it: a peninsula from the west
 # edge (land on the line's left, in two pieces that continue one another) and a cape in the
 # north-east corner give the mesh of the same land as polygons; written land-on-the-right in a
-# file whose closed rings run clockwise, the same again.
+# file whose closed rings run clockwise, with --land-side right, the same again.
 peninsula_a='[[105,7],[108,7]]' peninsula_b='[[108,7],[108,9],[105,9]]' cape='[[112,15],[112,13],[115,13]]'
 fc "$(ft "{\"type\":\"LineString\",\"coordinates\":$peninsula_a}"),$(ft "{\"type\":\"LineString\",\"coordinates\":$peninsula_b}"),$(ft "{\"type\":\"LineString\",\"coordinates\":$cape}")" > edge_lines.geojson
 fc "$(ft '{"type":"Polygon","coordinates":[[[105,7],[108,7],[108,9],[105,9],[105,7]]]}'),$(ft '{"type":"Polygon","coordinates":[[[112,13],[115,13],[115,15],[112,15],[112,13]]]}')" > edge_poly.geojson
 fc "$(ft '{"type":"LineString","coordinates":[[105,9],[108,9],[108,7],[105,7]]}'),$(ft '{"type":"LineString","coordinates":[[115,13],[112,13],[112,15]]}'),$(ft '{"type":"LineString","coordinates":[[110,10],[110,11],[111,11],[110,10]]}')" > edge_cw.geojson
 fc "$(ft '{"type":"Polygon","coordinates":[[[105,7],[108,7],[108,9],[105,9],[105,7]]]}'),$(ft '{"type":"Polygon","coordinates":[[[112,13],[115,13],[115,15],[112,15],[112,13]]]}'),$(ft '{"type":"Polygon","coordinates":[[[110,10],[111,11],[110,11],[110,10]]]}')" > edge_cw_poly.geojson
 for f in edge_lines edge_poly edge_cw edge_cw_poly; do
-  ocast-proxy --land $f.geojson --region 105,5,115,15 --depth-max 100 --out $f.ply 2>$f.err || fail "$f: $(cat $f.err)"
+  side=left; [ $f = edge_cw ] && side=right
+  ocast-proxy --land $f.geojson --region 105,5,115,15 --depth-max 100 --land-side $side --out $f.ply 2>$f.err || fail "$f: $(cat $f.err)"
 done
 cmp -s edge_lines.ply edge_poly.ply || fail "lines cut at the region's edge do not give the polygons' mesh: $(json_get edge_lines.ply.json 'd["land"]')"
 cmp -s edge_cw.ply edge_cw_poly.ply || fail "land-on-the-right lines do not give the polygons' mesh: $(json_get edge_cw.ply.json 'd["land"]')"
 [ "$(json_get edge_lines.ply.json '(d["land"]["joined_lines"], d["land"]["edge_closed_lines"], d["land"]["open_lines"]["count"])')" = "(2, 2, 0)" ] \
   || fail "edge lines: $(json_get edge_lines.ply.json 'd["land"]')"
-echo "ok: coast pieces joined and closed along the region's edge, land on the left (or right, as the file's rings run)"
+echo "ok: coast pieces joined and closed along the region's edge, land on the left (or right, with --land-side right)"
 # glTF 2.0 binary when the name says .glb: the official validator finds no error or warning, and
 # its positions taken back to the Earth (through extras.ocast.enu_to_ecef) are the PLY's
 # vertices within float32 rounding; other extensions are refused, and a scene takes only PLY.

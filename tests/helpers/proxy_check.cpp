@@ -150,10 +150,22 @@ Mesh check_mesh(const Proxy& p) {
   return mesh;
 }
 
+// Edges run the short way round: a ring with an edge longer than 180 degrees of longitude
+// (TopoJSON's stitched crossings of 180) gets each vertex's longitude nearest its predecessor's.
+// (The test regions have no ring round a pole, which would not close this way.)
+void short_way_round(OGRPolygon& p) {
+  for (int r = -1; r < p.getNumInteriorRings(); ++r) {
+    OGRLinearRing* lr = r < 0 ? p.getExteriorRing() : p.getInteriorRing(r);
+    for (int k = 1; k < lr->getNumPoints(); ++k)
+      lr->setPoint(k, lr->getX(k) - 360 * std::round((lr->getX(k) - lr->getX(k - 1)) / 360), lr->getY(k));
+  }
+}
+
 // Adds polygon p of the source, shifted by whole turns into the region, repaired and clipped.
 void add_clipped(const OGRGeometry* p, const OGRPolygon& region, const Proxy& px, OGRMultiPolygon& parts) {
   for (double shift : {-360.0, 0.0, 360.0}) {
     std::unique_ptr<OGRGeometry> q(p->clone());
+    short_way_round(*q->toPolygon());
     OGREnvelope env;
     q->getEnvelope(&env);
     if (env.MaxX + shift < px.W || env.MinX + shift > px.E || env.MaxY < px.S || env.MinY > px.N) continue;

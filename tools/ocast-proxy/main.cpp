@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
                  "Simplify the coast to this many degrees, keeping each polygon's topology (default: a quarter of the pack's "
                  "cell, else of the DEM's pixel, else 0; 0 keeps every vertex)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--land-side", o.land_side,
+                 "Which side of open coastlines the land lies on: left (GSHHG, gmt coast -M -W, OpenStreetMap) or right")
+      ->check(CLI::IsMember({"left", "right"}));
   ocast::add_memory_limit(app, o.memory_limit);
   return ocast::cli_main(app, argc, argv, [&] {
     o.region = *region;

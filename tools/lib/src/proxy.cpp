@@ -207,12 +207,13 @@ struct Land {
   std::vector<EPolygonWithHoles> pieces;  // joined at once: one aggregated sweep, not one per polygon
   std::vector<std::unique_ptr<OGRGeometry>> parts;  // clipped, valid, in the frame (for the checks)
   std::size_t features = 0, polygons = 0, repaired = 0, usable = 0;
+  std::size_t antimeridian_rings = 0;     // rings unwrapped across the antimeridian (unwrap_ring)
   std::vector<std::string> dropped;       // zero-area polygons near the region, by name
   std::size_t closed_lines = 0;           // closed LineStrings used as rings
   std::vector<std::string> open_lines;    // open LineStrings skipped, by name
   std::size_t edge_closed_lines = 0;      // open LineStrings closed along the region's edge
   std::size_t joined_lines = 0;           // open LineStrings joined end to start into longer ones
-  std::size_t rings_ccw = 0, rings_cw = 0;  // orientation of the closed LineStrings
+  bool land_right = false;                // open lines: land on their right (--land-side right)
   std::vector<std::pair<std::unique_ptr<OGRLineString>, std::string>> pending;  // open ones, to close
   double open_lines_area_deg2 = 0;        // the land they would bound in the region, closed
   double simplify = 0;                    // Douglas-Peucker tolerance (degrees), 0: none
@@ -254,6 +255,67 @@ std::unique_ptr<OGRGeometry> shifted(const OGRGeometry& g, double shift) {
   return c;
 }
 
+// Lines and rings across the antimeridian. A line whose consecutive vertices lie more than 180
+// degrees of longitude apart crosses it the short way (TopoJSON stitches Natural Earth's cuts at
+// 180: world-atlas's Wrangel Island and Chukotka; GMT writes GSHHG at -180..180). Read as a plane
+// polygon, that edge runs the long way round and the ring becomes a band of false land (or sea)
+// round the whole globe at its latitudes. Such lines are unwrapped to continuous longitudes (the
+// region's 360-degree shifts then place them); a ring that then goes once round a pole is closed
+// along the pole. Edges along a pole (Antarctica's -180..180 at -90) are kept as they are.
+
+// Whole turns of 360 degrees to add after vertex a so that the edge to vertex b runs the short way.
+double turns_between(const OGRLineString& l, int a, int b) {
+  const double d = l.getX(b) - l.getX(a);
+  const bool pole_edge = std::fabs(l.getY(a)) == 90 && l.getY(a) == l.getY(b);
+  return std::fabs(d) > 180 && !pole_edge ? -std::round(d / 360) : 0.0;
+}
+
+// Continuous longitudes along the line (each vertex its stored longitude plus whole turns, so a
+// closed line stays exactly closed unless it goes round a pole). Returns whether it changed.
+bool unwrap_line(OGRLineString& line) {
+  const OGRLineString stored(line);
+  double turns = 0;
+  bool changed = false;
+  for (int k = 1; k < stored.getNumPoints(); ++k) {
+    const double t = turns_between(stored, k - 1, k);
+    changed |= t != 0;
+    turns += t;
+    if (turns != 0) line.setPoint(k, stored.getX(k) + 360 * turns, stored.getY(k));
+  }
+  return changed;
+}
+
+// An unwrapped line whose ends meet (at most whole turns apart) closed as a ring: directly, or
+// along the pole when it went once round it.
+void close_unwrapped(OGRLinearRing& ring) {
+  const int n = ring.getNumPoints();
+  const double turns = std::round((ring.getX(n - 1) - ring.getX(0)) / 360);
+  ring.setPoint(n - 1, ring.getX(0) + 360 * turns, ring.getY(0));
+  if (turns != 0) {
+    const double pole = ring.getY(0) > 0 ? 90 : -90;
+    ring.addPoint(ring.getX(n - 1), pole);
+    ring.addPoint(ring.getX(0), pole);
+    ring.addPoint(ring.getX(0), ring.getY(0));
+  }
+}
+
+// A closed ring unwrapped: its vertices from the first crossing on, closed as above.
+bool unwrap_ring(OGRLinearRing& ring) {
+  const int n = ring.getNumPoints();
+  int first = 1;
+  while (first < n && turns_between(ring, first - 1, first) == 0) ++first;
+  if (n < 4 || first == n) return false;
+  OGRLinearRing out;
+  for (int k = 0; k < n; ++k) {  // the n - 1 distinct vertices, from the first crossing, and it again
+    const int i = (first - 1 + k) % (n - 1) + 1;
+    out.addPoint(ring.getX(i == n - 1 ? 0 : i), ring.getY(i == n - 1 ? 0 : i));
+  }
+  unwrap_line(out);
+  close_unwrapped(out);
+  ring = out;
+  return true;
+}
+
 // Longitude shifts (-360, 0, 360) under which the envelope env meets the frame's.
 std::vector<double> frame_shifts(const OGREnvelope& env, const OGRPolygon& frame) {
   OGREnvelope f;
@@ -264,9 +326,12 @@ std::vector<double> frame_shifts(const OGREnvelope& env, const OGRPolygon& frame
   return out;
 }
 
-void add_polygon(Land& land, const OGRPolygon& poly, const OGRPolygon& frame, const std::string& what) {
+void add_polygon(Land& land, const OGRPolygon& given, const OGRPolygon& frame, const std::string& what) {
+  if (!given.getExteriorRing() || given.getExteriorRing()->getNumPoints() == 0) return;
+  OGRPolygon poly(given);
+  for (int r = -1; r < poly.getNumInteriorRings(); ++r)
+    if (unwrap_ring(*(r < 0 ? poly.getExteriorRing() : poly.getInteriorRing(r)))) ++land.antimeridian_rings;
   const OGRLinearRing* ext = poly.getExteriorRing();
-  if (!ext || ext->getNumPoints() == 0) return;
   OGREnvelope env;
   poly.getEnvelope(&env);
   const std::vector<double> shifts = frame_shifts(env, frame);
@@ -376,7 +441,6 @@ void add_line_rings(Land& land, const std::vector<const OGRLineString*>& lines, 
       OGRPolygon poly;
       OGRLinearRing ring;
       ring.addSubLineString(line);
-      (ring.isClockwise() ? land.rings_cw : land.rings_ccw)++;
       poly.addRing(&ring);
       add_polygon(land, poly, frame, name);
     } else if (line->getNumPoints() > 1) {
@@ -389,10 +453,13 @@ void add_line_rings(Land& land, const std::vector<const OGRLineString*>& lines, 
 // end to start, direction kept; a chain that comes back to its start is a land ring.
 void join_open_lines(Land& land, const OGRPolygon& frame) {
   using Key = std::pair<long long, long long>;
-  auto key = [](const OGRLineString& l, bool end) {
+  auto key = [](const OGRLineString& l, bool end) {  // the longitude taken modulo 360
     const int k = end ? l.getNumPoints() - 1 : 0;
-    return Key{std::llround(l.getX(k) * 1e6), std::llround(l.getY(k) * 1e6)};
+    const long long x = std::llround(std::remainder(l.getX(k), 360.0) * 1e6);
+    return Key{x == -180000000 ? 180000000 : x, std::llround(l.getY(k) * 1e6)};
   };
+  for (auto& [line, name] : land.pending)
+    if (unwrap_line(*line)) ++land.antimeridian_rings;
   const std::size_t n = land.pending.size();
   std::multimap<Key, std::size_t> by_start, by_end;
   for (std::size_t i = 0; i < n; ++i) {
@@ -413,10 +480,22 @@ void join_open_lines(Land& land, const OGRPolygon& frame) {
     for (std::size_t j; (j = take(by_start, key(*land.pending[chain.back()].first, true))) != n;) used[j] = true, chain.push_back(j);
     for (std::size_t j; (j = take(by_end, key(*land.pending[chain.front()].first, false))) != n;) used[j] = true, chain.push_front(j);
     auto line = std::make_unique<OGRLineString>();
-    for (std::size_t j : chain) line->addSubLineString(land.pending[j].first.get(), line->getNumPoints() ? 1 : 0);
+    for (std::size_t j : chain) {  // each piece shifted by whole turns to continue the last
+      OGRLineString* piece = land.pending[j].first.get();
+      if (line->getNumPoints()) {
+        const double turns = std::round((line->getX(line->getNumPoints() - 1) - piece->getX(0)) / 360);
+        if (turns != 0)
+          for (int k = 0; k < piece->getNumPoints(); ++k) piece->setPoint(k, piece->getX(k) + 360 * turns, piece->getY(k));
+      }
+      line->addSubLineString(piece, line->getNumPoints() ? 1 : 0);
+    }
     std::string name = land.pending[chain.front()].second + (chain.size() > 1 ? " and " + std::to_string(chain.size() - 1) + " joined to it" : "");
     if (chain.size() > 1 && key(*line, false) == key(*line, true)) {
-      line->setPoint(line->getNumPoints() - 1, line->getX(0), line->getY(0));
+      OGRLinearRing ring;
+      ring.addSubLineString(line.get());
+      close_unwrapped(ring);
+      line = std::make_unique<OGRLineString>();
+      line->addSubLineString(&ring);
       land.joined_lines += chain.size();
       std::vector<const OGRLineString*> one{line.get()};
       add_line_rings(land, one, name, frame);
@@ -431,7 +510,9 @@ void join_open_lines(Land& land, const OGRPolygon& frame) {
 // Open coastlines that GMT (gmt coast -M -W) or a clipping tool cut at the region's edge: a line
 // whose two ends lie on the edge is joined, along the edge, to the next such line, as osmcoastline
 // assembles OpenStreetMap's coastline. Land lies left of the lines (GSHHG's and OSM's
-// convention), or right when the file's closed rings mostly run clockwise. Lines with an end
+// convention, at every GSHHG level: a lake's shore runs clockwise, water on its right), or right
+// with --land-side right. (Guessing the side from the closed rings' orientation failed where
+// lakes outnumber islands: Alaska's shores gave the land as sea.) Lines with an end
 // inside the region stay open: counted, named, and the land they would bound measured.
 void close_along_edge(Land& land, const Region& rg, const OGRPolygon& frame) {
   const double x0 = rg.west, x1 = rg.east_unwrapped(), y0 = rg.south, y1 = rg.north;
@@ -453,9 +534,8 @@ void close_along_edge(Land& land, const Region& rg, const OGRPolygon& frame) {
   };
   join_open_lines(land, frame);
   std::vector<Piece> pieces;
-  const bool land_right = land.rings_cw > land.rings_ccw;
   for (auto& [line, name] : land.pending) {
-    if (land_right) line->reversePoints();
+    if (land.land_right) line->reversePoints();
     bool placed = false;
     for (double shift : {0.0, -360.0, 360.0}) {  // the line in the region's longitude frame
       const double ts = edge_t(line->getX(0) + shift, line->getY(0));
@@ -527,7 +607,7 @@ json first_names(const std::vector<std::string>& list) {
   return json(std::vector<std::string>(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(20, list.size()))));
 }
 
-Land load_land(const std::string& file, const Region& rg, const OGRPolygon& frame, double simplify_deg) {
+Land load_land(const std::string& file, const Region& rg, const OGRPolygon& frame, double simplify_deg, bool land_right) {
   GDALAllRegister();
   CPLSetErrorHandler(CPLQuietErrorHandler);
   if (!std::filesystem::exists(file)) throw Error(Exit::input, file + ": cannot open file (does it exist?)");
@@ -538,6 +618,7 @@ Land load_land(const std::string& file, const Region& rg, const OGRPolygon& fram
   }
   Land land;
   land.simplify = simplify_deg;
+  land.land_right = land_right;
   std::size_t polygon_features = 0;
   for (OGRLayer* layer : ds->GetLayers()) {
     layer->ResetReading();
@@ -964,7 +1045,7 @@ json run_proxy(const ProxyOptions& o) {
   std::ifstream(o.land, std::ios::binary).read(head.data(), static_cast<std::streamsize>(head.size()));
   const double per_byte = head.find("\"Topology\"") != std::string::npos ? kBytesPerTopoJsonByte : kBytesPerSourceByte;
   check_memory(per_byte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
-  Land land = load_land(o.land, rg, frame_polygon(b), simplify_deg);
+  Land land = load_land(o.land, rg, frame_polygon(b), simplify_deg, o.land_side == "right");
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
                    " (simplify more with --simplify DEG)");
@@ -1028,10 +1109,12 @@ json run_proxy(const ProxyOptions& o) {
        {{"features", land.features},
         {"polygons", land.polygons},
         {"repaired", land.repaired},
+        {"antimeridian_rings", land.antimeridian_rings},
         {"dropped_zero_area", land.dropped.size()},
         {"dropped_zero_area_names", first_names(land.dropped)},
         {"closed_lines", land.closed_lines},
         {"edge_closed_lines", land.edge_closed_lines},
+        {"land_side", o.land_side},
         {"joined_lines", land.joined_lines},
         {"simplify_deg", simplify_deg},
         {"vertices_in_region", land.vertices_in},

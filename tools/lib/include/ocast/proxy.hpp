@@ -20,6 +20,7 @@ struct ProxyOptions {
   // 0 keeps every vertex.
   std::optional<double> simplify_deg;
   std::size_t memory_limit = 0;  // bytes; 0: default_memory_limit()
+  std::string land_side = "left";  // open coastlines: the land's side ("left" as GSHHG and OSM, or "right")
 };
 json run_proxy(const ProxyOptions& o);
 
