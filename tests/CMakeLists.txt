@@ -71,6 +71,7 @@ set_tests_properties(cli.render_scenes PROPERTIES ENVIRONMENT "${OCAST_CLI_ENV}"
 foreach(t render_golden render_land render_opacity render_grazing render_precision render_errors render_window render_nonlinear render_figure reference_compare)
   ocast_cli_test(${t} FIXTURES_REQUIRED render)
 endforeach()
+ocast_cli_test(render_coast)
 ocast_cli_test(shaders)
 # glslangValidator and the GL driver compile and link the 147 programs; the only instrumented
 # binary is ocast-shader-source printing strings, so the asan preset skips it (label plain-only:

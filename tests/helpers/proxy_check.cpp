@@ -223,9 +223,9 @@ std::unique_ptr<Land> load_land(const char* file, const Proxy& px) {
 }
 
 // No top-triangle centroid on land farther than the tolerance plus the coast's simplification
-// (the descriptor's land.simplify_deg) from the coast.
+// and its margin (the descriptor's land.simplify_deg and coast_margin_deg) from the coast.
 void check_top_on_land(const Proxy& p, const Land& land) {
-  const double simplify = p.d["land"].value("simplify_deg", 0.0);
+  const double simplify = p.d["land"].value("simplify_deg", 0.0) + p.d["land"].value("coast_margin_deg", 0.0);
   const double tol_deg = p.d["tolerance_m"]["requested"].get<double>() / (p.R * kDeg) + simplify;
   std::size_t top = 0, inland = 0;
   double worst = 0;
@@ -244,7 +244,7 @@ void check_top_on_land(const Proxy& p, const Land& land) {
     inland += dist > tol_deg;
   }
   check(inland == 0, std::to_string(top) + " top centroids: " + std::to_string(inland) +
-                         " on land farther than the tolerance + simplification (" + std::to_string(tol_deg) +
+                         " on land farther than the tolerance + simplification + margin (" + std::to_string(tol_deg) +
                          " deg) from the coast (farthest on land: " + std::to_string(worst / tol_deg) + " of that)");
 }
 

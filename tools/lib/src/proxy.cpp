@@ -205,7 +205,7 @@ EPolygon to_cgal_ring(const OGRLinearRing& ring, bool want_ccw, const std::strin
 struct Land {
   EPolygonSet set;
   std::vector<EPolygonWithHoles> pieces;  // joined at once: one aggregated sweep, not one per polygon
-  std::vector<std::unique_ptr<OGRGeometry>> parts;  // clipped, valid, in the frame (for the checks)
+  std::vector<std::unique_ptr<OGRGeometry>> parts;  // the same pieces for GEOS (erode_land)
   std::size_t features = 0, polygons = 0, repaired = 0, usable = 0;
   std::size_t antimeridian_rings = 0;     // rings unwrapped across the antimeridian (unwrap_ring)
   std::vector<std::string> dropped;       // zero-area polygons near the region, by name
@@ -326,6 +326,34 @@ std::vector<double> frame_shifts(const OGREnvelope& env, const OGRPolygon& frame
   return out;
 }
 
+// The polygons of g (through multi-geometries and collections) as CGAL pieces of the land, and
+// as GEOS parts for erode_land; returns how many.
+std::size_t add_pieces(Land& land, const OGRGeometry& g, const std::string& what) {
+  std::vector<const OGRPolygon*> polys;
+  std::function<void(const OGRGeometry*)> collect = [&](const OGRGeometry* x) {
+    auto t = wkbFlatten(x->getGeometryType());
+    if (t == wkbPolygon) polys.push_back(x->toPolygon());
+    else if (t == wkbMultiPolygon || t == wkbGeometryCollection)
+      for (const OGRGeometry* c : *x->toGeometryCollection()) collect(c);
+  };
+  collect(&g);
+  std::size_t n = 0;
+  for (const OGRPolygon* p : polys) {
+    if (p->IsEmpty() || !p->getExteriorRing()) continue;  // clipping can leave empty parts
+    EPolygon outer = to_cgal_ring(*p->getExteriorRing(), true, what);
+    if (outer.is_empty()) continue;
+    std::vector<EPolygon> holes;
+    for (int r = 0; r < p->getNumInteriorRings(); ++r) {
+      EPolygon h = to_cgal_ring(*p->getInteriorRing(r), false, what);
+      if (!h.is_empty()) holes.push_back(h);
+    }
+    land.pieces.emplace_back(outer, holes.begin(), holes.end());
+    land.parts.emplace_back(p->clone());
+    ++n;
+  }
+  return n;
+}
+
 void add_polygon(Land& land, const OGRPolygon& given, const OGRPolygon& frame, const std::string& what) {
   if (!given.getExteriorRing() || given.getExteriorRing()->getNumPoints() == 0) return;
   OGRPolygon poly(given);
@@ -358,27 +386,7 @@ void add_polygon(Land& land, const OGRPolygon& given, const OGRPolygon& frame, c
     std::unique_ptr<OGRGeometry> clipped(g->Intersection(&frame));
     if (!clipped) throw Error(Exit::geometry, what + ": clipping to the region failed");
     clipped = simplify(land, std::move(clipped));
-    std::vector<const OGRPolygon*> polys;
-    std::function<void(const OGRGeometry*)> collect = [&](const OGRGeometry* x) {
-      auto t = wkbFlatten(x->getGeometryType());
-      if (t == wkbPolygon) polys.push_back(x->toPolygon());
-      else if (t == wkbMultiPolygon || t == wkbGeometryCollection)
-        for (const OGRGeometry* c : *x->toGeometryCollection()) collect(c);
-    };
-    collect(clipped.get());
-    for (const OGRPolygon* p : polys) {
-      if (p->IsEmpty() || !p->getExteriorRing()) continue;  // clipping can leave empty parts
-      EPolygon outer = to_cgal_ring(*p->getExteriorRing(), true, what);
-      if (outer.is_empty()) continue;
-      std::vector<EPolygon> holes;
-      for (int r = 0; r < p->getNumInteriorRings(); ++r) {
-        EPolygon h = to_cgal_ring(*p->getInteriorRing(r), false, what);
-        if (!h.is_empty()) holes.push_back(h);
-      }
-      land.pieces.emplace_back(outer, holes.begin(), holes.end());
-      land.parts.emplace_back(p->clone());
-      ++land.polygons;
-    }
+    land.polygons += add_pieces(land, *clipped, what);
   }
 }
 
@@ -595,6 +603,38 @@ void close_along_edge(Land& land, const Region& rg, const OGRPolygon& frame) {
   land.pending.clear();
 }
 
+// The land pulled back from the sea by margin degrees: the coast file and the DEM draw the coast
+// apart (Natural Earth 10m against ETOPO5 in Norway's fjords and on Svalbard), and where the
+// file says land but the DEM water with data, the renderer and ocast-reference draw water that
+// a proxy cut at the file's coast left out. Eroded, the footprint holds that water; on land the
+// seabed rule draws nothing, so the margin costs samples, not accuracy. GEOS buffers the union
+// of the pieces, with the world outside the frame counted as land so the frame's edge is kept.
+void erode_land(Land& land, const OGRPolygon& frame, double margin) {
+  if (margin <= 0 || land.parts.empty()) return;
+  OGREnvelope f;
+  frame.getEnvelope(&f);
+  const double m = 4 * margin;
+  OGRPolygon outside;  // a band round the frame, m wide
+  OGRLinearRing outer, inner;
+  for (auto [x, y] : {std::pair{f.MinX - m, f.MinY - m}, {f.MaxX + m, f.MinY - m}, {f.MaxX + m, f.MaxY + m}, {f.MinX - m, f.MaxY + m}}) outer.addPoint(x, y);
+  outer.closeRings();
+  for (int k = 0; k < frame.getExteriorRing()->getNumPoints(); ++k) inner.addPoint(frame.getExteriorRing()->getX(k), frame.getExteriorRing()->getY(k));
+  outside.addRing(&outer);
+  outside.addRing(&inner);
+  OGRMultiPolygon all;
+  for (const auto& p : land.parts) all.addGeometry(p.get());
+  all.addGeometry(&outside);
+  std::unique_ptr<OGRGeometry> joined(all.UnionCascaded());
+  if (!joined) throw Error(Exit::geometry, "joining the land to erode it by the coast margin failed");
+  std::unique_ptr<OGRGeometry> eroded(joined->Buffer(-margin, 4));
+  if (!eroded) throw Error(Exit::geometry, "eroding the land by the coast margin failed");
+  std::unique_ptr<OGRGeometry> clipped(eroded->Intersection(&frame));
+  if (!clipped) throw Error(Exit::geometry, "clipping the eroded land to the region failed");
+  land.pieces.clear();
+  land.parts.clear();
+  add_pieces(land, *clipped, "the land eroded by the coast margin");
+}
+
 std::string names(const std::vector<std::string>& list, std::size_t shown = 3) {
   std::string s;
   for (std::size_t i = 0; i < std::min(shown, list.size()); ++i) s += (i ? "; " : "") + list[i];
@@ -738,15 +778,31 @@ OGRPolygon frame_polygon(const Bounds& b) {
 }
 
 // The outline of the pack's valid top-layer cells as an exact polygon set.
+// Where the top layer's interpolation reaches: a point takes a value when any of the four cell
+// centres around it is valid (the renderer's and ocast-reference's bilinear rule), so the reach
+// of a valid cell is its square grown by half a cell on every side, within the grid's edge
+// (half a cell beyond the outer centres, where both clamp). Traced on a grid of half cells: the
+// valid mask at twice the resolution, dilated by one half cell (diagonals included). The cell
+// squares alone (as before) left a band half a cell wide along every coast and island of the
+// data outside the proxy, where the reference draws: 35.7 dB against it on Levitus's 1-degree
+// Barents scene, 50.3 dB with the shell.
 EPolygonSet data_outline(const DataGrid& g, const Region& rg) {
-  const std::size_t nx = g.lon.count, ny = g.lat.count;
+  const std::size_t nx = g.lon.count, ny = g.lat.count, nx2 = 2 * nx, ny2 = 2 * ny;
+  std::vector<bool> reach(nx2 * ny2, false);
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      if (!g.valid_top[j * nx + i]) continue;
+      // Its half cells are 2i, 2i + 1 (and 2j, 2j + 1); one more on each side.
+      for (std::size_t b = j ? 2 * j - 1 : 0; b <= std::min(2 * j + 2, ny2 - 1); ++b)
+        for (std::size_t a = i ? 2 * i - 1 : 0; a <= std::min(2 * i + 2, nx2 - 1); ++a) reach[b * nx2 + a] = true;
+    }
   const double west_edge = g.lon.first + frame_shift(g.lon.first, rg) - g.lon.step / 2;
   const double south_edge = g.lat.last() + g.lat.step / 2;  // lat.step < 0
   EPolygonSet data;
-  for (auto& loop : trace_mask(g.valid_top, static_cast<long>(nx), static_cast<long>(ny))) {
+  for (auto& loop : trace_mask(reach, static_cast<long>(nx2), static_cast<long>(ny2))) {
     std::vector<EK::Point_2> pts;
     for (auto [i, y] : loop)
-      pts.emplace_back(west_edge + static_cast<double>(i) * g.lon.step, south_edge - static_cast<double>(y) * g.lat.step);
+      pts.emplace_back(west_edge + static_cast<double>(i) * g.lon.step / 2, south_edge - static_cast<double>(y) * g.lat.step / 2);
     EPolygon p(pts.begin(), pts.end());
     if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
     data.symmetric_difference(p);
@@ -1046,6 +1102,10 @@ json run_proxy(const ProxyOptions& o) {
   const double per_byte = head.find("\"Topology\"") != std::string::npos ? kBytesPerTopoJsonByte : kBytesPerSourceByte;
   check_memory(per_byte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
   Land land = load_land(o.land, rg, frame_polygon(b), simplify_deg, o.land_side == "right");
+  double coast_margin = 0;
+  if (o.coast_margin_deg) coast_margin = *o.coast_margin_deg;
+  else if (dem) coast_margin = std::max(std::fabs(dem->lon.step), std::fabs(dem->lat.step)) + simplify_deg;  // simplifying moves the coast too
+  erode_land(land, frame_polygon(b), coast_margin);
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
                    " (simplify more with --simplify DEG)");
@@ -1115,6 +1175,7 @@ json run_proxy(const ProxyOptions& o) {
         {"closed_lines", land.closed_lines},
         {"edge_closed_lines", land.edge_closed_lines},
         {"land_side", o.land_side},
+        {"coast_margin_deg", coast_margin},
         {"joined_lines", land.joined_lines},
         {"simplify_deg", simplify_deg},
         {"vertices_in_region", land.vertices_in},

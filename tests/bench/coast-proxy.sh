@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The minimal proxy against the reference on real data, where coasts decide: three Levitus scenes
+# (1 degree, ETOPO5, Natural Earth 10m: the South China Sea and Yellow/Bohai examples and the
+# Barents Sea, 10-60E 66-82N, 0-500 m), each drawn with the minimal proxy at its default coast
+# margin, with --coast-margin 0 (cut at the coast file's coast) and with the shell. For each: PSNR
+# against ocast-reference at 320x180 (default settings and sf 20, the volume alone), and at
+# 1280x720 the frame time (median of 5) and samples per ray, and the proxy's volume against the
+# double shell. Not part of CI (about three minutes here); its last results are committed.
+#   tests/bench/coast-proxy.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/coast-proxy.md)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(cd "${1:-$here/build}" && pwd)
+docs=${2:-}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+T=$build/tools R=$build/renderer
+NE=/usr/local/share/oceancast/world-atlas/land-10m.json
+cat > "$work/barents.mk" <<EOF
+HERE := $here/examples/south-china-sea
+REGION := 10,66,60,82
+DEPTH := 500
+include $here/examples/levitus.mk
+all: \$(OUT)/scene.json
+EOF
+stat() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
+psnr() { "$T/ocast-compare" "$1" "$2" --json-out "$work/cmp.json" > /dev/null && stat "$work/cmp.json" "round(d['psnr'], 2)"; }
+rows=()
+for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 barents:10,66,60,82; do
+  name=${scene%%:*} region=${scene#*:} out=$work/$name
+  if [ "$name" = barents ]; then mk=(-f "$work/barents.mk"); else mk=(-C "$here/examples/$name"); fi
+  make -s "${mk[@]}" OUT="$out" BIN="$T" RBIN="$R" "$out/scene.json" > /dev/null
+  "$R/ocast-reference" "$out/scene.json" --width 320 --height 180 --no-legend --out "$work/ref.png" 2> /dev/null
+  for variant in minimal margin0 shell; do
+    v=$work/$name-$variant
+    mkdir -p "$v" && cp "$out"/*.png "$out"/*.json "$out"/proxy.ply "$v"/
+    proxy=()
+    case $variant in
+      margin0) rm "$v/scene.json"
+        "$T/ocast-proxy" --land "$NE" --region "$region" --pack "$v/temp.png.json" --dem "$v/dem.png.json" --coast-margin 0 --out "$v/proxy.ply" 2> /dev/null
+        (cd "$v" && "$T/ocast-manifest" temp.png.json salt.png.json depth.png.json dem.png.json temp.stats.json salt.stats.json proxy.ply.json --out scene.json > /dev/null) ;;
+      shell) proxy=(--proxy shell) ;;
+    esac
+    r=("$R/ocast-render" "$v/scene.json" "${proxy[@]}")
+    "${r[@]}" --width 320 --height 180 --terrain off --globe off --no-legend --out "$v/a.png" 2> /dev/null
+    "${r[@]}" --width 320 --height 180 --terrain off --globe off --no-legend --sf 20 --out "$v/b.png" 2> /dev/null
+    "${r[@]}" --width 1280 --height 720 --frames 5 --stats-json "$v/s.json" --out "$v/c.png" 2> /dev/null
+    ratio=$([ "$variant" = shell ] && echo 1 || stat "$v/proxy.ply.json" "round(d['volume_ratio'], 3)")
+    rows+=("| $name | $variant | $(psnr "$v/a.png" "$work/ref.png") | $(psnr "$v/b.png" "$work/ref.png") | $(stat "$v/s.json" "round(d['frame_ms'])") | $(stat "$v/s.json" "round(d['samples_per_ray']['mean'], 1)") | $ratio |")
+  done
+done
+table=$(printf '%s\n' "| scene | proxy | PSNR default (dB) | PSNR sf 20 (dB) | 1280x720 ms | samples per ray | volume / double shell |" "|---|---|---:|---:|---:|---:|---:|" "${rows[@]}")
+echo "$table"
+if [ "$docs" = --docs ]; then
+  {
+    echo "# The minimal proxy on real coasts: last results"
+    echo
+    echo "Written by \`tests/bench/coast-proxy.sh --docs\` on $(date -u +%Y-%m-%d) at commit $(git -C "$here" rev-parse --short HEAD), $(stat "$v/s.json" "d['gl']")."
+    echo "\`minimal\`: the proxy at its default coast margin (one DEM pixel plus the simplification); \`margin0\`: \`--coast-margin 0\`; \`shell\`: \`--proxy shell\`."
+    echo "PSNR against \`ocast-reference\` at 320x180 (the volume alone); frame time the median of 5 frames at 1280x720 with terrain and globe."
+    echo
+    echo "$table"
+  } > "$here/docs/bench/coast-proxy.md"
+fi

@@ -1,0 +1,29 @@
+# SPDX-License-Identifier: MIT
+# The minimal proxy on real data keeps everything the reference draws: the South China Sea
+# example (Levitus 1 degree, ETOPO5, Natural Earth 10m, all from packages) through its Makefile,
+# then the renderer with the minimal proxy and with the shell against ocast-reference at sf 20.
+# Before the proxy took the data's bilinear reach and a coast margin, the minimal proxy gave
+# 28.8 dB here against the shell's 58.8 (half a cell of water along every coast was outside it).
+source "$(dirname "$0")/lib.sh"
+EX="$(cd "$(dirname "$0")/../../examples/south-china-sea" && pwd)"
+make -s -C "$EX" OUT="$T/scs" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" "$T/scs/scene.json" > make.log 2>&1 || fail "make: $(tail -3 make.log)"
+S="$T/scs/scene.json"
+view=(--width 160 --height 90 --no-legend)
+ocast-reference "$S" "${view[@]}" --out ref.png
+ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 20 --out minimal.png
+ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 20 --proxy shell --out shell.png
+ocast-compare minimal.png ref.png --json-out minimal.json > /dev/null
+ocast-compare shell.png ref.png --json-out shell.json > /dev/null
+python3 - "$T/scs/proxy.ply.json" <<'PY' || fail "minimal proxy against the shell and the reference"
+import json, sys
+m, s = (json.load(open(f)) for f in ("minimal.json", "shell.json"))
+proxy = json.load(open(sys.argv[1]))
+print(f"South China Sea (Levitus, ETOPO5, NE 10m), sf 20 against ocast-reference: minimal proxy {m['psnr']:.2f} dB, "
+      f"shell {s['psnr']:.2f} dB; proxy volume {proxy['volume_ratio']:.3f} of the double shell, coast margin {proxy['land']['coast_margin_deg']:.4f} deg")
+assert m["psnr"] >= 55, m
+assert m["psnr"] >= s["psnr"] - 0.2, (m, s)
+assert proxy["volume_ratio"] < 0.7, proxy["volume_ratio"]  # still far smaller than the shell
+# Default margin: one DEM pixel plus the coast's simplification (a quarter of Levitus's cell).
+assert abs(proxy["land"]["coast_margin_deg"] - (1 / 12 + 0.25)) < 1e-9, proxy["land"]
+PY
+echo "ok: the minimal proxy draws what the shell draws on the South China Sea example"
