@@ -198,7 +198,7 @@ void Renderer::reload_volume() {
   const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
-  macro_ranges_ = macrocell_ranges(rg, grid_.lon.size(), grid_.lat.size(), nz, options_.interp == Interp::trilinear);
+  macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
 }
@@ -231,7 +231,7 @@ void Renderer::upload_volume() {
   volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(v);
-  macro_ranges_ = macrocell_ranges(rg, nx, ny, nz, options_.interp == Interp::trilinear);
+  macro_ranges_.clear();
   occupancy_key_.clear();
   check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
@@ -298,6 +298,9 @@ void Renderer::update_occupancy() {
   occupancy_key_ = key;
   const int mx = (grid_.lon.size() + kMacro - 1) / kMacro, my = (grid_.lat.size() + kMacro - 1) / kMacro;
   const int nz = static_cast<int>(scene_.depths_m.size());
+  if (macro_ranges_.empty())  // once per volume, and only for the SKIP program
+    macro_ranges_ = macrocell_ranges(volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size()), grid_.lon.size(),
+                                     grid_.lat.size(), nz, options_.interp == Interp::trilinear);
   std::vector<std::uint8_t> occ(macro_ranges_.size());
   for (std::size_t m = 0; m < occ.size(); ++m) {
     const auto [lo, hi] = macro_ranges_[m];

@@ -105,7 +105,7 @@ class Renderer {
   std::string built_defines_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
   VolumeGrid grid_;          // what volume_tex_ holds
-  std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell
+  std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
   double volume_bytes_ = 0;  // its size
