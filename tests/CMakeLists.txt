@@ -77,6 +77,9 @@ ocast_cli_test(shaders)
 # binary is ocast-shader-source printing strings, so the asan preset skips it (label plain-only:
 # about 70 s there).
 set_tests_properties(cli.shaders PROPERTIES LABELS plain-only)
+# SIGKILLs mid-write and concurrent make runs test renames and the file system, not memory: the
+# sanitizers only slow them (149 s of the asan run against 78 s plain).
+set_tests_properties(cli.faults PROPERTIES LABELS plain-only)
 ocast_cli_test(seasonal_example)
 # The seasonal-cycle workflow on a real single-node Slurm (daemons started and stopped by the
 # script; root needed). Plain build only: the asan test preset excludes the label.
