@@ -6,11 +6,13 @@
 // (renderer/gl/renderer.cpp). Defines (required): SAMPLING (SAMPLING_UNIFORM, _PAPER or
 // _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; SKIP
 // 0/1 (step over the macrocells the transfer function hides: the host asks for it where the
-// transfer function is zero somewhere on [0, 1], and never while tweening); and volume.glsl's.
+// transfer function is zero somewhere on [0, 1], and never while tweening); PREINT 0/1 (each
+// segment between two samples from the pre-integrated table; the host then leaves
+// OPACITY_CORRECTION 0, as the segment's length scales it); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
 #include "defines.glsl"
-#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP)
-#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION and SKIP"
+#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP) || !defined(PREINT)
+#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION, SKIP and PREINT"
 #endif
 #include "geo.glsl"
 #include "volume.glsl"
@@ -136,6 +138,7 @@ void main() {
   int level = 0;
   float s = max(sStart, 0.0);
   float lastDepth = 0.0, lastS = -1.0;
+  float front = -1.0, frontSegment = 0.0;  // PREINT: the last sample's V and step, -1: none (a gap)
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth = u_originEarth + (entryOrigin + dir * s);
     float r = length(positionEarth);
@@ -177,13 +180,14 @@ void main() {
     float value;
     if (!hidden && field_sample(ll, depth, k, value)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
-      vec4 tf = transfer(v);
-      float a = tf.a;
-#if OPACITY_CORRECTION
-      a = 1.0 - pow(1.0 - min(a, 0.9999), segment / u_dsRef);
+#if PREINT
+      // The segment from the last sample to this one, when nothing lies between them unsampled.
+      composite_segment(front, v, frontSegment / u_dsRef, color, alpha);
+      front = v;
+      frontSegment = segment;
+#else
+      composite_point(v, segment / u_dsRef, color, alpha);
 #endif
-      color += (1.0 - alpha) * a * tf.rgb;
-      alpha += (1.0 - alpha) * a;
 #if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {
         float change = abs(v - previous);
@@ -195,9 +199,17 @@ void main() {
       lastDepth = depth;
       lastS = s;
       if (alpha > 0.995) break;  // early ray termination
+    } else {
+#if PREINT
+      composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
+#endif
+      front = -1.0;
     }
     s += segment;
   }
+#if PREINT
+  if (alpha <= 0.995) composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
+#endif
   out_color = vec4(color + (1.0 - alpha) * under, 1.0);
   // The depth computed for the last contributing sample and its s, for the precision check.
   out_aux = vec4(float(samples), alpha, lastDepth, lastS);

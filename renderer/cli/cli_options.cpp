@@ -43,6 +43,10 @@ void add_method_options(CLI::App& app, RenderOptions& o, CliText& t, bool all) {
   app.add_option("--proxy", t.proxy, "minimal (the manifest's coastline-clipped mesh, default) or shell (double spherical shell)")
       ->check(CLI::IsMember({"minimal", "shell"}));
   app.add_option("--refine", t.refine, "on (default) or off: halve adaptive steps where the value changes fast")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--preintegrate", t.preintegrate,
+                 "on or off (default): colour and opacity of each segment between two samples from a pre-integrated table (Engel, Kraus "
+                 "and Ertl 2001) instead of the sample's point value")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--terrain", t.terrain, "on (default) or off: draw the DEM heightfield")->check(CLI::IsMember({"on", "off"}));
   app.add_option("--globe", t.globe, "on (default) or off: draw the globe around the region")->check(CLI::IsMember({"on", "off"}));
 }
@@ -54,6 +58,7 @@ void finish_method_options(RenderOptions& o, const CliText& t) {
   if (!t.proxy.empty()) o.proxy = t.proxy == "shell" ? ProxyKind::shell : ProxyKind::minimal;
   if (!t.interp.empty()) o.interp = t.interp == "trilinear" ? Interp::trilinear : Interp::seabed;
   if (!t.refine.empty()) o.refine = t.refine == "on";
+  if (!t.preintegrate.empty()) o.preintegrate = t.preintegrate == "on";
   if (!t.terrain.empty()) o.terrain = t.terrain == "on";
   if (!t.globe.empty()) o.globe = t.globe == "on";
 }

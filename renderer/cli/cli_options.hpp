@@ -15,7 +15,7 @@ namespace ocast::render {
 // Options parsed as text; empty means "not given" (the view file's value, else the default).
 struct CliText {
   std::string camera, nonlinear, opacity, correction, range, range_from, view, legend;
-  std::string sampling, proxy, interp, refine, terrain, globe;
+  std::string sampling, proxy, interp, refine, terrain, globe, preintegrate;
 };
 
 // Adds --width --height --camera --var --colormap --range --range-from --nonlinear --opacity

@@ -30,6 +30,7 @@ struct RenderOptions {
   std::optional<ColourRange> range;   // unset: the variable's statistics (else its texture) min..max
   double exaggeration = 100.0;
   bool opacity_correction = true, refine = true, terrain = true, globe = true, window = false;
+  bool preintegrate = false;  // pre-integrated transfer function per segment (Engel et al. 2001)
   LegendPlace legend = LegendPlace::bottom_left;
   std::string title;        // drawn top-left when set
   bool scale_note = false;  // region, depth range and exaggeration in the top-right corner

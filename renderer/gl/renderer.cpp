@@ -12,6 +12,7 @@
 #include "ocast/colour_mapping.hpp"
 #include "ocast/error.hpp"
 #include "ocast/memory.hpp"
+#include "preintegration.hpp"
 #include "scene_geometry.hpp"
 #include "shaders.hpp"
 
@@ -108,7 +109,7 @@ Renderer::~Renderer() {
   for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
     if (p) glDeleteProgram(p);
-  GLuint tex[] = {occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -267,7 +268,7 @@ void Renderer::upload_lookup_tables() {
 void Renderer::update_transfer_table() {
   const double L = nonlinear_L();
   const std::vector<Interval> tf = opacity();
-  std::vector<double> key{L};
+  std::vector<double> key{L, static_cast<double>(options_.preintegrate)};
   for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
   if (key == transfer_key_) return;
   transfer_key_ = key;
@@ -282,6 +283,11 @@ void Renderer::update_transfer_table() {
     table[4 * i + 3] = static_cast<float>(opacity_at(tf, v));
   }
   glTextureSubImage1D(transfer_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, table.data());
+  if (options_.preintegrate) {  // the integral functions of the point table (preintegration.hpp)
+    const std::vector<float> integrals = integral_table(table);
+    if (!preint_tex_) preint_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_LINEAR);
+    glTextureSubImage1D(preint_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, integrals.data());
+  }
 }
 
 // The macrocells the transfer function hides: 1 where the largest opacity over the values a
@@ -461,7 +467,9 @@ void Renderer::build_programs() {
   auto define = [](const char* name, int value) { return std::string(name) + " " + std::to_string(value); };
   const std::vector<std::string> defines = {define("SAMPLING", static_cast<int>(options_.sampling)),
                                             define("INTERP", static_cast<int>(options_.interp)),
-                                            define("OPACITY_CORRECTION", options_.opacity_correction),
+                                            // The segment table scales opacity by length itself.
+                                            define("OPACITY_CORRECTION", options_.opacity_correction && !options_.preintegrate),
+                                            define("PREINT", options_.preintegrate),
                                             define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value()),
                                             define("TWEEN", options_.tween > 0), define("SKIP", skips())};
   std::string key;
@@ -616,6 +624,7 @@ void Renderer::draw_volume(int width, int height) {
                     volume_next_tex_ ? volume_next_tex_ : volume_tex_};
   glBindTextures(0, 9, units);
   update_transfer_table();
+  if (options_.preintegrate) glBindTextureUnit(10, preint_tex_);
   if (skips()) {
     update_occupancy();
     glBindTextureUnit(9, occupancy_tex_);

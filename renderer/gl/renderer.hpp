@@ -114,6 +114,7 @@ class Renderer {
   unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, transfer_tex_ = 0;
   static constexpr int kTransferSize = 16384;  // texels of the transfer table (V steps of 1/16383)
   std::vector<double> transfer_key_;         // the L and intervals the table was built for
+  unsigned preint_tex_ = 0;                  // RGBA32F integral functions K, T (--preintegrate), kTransferSize
   unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,
            depth_rb_ = 0;
   unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0, timers_[2] = {0, 0};

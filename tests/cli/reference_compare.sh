@@ -40,3 +40,19 @@ assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "bytes": 51 * 5
 assert cmp["psnr"] >= full["psnr"] - 0.5, (cmp["psnr"], full["psnr"])
 print(f"level of detail 3: PSNR {cmp['psnr']:.2f} dB against the reference (every cell: {full['psnr']:.2f})")
 PY
+# Pre-integration: at sf 1 (few samples) segments coloured from the integral functions come
+# closer to the reference than point samples, with the same samples per ray (measured: +2.4 dB;
+# 0 dB would mean the table is not used, a wrong table loses).
+for pre in off on; do
+  ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 1 --preintegrate $pre --out pre_$pre.png --stats-json pre_$pre.json
+  ocast-compare pre_$pre.png ref.png --json-out precmp_$pre.json > /dev/null
+done
+ocast-test-validate pre_on.json
+python3 - <<'PY'
+import json
+off, on, c_off, c_on = (json.load(open(f)) for f in ("pre_off.json", "pre_on.json", "precmp_off.json", "precmp_on.json"))
+assert on["preintegrate"] is True and off["preintegrate"] is False
+assert on["samples_per_ray"]["mean"] == off["samples_per_ray"]["mean"], (on["samples_per_ray"], off["samples_per_ray"])
+assert c_on["psnr"] >= c_off["psnr"] + 1.5, (c_on["psnr"], c_off["psnr"])
+print(f"sf 1: pre-integrated {c_on['psnr']:.2f} dB against point samples {c_off['psnr']:.2f} dB, {on['samples_per_ray']['mean']:.1f} samples per ray")
+PY

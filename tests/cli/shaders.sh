@@ -2,7 +2,7 @@
 # Every shader stage, in every define combination the renderer can ask for, compiles with
 # glslangValidator (Debian's glslang-tools), expanded exactly as the renderer expands it; every
 # vertex/fragment pair the renderer links (ocast-shader-source --programs) links, which compiles
-# both stages again (raycast.frag's 144 combinations are compiled that way only); a stage
+# both stages again (raycast.frag's 216 combinations are compiled that way only); a stage
 # without its required defines fails with its #error.
 source "$(dirname "$0")/lib.sh"
 command -v glslangValidator >/dev/null || fail "glslangValidator not found (tools/install-deps.sh installs glslang-tools)"
@@ -32,10 +32,11 @@ check proxy.frag
 check surface.frag "SURFACE SURFACE_GLOBE"
 check surface.frag "SURFACE SURFACE_TERRAIN"
 raycast_combos=()
-# SKIP (transfer-function skipping) is never asked for with TWEEN: 3 x 2^4 x 3 combinations.
-for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do for tw in 0 1; do for sk in 0 1; do
-  [ "$tw$sk" = 11 ] || raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk")
-done; done; done; done; done; done; done
+# SKIP (transfer-function skipping) is never asked for with TWEEN, PREINT (pre-integration) only
+# with OPACITY_CORRECTION 0: 3 x 2^3 x 3 x 3 combinations.
+for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do for tw in 0 1; do for sk in 0 1; do for pre in 0 1; do
+  [ "$tw$sk" = 11 ] || [ "$oc$pre" = 11 ] || raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre")
+done; done; done; done; done; done; done; done
 [ "$n" -eq 5 ] || fail "compiled $n stage/define combinations, expected 5"
 echo "compiled $n stage/define combinations"
 
@@ -49,7 +50,7 @@ while read -r vert frag; do
     *) link "$vert" "$frag" ;;
   esac
 done <<<"$programs"
-[ "$links" -eq 147 ] || fail "linked $links programs, expected 2 + 1 + 144 (raycast.frag: 3 x 2^4 x 3 define combinations)"
+[ "$links" -eq 219 ] || fail "linked $links programs, expected 2 + 1 + 216 (raycast.frag: 3 x 2^3 x 3 x 3 define combinations)"
 echo "linked $links programs"
 
 # A stage without its required define must fail with its #error, or this test could not catch anything.
