@@ -8,13 +8,7 @@
 # 1280x720 the frame time (median of 5) and samples per ray, and the proxy's volume against the
 # double shell. Not part of CI (about three minutes here); its last results are committed.
 #   tests/bench/coast-proxy.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/coast-proxy.md)
-set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
-docs=${2:-}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-T=$build/tools R=$build/renderer
+source "$(dirname "$0")/lib.sh" "$@"
 NE=/usr/local/share/oceancast/world-atlas/land-10m.json
 cat > "$work/barents.mk" <<EOF
 HERE := $here/examples/south-china-sea
@@ -23,7 +17,6 @@ DEPTH := 500
 include $here/examples/levitus.mk
 all: \$(OUT)/scene.json
 EOF
-stat() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
 psnr() { "$T/ocast-compare" "$1" "$2" --json-out "$work/cmp.json" > /dev/null && stat "$work/cmp.json" "round(d['psnr'], 2)"; }
 rows=()
 for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 barents:10,66,60,82; do
@@ -51,14 +44,6 @@ for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 bar
 done
 table=$(printf '%s\n' "| scene | proxy | PSNR default (dB) | PSNR sf 20 (dB) | 1280x720 ms | samples per ray | volume / double shell |" "|---|---|---:|---:|---:|---:|---:|" "${rows[@]}")
 echo "$table"
-if [ "$docs" = --docs ]; then
-  {
-    echo "# The minimal proxy on real coasts: last results"
-    echo
-    echo "Written by \`tests/bench/coast-proxy.sh --docs\` on $(date -u +%Y-%m-%d) at commit $(git -C "$here" rev-parse --short HEAD), $(stat "$v/s.json" "d['gl']")."
-    echo "\`minimal\`: the proxy at its default coast margin (one DEM pixel plus the simplification); \`margin0\`: \`--coast-margin 0\`; \`shell\`: \`--proxy shell\`."
-    echo "PSNR against \`ocast-reference\` at 320x180 (the volume alone); frame time the median of 5 frames at 1280x720 with terrain and globe."
-    echo
-    echo "$table"
-  } > "$here/docs/bench/coast-proxy.md"
-fi
+write_doc coast-proxy "The minimal proxy on real coasts" "$(stat "$v/s.json" "d['gl']")" \
+  "\`minimal\`: the proxy at its default coast margin (one DEM pixel plus the simplification); \`margin0\`: \`--coast-margin 0\`; \`shell\`: \`--proxy shell\`. PSNR against \`ocast-reference\` at 320x180 (the volume alone); frame time the median of 5 frames at 1280x720 with terrain and globe." \
+  "$table"

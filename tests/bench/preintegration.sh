@@ -7,17 +7,10 @@
 # volume alone), samples per ray and frame time with --preintegrate off and on, in one run.
 # Not part of CI (about four minutes here); its last results are committed.
 #   tests/bench/preintegration.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/preintegration.md)
-set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
-docs=${2:-}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-T=$build/tools R=$build/renderer
+source "$(dirname "$0")/lib.sh" "$@"
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$T" RBIN="$R" "$work/hycom/scene.json" > /dev/null 2>&1
 S=$work/hycom/scene.json
 view=(--width 320 --height 180 --no-legend --camera 112,14,2500,0,45)
-stat() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
 rows=()
 for tf in "0-1:0.02" "0.9-1:1" "0.55-0.6:0.6,0.85-0.9:0.6"; do
   "$R/ocast-reference" "$S" "${view[@]}" --opacity "$tf" --out "$work/ref.png" 2> /dev/null
@@ -34,13 +27,6 @@ for tf in "0-1:0.02" "0.9-1:1" "0.55-0.6:0.6,0.85-0.9:0.6"; do
 done
 table=$(printf '%s\n' "| transfer function | sf | point: PSNR (dB) | samples/ray | ms | pre-integrated: PSNR (dB) | samples/ray | ms |" "|---|---:|---:|---:|---:|---:|---:|---:|" "${rows[@]}")
 echo "$table"
-if [ "$docs" = --docs ]; then
-  {
-    echo "# Pre-integration against point sampling: last results"
-    echo
-    echo "Written by \`tests/bench/preintegration.sh --docs\` on $(date -u +%Y-%m-%d) at commit $(git -C "$here" rev-parse --short HEAD), $(stat "$work/s.json" "d['gl']")."
-    echo "The synthetic HYCOM-size scene (391 x 463 x 40 levels, 0-5000 m) at 320x180, camera 112,14,2500,0,45, the volume alone against \`ocast-reference\` (\`ocast-compare\`), adaptive sampling; frame time the median of 3 frames."
-    echo
-    echo "$table"
-  } > "$here/docs/bench/preintegration.md"
-fi
+write_doc preintegration "Pre-integration against point sampling" "$(stat "$work/s.json" "d['gl']")" \
+  "The synthetic HYCOM-size scene (391 x 463 x 40 levels, 0-5000 m) at 320x180, camera 112,14,2500,0,45, the volume alone against \`ocast-reference\` (\`ocast-compare\`), adaptive sampling; frame time the median of 3 frames." \
+  "$table"
