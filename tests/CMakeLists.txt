@@ -80,6 +80,11 @@ set_tests_properties(cli.shaders PROPERTIES LABELS plain-only)
 # SIGKILLs mid-write and concurrent make runs test renames and the file system, not memory: the
 # sanitizers only slow them (149 s of the asan run against 78 s plain).
 set_tests_properties(cli.faults PROPERTIES LABELS plain-only)
+# Under the sanitizers GEOS (not instrumented, but every allocation through ASan's allocator) ran
+# MakeValid and the coast margin's union and buffer a hundred times slower after the antimeridian
+# unwrapping and the margin (cli.render_coast: 6 s plain, 427 s; cli.roms_native 748 s; cli.proxy
+# past its 120 s bound on one region, 952 s): these three run plain only until that is understood.
+set_tests_properties(cli.proxy cli.roms_native cli.render_coast PROPERTIES LABELS plain-only)
 ocast_cli_test(seasonal_example)
 # The seasonal-cycle workflow on a real single-node Slurm (daemons started and stopped by the
 # script; root needed). Plain build only: the asan test preset excludes the label.
