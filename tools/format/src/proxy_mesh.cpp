@@ -49,15 +49,16 @@ std::string encode_ply(const Mesh& m) {
 
 namespace {
 
-// The local frame of encode_glb: origin on the sphere at (lon0, lat0), east, north, up.
+// The local frame of encode_glb: origin on the surface at (lon0, lat0), east, north, up
+// (on the sphere, or WGS84's geodetic ones).
 struct EnuFrame {
   double lon0 = 0, lat0 = 0, radius = kEarthRadius;
   std::array<double, 3> origin{}, east{}, north{}, up{};
 };
 
-EnuFrame enu_frame(const Mesh& m, double radius) {
+EnuFrame enu_frame(const Mesh& m, const GlbPlacement& g) {
   EnuFrame f;
-  f.radius = radius;
+  f.radius = g.earth_radius_m;
   const auto [lo, hi] = std::minmax_element(m.lon.begin(), m.lon.end());
   const auto [so, no] = std::minmax_element(m.lat.begin(), m.lat.end());
   f.lon0 = (*lo + *hi) / 2;  // mesh longitudes are continuous (the proxy's frame), so this is the middle
@@ -65,27 +66,44 @@ EnuFrame enu_frame(const Mesh& m, double radius) {
   const double l = radians(f.lon0), p = radians(f.lat0);
   f.east = {-std::sin(l), std::cos(l), 0};
   f.north = {-std::sin(p) * std::cos(l), -std::sin(p) * std::sin(l), std::cos(p)};
-  f.up = {std::cos(p) * std::cos(l), std::cos(p) * std::sin(l), std::sin(p)};
-  for (int k = 0; k < 3; ++k) f.origin[k] = radius * f.up[k];
+  f.up = {std::cos(p) * std::cos(l), std::cos(p) * std::sin(l), std::sin(p)};  // the geodetic normal on WGS84 too
+  if (g.wgs84) f.origin = wgs84_ecef(f.lon0, f.lat0, 0);
+  else
+    for (int k = 0; k < 3; ++k) f.origin[k] = f.radius * f.up[k];
   return f;
 }
 
 // glTF (x, y, z) = (east, up, -north) of vertex v, in metres from the frame's origin.
-std::array<float, 3> gltf_position(const Mesh& m, std::size_t v, const EnuFrame& f) {
-  const double r = f.radius - m.depth[v], l = radians(m.lon[v]), p = radians(m.lat[v]);
-  const double P[3] = {r * std::cos(p) * std::cos(l) - f.origin[0], r * std::cos(p) * std::sin(l) - f.origin[1], r * std::sin(p) - f.origin[2]};
+std::array<float, 3> gltf_position(const Mesh& m, std::size_t v, const EnuFrame& f, const GlbPlacement& g) {
+  std::array<double, 3> P;
+  if (g.wgs84) {
+    P = wgs84_ecef(m.lon[v], m.lat[v], -m.depth[v] * g.exaggeration);
+  } else {
+    const double r = f.radius - m.depth[v] * g.exaggeration, l = radians(m.lon[v]), p = radians(m.lat[v]);
+    P = {r * std::cos(p) * std::cos(l), r * std::cos(p) * std::sin(l), r * std::sin(p)};
+  }
+  for (int k = 0; k < 3; ++k) P[k] -= f.origin[k];
   auto dotp = [&](const std::array<double, 3>& a) { return P[0] * a[0] + P[1] * a[1] + P[2] * a[2]; };
   return {static_cast<float>(dotp(f.east)), static_cast<float>(dotp(f.up)), static_cast<float>(-dotp(f.north))};
 }
 
+// Column-major 4x4 taking local coordinates along axes a, b, c to ECEF metres.
+std::array<double, 16> frame_matrix(const EnuFrame& f, const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                    const std::array<double, 3>& c) {
+  std::array<double, 16> m{};
+  const std::array<double, 3>* axes[3] = {&a, &b, &c};
+  for (int col = 0; col < 3; ++col)
+    for (int k = 0; k < 3; ++k) m[4 * col + k] = (*axes[col])[k];
+  for (int k = 0; k < 3; ++k) m[12 + k] = f.origin[k];
+  m[15] = 1;
+  return m;
+}
+
 // Column-major 4x4 taking glTF local coordinates (east, up, -north) to ECEF metres.
 json enu_to_ecef(const EnuFrame& f) {
-  json m = json::array();
   const std::array<double, 3> south{-f.north[0], -f.north[1], -f.north[2]};
-  for (const auto* axis : {&f.east, &f.up, &south})
-    m.insert(m.end(), {(*axis)[0], (*axis)[1], (*axis)[2], 0.0});
-  m.insert(m.end(), {f.origin[0], f.origin[1], f.origin[2], 1.0});
-  return m;
+  const auto m = frame_matrix(f, f.east, f.up, south);
+  return json(std::vector<double>(m.begin(), m.end()));
 }
 
 void pad(std::string& s, char c) {
@@ -94,15 +112,33 @@ void pad(std::string& s, char c) {
 
 }  // namespace
 
+std::array<double, 3> wgs84_ecef(double lon_deg, double lat_deg, double height_m) {
+  constexpr double a = 6378137.0, fl = 1 / 298.257223563, e2 = fl * (2 - fl);
+  const double l = radians(lon_deg), p = radians(lat_deg);
+  const double N = a / std::sqrt(1 - e2 * std::sin(p) * std::sin(p));
+  return {(N + height_m) * std::cos(p) * std::cos(l), (N + height_m) * std::cos(p) * std::sin(l), (N * (1 - e2) + height_m) * std::sin(p)};
+}
+
+std::array<double, 16> glb_tile_transform(const Mesh& m, const GlbPlacement& g) {
+  const EnuFrame f = enu_frame(m, g);
+  return frame_matrix(f, f.east, f.north, f.up);
+}
+
 std::string encode_glb(const Mesh& m, double earth_radius_m) {
+  GlbPlacement g;
+  g.earth_radius_m = earth_radius_m;
+  return encode_glb_on(m, g);
+}
+
+std::string encode_glb_on(const Mesh& m, const GlbPlacement& g) {
   if (m.vertices() == 0 || m.triangles() == 0) throw Error(Exit::geometry, "glTF: the mesh is empty");
-  const EnuFrame f = enu_frame(m, earth_radius_m);
+  const EnuFrame f = enu_frame(m, g);
   std::string bin;
   std::array<float, 3> lo{}, hi{};
   lo.fill(std::numeric_limits<float>::max());
   hi.fill(std::numeric_limits<float>::lowest());
   for (std::size_t v = 0; v < m.vertices(); ++v) {
-    const auto p = gltf_position(m, v, f);
+    const auto p = gltf_position(m, v, f, g);
     put(bin, p.data(), sizeof p);
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
   }
@@ -127,15 +163,21 @@ std::string encode_glb(const Mesh& m, double earth_radius_m) {
     if (a < 1) mat["alphaMode"] = "BLEND";
     return mat;
   };
+  json frame_note = {{"origin_lon", f.lon0}, {"origin_lat", f.lat0}, {"enu_to_ecef", enu_to_ecef(f)}};
+  if (g.wgs84) {
+    frame_note["frame"] = "local east-north-up on WGS84 at (origin_lon, origin_lat); glTF x east, y up, z south; metres";
+    frame_note["exaggeration"] = g.exaggeration;
+  } else {
+    frame_note["frame"] = "local east-north-up on the sphere at (origin_lon, origin_lat); glTF x east, y up, z south; metres";
+    frame_note["earth_radius_m"] = f.radius;
+  }
   json gltf = {
-      {"asset", {{"version", "2.0"}, {"generator", "OceanCast ocast-proxy"}}},
+      {"asset", {{"version", "2.0"}, {"generator", g.generator}}},
       {"scene", 0},
       {"scenes", {{{"nodes", {0}}}}},
       {"nodes", {{{"name", "ocast-proxy"}, {"mesh", 0},
-                  {"extras", {{"ocast", {{"frame", "local east-north-up on the sphere at (origin_lon, origin_lat); glTF x east, y up, z south; metres"},
-                                         {"origin_lon", f.lon0}, {"origin_lat", f.lat0}, {"earth_radius_m", f.radius},
-                                         {"enu_to_ecef", enu_to_ecef(f)}}}}}}}},
-      {"meshes", {{{"name", "proxy volume"}, {"primitives", primitives}}}},
+                  {"extras", {{"ocast", frame_note}}}}}},
+      {"meshes", {{{"name", g.name}, {"primitives", primitives}}}},
       {"materials", {material("sea surface (top)", 0.55, 0.75, 0.95, 0.5), material("bottom", 0.45, 0.38, 0.30, 1.0),
                      material("wall", 0.6, 0.6, 0.65, 1.0)}},
       {"buffers", {{{"byteLength", bin.size()}}}},

@@ -5,6 +5,7 @@
 // part (0 top, 1 bottom, 2 wall). Written by ocast-proxy, read by the scene loader. The
 // renderers' double-shell baseline uses the same Mesh.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -32,6 +33,22 @@ std::string encode_ply(const Mesh& mesh);
 // matrix that takes it to Earth-centred, Earth-fixed metres are in the node's extras.ocast.
 // Deterministic for equal meshes.
 std::string encode_glb(const Mesh& mesh, double earth_radius_m);
+
+// Where encode_glb_on puts a mesh: on the sphere (as encode_glb) or on the WGS84 ellipsoid that
+// CesiumJS draws, at geodetic (lon, lat) and height -depth x exaggeration, for 3D Tiles content.
+struct GlbPlacement {
+  bool wgs84 = false;
+  double earth_radius_m = 6371000.0;  // the sphere's radius (wgs84 false)
+  double exaggeration = 1.0;          // depths and heights multiplied by this
+  std::string generator = "OceanCast ocast-proxy";
+  std::string name = "proxy volume";
+};
+std::string encode_glb_on(const Mesh& mesh, const GlbPlacement& placement);
+// The column-major 4x4 that takes the glb's positions, once turned z-up as 3D Tiles readers do
+// (x east, y north, z up), to Earth-centred, Earth-fixed metres: a 3D Tiles tile's transform.
+std::array<double, 16> glb_tile_transform(const Mesh& mesh, const GlbPlacement& placement);
+// Earth-centred, Earth-fixed metres of geodetic lon, lat (degrees) and height (m) on WGS84.
+std::array<double, 3> wgs84_ecef(double lon_deg, double lat_deg, double height_m);
 
 // Reads a PLY in exactly the layout encode_ply writes; any other layout, a truncated file or a
 // triangle indexing past the vertices is Error(input). `where` names it in messages.
