@@ -22,7 +22,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 # ocast_render_cpu: camera geometry, colormaps, legend, render options and the CPU reference (no GL).
 add_library(ocast_render_cpu STATIC
   cpu/geo.cpp cpu/scene_geometry.cpp cpu/options.cpp cpu/colormap.cpp cpu/legend.cpp cpu/reference.cpp cpu/view.cpp cpu/camera_path.cpp
-  cpu/preintegration.cpp)
+  cpu/preintegration.cpp cpu/tileset.cpp)
 target_include_directories(ocast_render_cpu PUBLIC cpu)
 target_link_libraries(ocast_render_cpu PUBLIC ocast_format Threads::Threads)
 
@@ -41,6 +41,9 @@ add_executable(ocast-render ocast-render/main.cpp)
 target_link_libraries(ocast-render PRIVATE ocast_render_gl ocast_render_cli)
 add_executable(ocast-reference ocast-reference/main.cpp)
 target_link_libraries(ocast-reference PRIVATE ocast_render_cpu ocast_render_cli)
+# The scene as 3D Tiles voxels for CesiumJS (no GL either).
+add_executable(ocast-tiles ocast-tiles/main.cpp)
+target_link_libraries(ocast-tiles PRIVATE ocast_render_cpu ocast_render_cli)
 # Writes every shader stage with its includes and one define combination expanded, for glslangValidator.
 add_executable(ocast-shader-source ocast-shader-source/main.cpp)
 target_link_libraries(ocast-shader-source PRIVATE ocast_render_gl ocast_cli)
@@ -49,4 +52,4 @@ add_executable(ocast-bench ocast-bench/main.cpp ocast-bench/bench.cpp ocast-benc
 # The VTK peer script, run from the source tree (or --vtk-peer).
 target_compile_definitions(ocast-bench PRIVATE OCAST_VTK_PEER="${CMAKE_CURRENT_SOURCE_DIR}/ocast-bench/vtk_peer.py")
 target_link_libraries(ocast-bench PRIVATE ocast_render_gl ocast_prep ocast_metrics ocast_cli)
-install(TARGETS ocast-render ocast-reference ocast-bench)
+install(TARGETS ocast-render ocast-reference ocast-tiles ocast-bench)

@@ -8,7 +8,7 @@ add_executable(ocast_unit_tests
 target_link_libraries(ocast_unit_tests PRIVATE ocast_prep netCDF::netcdf ocast_metrics GTest::gtest_main)
 target_compile_definitions(ocast_unit_tests PRIVATE OCAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(ocast_unit_tests DISCOVERY_TIMEOUT 60)
-add_executable(ocast_render_unit_tests unit/test_reference.cpp unit/test_figure.cpp unit/test_camera_path.cpp unit/test_preintegration.cpp)
+add_executable(ocast_render_unit_tests unit/test_reference.cpp unit/test_figure.cpp unit/test_camera_path.cpp unit/test_preintegration.cpp unit/test_tileset.cpp)
 target_link_libraries(ocast_render_unit_tests PRIVATE ocast_render_cpu GTest::gtest_main)
 gtest_discover_tests(ocast_render_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -72,6 +72,7 @@ foreach(t render_golden render_land render_opacity render_grazing render_precisi
   ocast_cli_test(${t} FIXTURES_REQUIRED render)
 endforeach()
 ocast_cli_test(render_coast)
+ocast_cli_test(tiles)
 ocast_cli_test(shaders)
 # glslangValidator and the GL driver compile and link the 219 programs; the only instrumented
 # binary is ocast-shader-source printing strings, so the asan preset skips it (label plain-only:

@@ -4,7 +4,7 @@
 # CLI11 is linked by programs only (through ocast_cli).
 
 # Schemas compiled into the binaries, so validation needs no files at run time.
-set(OCAST_SCHEMAS common pack depthid dem stats proxy scene tf view camera-path render-stats reference-stats compare bench-summary)
+set(OCAST_SCHEMAS common pack depthid dem stats proxy scene tf view camera-path render-stats reference-stats compare bench-summary tiles)
 set(schema_files)
 foreach(s IN LISTS OCAST_SCHEMAS)
   list(APPEND schema_files ${CMAKE_SOURCE_DIR}/schemas/${s}.schema.json)

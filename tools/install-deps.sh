@@ -26,7 +26,8 @@ PKGS=(
   ferret-datasets
   gmt gmt-dcw gmt-gshhg-low
   ffmpeg snakemake slurm-wlm munge
-  python3 python3-vtk9
+  python3 python3-vtk9 python3-jsonschema
+  chromium
 )
 [ "$CORPUS" = 0 ] || PKGS+=(gmt-gshhg-full gmt-gshhg-high)
 
@@ -62,6 +63,34 @@ install_gltf_validator() {
   echo "install-deps: gltf-validator $GLTF_VALIDATOR_VERSION in $GLTF_VALIDATOR_DIR"
 }
 
+# The web viewer's and its test's npm packages (examples/web-viewer, tests/web):
+#   CesiumJS's prebuilt bundle (Build/Cesium of npm cesium, no dependencies needed at use time) in
+#   /usr/local/share/oceancast/cesium, and puppeteer-core (drives Debian's chromium; it downloads
+#   no browser) in /usr/local/share/oceancast/web-test/node_modules.
+CESIUM_VERSION=1.145.0
+CESIUM_DIR=/usr/local/share/oceancast/cesium
+PUPPETEER_VERSION=26.1.0
+WEB_TEST_DIR=/usr/local/share/oceancast/web-test
+install_web() {
+  if ! { [ -f "$CESIUM_DIR/Cesium.js" ] && grep -q "$CESIUM_VERSION" "$CESIUM_DIR/VERSION" 2>/dev/null; }; then
+    local tmp
+    tmp=$(mktemp -d)
+    (cd "$tmp" && npm pack --silent "cesium@$CESIUM_VERSION" >/dev/null && tar xzf "cesium-$CESIUM_VERSION.tgz")
+    $SUDO rm -rf "$CESIUM_DIR"
+    $SUDO mkdir -p "$(dirname "$CESIUM_DIR")"
+    $SUDO cp -r "$tmp/package/Build/Cesium" "$CESIUM_DIR"
+    $SUDO cp "$tmp/package/LICENSE.md" "$CESIUM_DIR/"
+    echo "$CESIUM_VERSION" | $SUDO tee "$CESIUM_DIR/VERSION" >/dev/null
+    rm -rf "$tmp"
+    echo "install-deps: CesiumJS $CESIUM_VERSION in $CESIUM_DIR"
+  fi
+  if ! grep -q "\"version\": \"$PUPPETEER_VERSION\"" "$WEB_TEST_DIR/node_modules/puppeteer-core/package.json" 2>/dev/null; then
+    $SUDO mkdir -p "$WEB_TEST_DIR"
+    (cd "$WEB_TEST_DIR" && $SUDO env PUPPETEER_SKIP_DOWNLOAD=1 npm install --silent --no-audit --no-fund --prefix "$WEB_TEST_DIR" "puppeteer-core@$PUPPETEER_VERSION" >/dev/null)
+    echo "install-deps: puppeteer-core $PUPPETEER_VERSION in $WEB_TEST_DIR"
+  fi
+}
+
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -79,3 +108,4 @@ else
 fi
 install_world_atlas
 install_gltf_validator
+install_web

@@ -41,6 +41,13 @@ class Reference {
   double nonlinear_L() const { return L_; }
   const Variable& variable() const { return var_; }
   double ds_ref() const { return ds_ref_; }
+  const ColourRange& range() const { return range_; }
+  // The value the integrator samples at (lon, lat, depth in true metres): renormalized bilinear
+  // in the layers, linear between them, with the seabed rule; false where it draws nothing.
+  bool sample_at(double lon, double lat, double depth, double& value) const {
+    long voxel = 0;
+    return sample(lon, lat, depth, value, voxel);
+  }
   // Sub-steps per local layer interval and per cell (default 16), for convergence checks.
   void set_substeps(int n) { substeps_ = n; }
 
