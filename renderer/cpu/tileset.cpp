@@ -220,6 +220,17 @@ json region_radians(double west, double south, double east, double north, double
   return {w, radians(south), e, radians(north), bottom, top};
 }
 
+// ocast-render's terrain colour of elevation e (shaders/surface.frag): land green to brown up
+// to 2000 m, the seabed pale to dark blue-grey by the square root of the depth to 5000 m.
+std::array<float, 3> terrain_colour(double e) {
+  auto ramp = [](const std::array<double, 3>& a, const std::array<double, 3>& b, double t) {
+    t = std::clamp(t, 0.0, 1.0);
+    return std::array<float, 3>{static_cast<float>(a[0] + (b[0] - a[0]) * t), static_cast<float>(a[1] + (b[1] - a[1]) * t),
+                                static_cast<float>(a[2] + (b[2] - a[2]) * t)};
+  };
+  return e >= 0 ? ramp({0.36, 0.52, 0.30}, {0.72, 0.64, 0.50}, e / 2000.0) : ramp({0.78, 0.80, 0.74}, {0.20, 0.26, 0.36}, std::sqrt(-e / 5000.0));
+}
+
 // The seabed and land as a mesh from the DEM over the data's extent, at most 256 x 256 vertices.
 Mesh seabed_mesh(const Scene& s) {
   Mesh m;
@@ -258,6 +269,15 @@ std::string write_surface(const Mesh& mesh, const char* name, const char* title,
   GlbPlacement g;
   g.wgs84 = true, g.exaggeration = o.exaggeration, g.generator = "OceanCast ocast-tiles", g.name = title;
   const std::string glb = std::string(name) + ".glb";
+  if (std::string(name) == "seabed") {
+    g.normals = true;
+    // glTF's COLOR_0 is linear; surface.frag's ramp is in display (sRGB) values.
+    auto linear = [](float c) { return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4)); };
+    for (double depth : mesh.depth) {
+      auto c = terrain_colour(-depth);
+      g.colours.push_back({linear(c[0]), linear(c[1]), linear(c[2])});
+    }
+  }
   write_file(dir / "surface" / glb, encode_glb_on(mesh, g));
   const auto t = glb_tile_transform(mesh, g);
   json ts = {{"asset", {{"version", "1.1"}, {"generator", "OceanCast ocast-tiles"}}},
@@ -323,74 +343,56 @@ VoxelGrid build_voxel_grid(const Scene& s, std::size_t variable, const TilesOpti
   return g;
 }
 
-void write_tileset(const Scene& s, std::size_t variable, const RenderOptions& ro, const TilesOptions& o) {
-  const Variable& var = s.variables.at(variable);
-  const VoxelGrid g = build_voxel_grid(s, variable, o);
-  const std::filesystem::path out = std::filesystem::absolute(o.out).lexically_normal();
-  if (out.filename().empty()) throw Error(Exit::usage, "--out " + o.out.string() + ": not a folder name");
-  std::error_code ec;
-  const std::filesystem::path parent = out.parent_path();
-  if (!std::filesystem::is_directory(parent, ec)) throw Error(Exit::output, o.out.string() + ": " + parent.string() + " is not a folder");
-  std::mt19937_64 rng(std::random_device{}());
-  const std::filesystem::path tmp = parent / ("." + out.filename().string() + ".tmp-" + std::to_string(rng() % 1000000000));
-  struct Cleanup {
-    std::filesystem::path p;
-    ~Cleanup() {
-      std::error_code e;
-      if (!p.empty()) std::filesystem::remove_all(p, e);
-    }
-  } cleanup{tmp};
-  if (!std::filesystem::create_directory(tmp, ec) || ec) throw Error(Exit::output, o.out.string() + ": cannot create a folder in " + parent.string());
+namespace {
 
-  Names names;
-  names.value = identifier(var.name);
-  if (names.value == names.valid) names.valid += "_";
-  const json schema = metadata_schema(var, names);
+// What the voxel tiles written hold: availability bits (level l's tiles in Morton order, x the
+// lowest bit, after the (8^l - 1) / 7 bits of the levels above, least significant bit first),
+// the counts, and the range of the water's values.
+struct TilesWritten {
   std::vector<std::uint8_t> bits;
-  std::size_t available = 0, total = 0, bit = 0;
+  std::size_t available = 0, total = 0;
   std::vector<std::size_t> per_level;
-  std::vector<float> value, valid;
   float lo = std::numeric_limits<float>::max(), hi = std::numeric_limits<float>::lowest();
-  for (int l = 0; l < o.levels; ++l) {
+};
+
+TilesWritten write_voxel_tiles(const VoxelGrid& g, const json& schema, const Names& names, const std::filesystem::path& dir) {
+  TilesWritten w;
+  std::size_t bit = 0;
+  std::vector<float> value, valid;
+  for (int l = 0; l < static_cast<int>(g.levels.size()); ++l) {
     const VoxelLevel& lv = g.levels[l];
-    const int t = 1 << l;
+    const std::size_t count = std::size_t{1} << (3 * l);
+    w.bits.resize((bit + count + 7) / 8, 0);
     std::size_t here = 0;
-    for (std::size_t m = 0; m < static_cast<std::size_t>(t) * t * t; ++m) {
-      // Availability bits: level l's tiles in Morton order (x the lowest bit) after the
-      // (8^l - 1) / 7 bits of the levels above, least significant bit first. m back to (x, y, z):
-      int x = 0, y = 0, z = 0;
+    for (std::size_t m = 0; m < count; ++m) {
+      int x = 0, y = 0, z = 0;  // Morton index m back to (x, y, z)
       for (int b = 0; b < l; ++b) x |= (m >> (3 * b) & 1) << b, y |= (m >> (3 * b + 1) & 1) << b, z |= (m >> (3 * b + 2) & 1) << b;
-      const bool has = tile_has_water(lv, g.tile, x, y, z);
-      if (bits.size() * 8 <= bit + m) bits.resize((bit + m) / 8 + 1, 0);
-      ++total;
-      if (!has) continue;
-      bits[(bit + m) / 8] |= static_cast<std::uint8_t>(1u << ((bit + m) % 8));
-      ++available, ++here;
+      ++w.total;
+      if (!tile_has_water(lv, g.tile, x, y, z)) continue;
+      w.bits[(bit + m) / 8] |= static_cast<std::uint8_t>(1u << ((bit + m) % 8));
+      ++w.available, ++here;
       tile_voxels(lv, g.tile, x, y, z, value, valid);
       for (std::size_t i = 0; i < value.size(); ++i)
-        if (valid[i] > 0) lo = std::min(lo, value[i]), hi = std::max(hi, value[i]);
-      write_file(tmp / "tiles" / std::to_string(l) / std::to_string(x) / std::to_string(y) / (std::to_string(z) + ".glb"),
+        if (valid[i] > 0) w.lo = std::min(w.lo, value[i]), w.hi = std::max(w.hi, value[i]);
+      write_file(dir / "tiles" / std::to_string(l) / std::to_string(x) / std::to_string(y) / (std::to_string(z) + ".glb"),
                  voxel_glb(value, valid, g.tile, schema, names));
     }
-    bit += static_cast<std::size_t>(t) * t * t;
-    per_level.push_back(here);
+    bit += count;
+    w.per_level.push_back(here);
   }
-  if (available == 0) throw Error(Exit::selection, s.file.string() + ": variable " + var.name + " has no water to tile");
-  bits.resize((bit + 7) / 8, 0);
-  write_file(tmp / "subtrees" / "0" / "0" / "0" / "0.subtree", subtree_file(bits, available, total));
+  return w;
+}
 
-  const double exag = o.exaggeration;
-  const json region = region_radians(g.west, g.south, g.east, g.north, g.bottom_m * exag, g.top_m * exag);
-  // Geometric error of the root: the horizontal size of one of its voxels, in metres.
-  const double root_error = radians(g.east - g.west) / g.tile[0] * s.earth_radius_m * std::cos(radians((g.south + g.north) / 2));
-  json tileset = {
+json voxel_tileset(const VoxelGrid& g, const json& schema, const Names& names, const TilesWritten& w, const json& region, double error_m) {
+  const int levels = static_cast<int>(g.levels.size());
+  return {
       {"asset", {{"version", "1.1"}, {"generator", "OceanCast ocast-tiles"}}},
       {"schema", schema},
-      {"statistics", {{"classes", {{"ocean", {{"count", available}, {"properties", {{names.value, {{"min", lo}, {"max", hi}}}, {names.valid, {{"min", 0.0}, {"max", 1.0}}}}}}}}}}},
-      {"geometricError", root_error},
+      {"statistics", {{"classes", {{"ocean", {{"count", w.available}, {"properties", {{names.value, {{"min", w.lo}, {"max", w.hi}}}, {names.valid, {{"min", 0.0}, {"max", 1.0}}}}}}}}}}},
+      {"geometricError", error_m},
       {"root",
        {{"boundingVolume", {{"region", region}}},
-        {"geometricError", root_error},
+        {"geometricError", error_m},
         {"refine", "REPLACE"},
         {"content",
          {{"uri", "tiles/{level}/{x}/{y}/{z}.glb"},
@@ -398,26 +400,18 @@ void write_tileset(const Scene& s, std::size_t variable, const RenderOptions& ro
            {{"3DTILES_content_voxels",
              {{"dimensions", g.tile}, {"padding", {{"before", {1, 1, 1}}, {"after", {1, 1, 1}}}}, {"class", "ocean"}}}}}}},
         {"implicitTiling",
-         {{"subdivisionScheme", "OCTREE"}, {"subtreeLevels", o.levels}, {"availableLevels", o.levels}, {"subtrees", {{"uri", "subtrees/{level}/{x}/{y}/{z}.subtree"}}}}}}},
+         {{"subdivisionScheme", "OCTREE"}, {"subtreeLevels", levels}, {"availableLevels", levels}, {"subtrees", {{"uri", "subtrees/{level}/{x}/{y}/{z}.subtree"}}}}}}},
       {"extensionsUsed", {"3DTILES_content_voxels"}},
       {"extensionsRequired", {"3DTILES_content_voxels"}},
   };
-  write_file(tmp / "tileset.json", dump_json(tileset));
-  // The proxy and the seabed, each a one-tile tileset in the same frame (refine ADD).
-  const json surface_region = region_radians(s.data.west, s.data.south, s.data.east_unwrapped(), s.data.north,
-                                             std::min(-s.depth_max(), s.dem ? s.dem->min : 0.0) * exag,
-                                             std::max(0.0, s.dem ? s.dem->max : 0.0) * exag);
-  json proxy = nullptr, seabed = nullptr;
-  if (s.proxy) proxy = write_surface(*s.proxy, "proxy", "proxy volume", o, tmp, surface_region, root_error);
-  if (s.dem) {
-    const Mesh m = seabed_mesh(s);
-    if (m.triangles() > 0) seabed = write_surface(m, "seabed", "seabed and land", o, tmp, surface_region, root_error);
-  }
+}
 
-  // The descriptor the web viewer reads.
+// ocast-tiles.json: the colouring ocast-render would use, for the web viewer.
+json tiles_descriptor(const Scene& s, const Variable& var, const RenderOptions& ro, const TilesOptions& o, const VoxelGrid& g,
+                      const Names& names, const TilesWritten& w, const json& proxy, const json& seabed) {
   RenderOptions view = ro;
   view.var = var.name;
-  view.exaggeration = exag;
+  view.exaggeration = o.exaggeration;
   const Reference ref(s, view);
   const Colormap cmap = variable_colormap(var, view);
   json rgb = json::array();
@@ -434,31 +428,98 @@ void write_tileset(const Scene& s, std::size_t variable, const RenderOptions& ro
               {"opacity", opacity},
               {"opacity_correction", view.opacity_correction},
               {"opacity_reference_m", ref.ds_ref()},
-              {"exaggeration", exag},
+              {"exaggeration", o.exaggeration},
               {"no_data", kTilesNoData},
               {"background", {kBackground.x, kBackground.y, kBackground.z}},
               {"camera", {{"lon", cam.lon}, {"lat", cam.lat}, {"range_km", cam.range_m / 1000}, {"heading", cam.heading}, {"pitch", cam.pitch}, {"fov_y_deg", cam.fov_y_deg}}},
-              {"grid", {{"region", region_json(Region{g.west, g.south, g.east, g.north})}, {"bottom_m", g.bottom_m}, {"top_m", g.top_m},
+              {"grid", {{"region", region_json(Region{g.west, g.south, g.east, g.north})}, {"data_region", region_json(s.data)}, {"bottom_m", g.bottom_m}, {"top_m", g.top_m},
                         {"data_cells", {g.data_nx, g.data_ny, g.data_nz}}, {"tile_dimensions", g.tile}, {"padding", 1},
-                        {"levels", o.levels}, {"tiles_per_level", per_level}}},
+                        {"levels", o.levels}, {"tiles_per_level", w.per_level}}},
               {"time", scene_date(s)},
               {"files", {{"voxels", "tileset.json"}, {"proxy", proxy}, {"seabed", seabed}}}});
-  validate_document(doc, (out / "ocast-tiles.json").string(), "ocast-tiles");
-  write_file(tmp / "ocast-tiles.json", dump_json(doc));
+  return doc;
+}
 
-  // Replace the folder: the old one moved aside, the new one renamed into place, the old removed.
-  const std::filesystem::path old = parent / ("." + out.filename().string() + ".old-" + std::to_string(rng() % 1000000000));
-  const bool had = std::filesystem::exists(out, ec);
-  if (had) {
-    if (!std::filesystem::is_directory(out) || !std::filesystem::exists(out / "ocast-tiles.json"))
-      throw Error(Exit::output, o.out.string() + ": exists and is not an ocast-tiles folder; not replaced");
-    std::filesystem::rename(out, old, ec);
-    if (ec) throw Error(Exit::output, o.out.string() + ": cannot be replaced: " + ec.message());
+// A temporary folder beside `out`, removed unless renamed into place by commit(): the old
+// folder (only an earlier ocast-tiles one) moved aside, the new one renamed in, the old removed.
+class AtomicFolder {
+ public:
+  AtomicFolder(const std::filesystem::path& target, const std::string& shown) : shown_(shown) {
+    out_ = std::filesystem::absolute(target).lexically_normal();
+    if (out_.filename().empty()) throw Error(Exit::usage, "--out " + shown + ": not a folder name");
+    std::error_code ec;
+    const std::filesystem::path parent = out_.parent_path();
+    if (!std::filesystem::is_directory(parent, ec)) throw Error(Exit::output, shown + ": " + parent.string() + " is not a folder");
+    tmp_ = parent / ("." + out_.filename().string() + ".tmp-" + std::to_string(rng_() % 1000000000));
+    if (!std::filesystem::create_directory(tmp_, ec) || ec) throw Error(Exit::output, shown + ": cannot create a folder in " + parent.string());
   }
-  std::filesystem::rename(tmp, out, ec);
-  if (ec) throw Error(Exit::output, o.out.string() + ": cannot be written: " + ec.message());
-  cleanup.p.clear();
-  if (had) std::filesystem::remove_all(old, ec);
+  ~AtomicFolder() {
+    std::error_code e;
+    if (!tmp_.empty()) std::filesystem::remove_all(tmp_, e);
+  }
+  AtomicFolder(const AtomicFolder&) = delete;
+  AtomicFolder& operator=(const AtomicFolder&) = delete;
+  const std::filesystem::path& temp() const { return tmp_; }
+  const std::filesystem::path& target() const { return out_; }
+  void commit() {
+    std::error_code ec;
+    const std::filesystem::path old = out_.parent_path() / ("." + out_.filename().string() + ".old-" + std::to_string(rng_() % 1000000000));
+    const bool had = std::filesystem::exists(out_, ec);
+    if (had) {
+      if (!std::filesystem::is_directory(out_) || !std::filesystem::exists(out_ / "ocast-tiles.json"))
+        throw Error(Exit::output, shown_ + ": exists and is not an ocast-tiles folder; not replaced");
+      std::filesystem::rename(out_, old, ec);
+      if (ec) throw Error(Exit::output, shown_ + ": cannot be replaced: " + ec.message());
+    }
+    std::filesystem::rename(tmp_, out_, ec);
+    if (ec) throw Error(Exit::output, shown_ + ": cannot be written: " + ec.message());
+    tmp_.clear();
+    if (had) std::filesystem::remove_all(old, ec);
+  }
+
+ private:
+  std::string shown_;
+  std::filesystem::path out_, tmp_;
+  std::mt19937_64 rng_{std::random_device{}()};
+};
+
+}  // namespace
+
+void write_tileset(const Scene& s, std::size_t variable, const RenderOptions& ro, const TilesOptions& o) {
+  const Variable& var = s.variables.at(variable);
+  const VoxelGrid g = build_voxel_grid(s, variable, o);
+  AtomicFolder folder(o.out, o.out.string());
+  const std::filesystem::path& tmp = folder.temp();
+  Names names;
+  names.value = identifier(var.name);
+  if (names.value == names.valid) names.valid += "_";
+  const json schema = metadata_schema(var, names);
+  const TilesWritten w = write_voxel_tiles(g, schema, names, tmp);
+  if (w.available == 0) throw Error(Exit::selection, s.file.string() + ": variable " + var.name + " has no water to tile");
+  write_file(tmp / "subtrees" / "0" / "0" / "0" / "0.subtree", subtree_file(w.bits, w.available, w.total));
+
+  const double exag = o.exaggeration;
+  const json region = region_radians(g.west, g.south, g.east, g.north, g.bottom_m * exag, g.top_m * exag);
+  // Geometric error of the root: the horizontal size of one of its voxels, in metres.
+  const double root_error = radians(g.east - g.west) / g.tile[0] * s.earth_radius_m * std::cos(radians((g.south + g.north) / 2));
+  write_file(tmp / "tileset.json", dump_json(voxel_tileset(g, schema, names, w, region, root_error)));
+  // The proxy and the seabed, each a one-tile tileset in the same frame (refine ADD).
+  const json surface_region = region_radians(s.data.west, s.data.south, s.data.east_unwrapped(), s.data.north,
+                                             std::min(-s.depth_max(), s.dem ? s.dem->min : 0.0) * exag,
+                                             std::max(0.0, s.dem ? s.dem->max : 0.0) * exag);
+  // Their tileset's geometric error is the region's width: CesiumJS skips a whole tileset whose
+  // error projects to fewer pixels than its screen-space error, and these have one tile only.
+  const double surface_error = radians(s.data.width()) * s.earth_radius_m;
+  json proxy = nullptr, seabed = nullptr;
+  if (s.proxy) proxy = write_surface(*s.proxy, "proxy", "proxy volume", o, tmp, surface_region, surface_error);
+  if (s.dem) {
+    const Mesh m = seabed_mesh(s);
+    if (m.triangles() > 0) seabed = write_surface(m, "seabed", "seabed and land", o, tmp, surface_region, surface_error);
+  }
+  const json doc = tiles_descriptor(s, var, ro, o, g, names, w, proxy, seabed);
+  validate_document(doc, (folder.target() / "ocast-tiles.json").string(), "ocast-tiles");
+  write_file(tmp / "ocast-tiles.json", dump_json(doc));
+  folder.commit();
 }
 
 }  // namespace ocast::render

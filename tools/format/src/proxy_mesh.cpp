@@ -145,6 +145,36 @@ std::string encode_glb_on(const Mesh& m, const GlbPlacement& g) {
   json views = json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", bin.size()}, {"target", 34962}}});
   json accessors = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", m.vertices()}, {"type", "VEC3"},
                                  {"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}}});
+  json attributes = {{"POSITION", 0}};
+  // A float VEC3 vertex attribute after the positions.
+  auto vertex_vec3 = [&](const char* semantic, const std::vector<std::array<float, 3>>& v) {
+    const std::size_t start = bin.size();
+    for (const auto& x : v) put(bin, x.data(), sizeof x);
+    views.push_back({{"buffer", 0}, {"byteOffset", start}, {"byteLength", bin.size() - start}, {"target", 34962}});
+    accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5126}, {"count", v.size()}, {"type", "VEC3"}});
+    attributes[semantic] = accessors.size() - 1;
+  };
+  if (g.normals) {
+    // Area-weighted vertex normals of the triangles, in the glTF frame.
+    std::vector<std::array<float, 3>> p(m.vertices());
+    for (std::size_t v = 0; v < m.vertices(); ++v) p[v] = gltf_position(m, v, f, g);
+    std::vector<std::array<double, 3>> n(m.vertices(), {0, 0, 0});
+    for (std::size_t t = 0; t < m.triangles(); ++t) {
+      const auto& a = p[m.indices[3 * t]], &b = p[m.indices[3 * t + 1]], &c = p[m.indices[3 * t + 2]];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const double x[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) n[m.indices[3 * t + k]][j] += x[j];
+    }
+    std::vector<std::array<float, 3>> unit(m.vertices(), {0, 1, 0});
+    for (std::size_t v = 0; v < m.vertices(); ++v) {
+      const double len = std::sqrt(n[v][0] * n[v][0] + n[v][1] * n[v][1] + n[v][2] * n[v][2]);
+      if (len > 0) unit[v] = {static_cast<float>(n[v][0] / len), static_cast<float>(n[v][1] / len), static_cast<float>(n[v][2] / len)};
+    }
+    vertex_vec3("NORMAL", unit);
+  }
+  const bool coloured = g.colours.size() == m.vertices();
+  if (coloured) vertex_vec3("COLOR_0", g.colours);
   json primitives = json::array();
   const char* names[3] = {"top", "bottom", "wall"};
   for (std::uint8_t part : {kTop, kBottom, kWall}) {
@@ -155,7 +185,7 @@ std::string encode_glb_on(const Mesh& m, const GlbPlacement& g) {
     if (count == 0) continue;
     views.push_back({{"buffer", 0}, {"byteOffset", start}, {"byteLength", bin.size() - start}, {"target", 34963}});
     accessors.push_back({{"bufferView", views.size() - 1}, {"componentType", 5125}, {"count", count}, {"type", "SCALAR"}});
-    primitives.push_back({{"attributes", {{"POSITION", 0}}}, {"indices", accessors.size() - 1}, {"material", part}, {"mode", 4},
+    primitives.push_back({{"attributes", attributes}, {"indices", accessors.size() - 1}, {"material", part}, {"mode", 4},
                           {"extras", {{"part", names[part]}}}});
   }
   auto material = [](const char* name, double r, double g, double b, double a) {
@@ -178,7 +208,8 @@ std::string encode_glb_on(const Mesh& m, const GlbPlacement& g) {
       {"nodes", {{{"name", "ocast-proxy"}, {"mesh", 0},
                   {"extras", {{"ocast", frame_note}}}}}},
       {"meshes", {{{"name", g.name}, {"primitives", primitives}}}},
-      {"materials", {material("sea surface (top)", 0.55, 0.75, 0.95, 0.5), material("bottom", 0.45, 0.38, 0.30, 1.0),
+      {"materials", {material("sea surface (top)", 0.55, 0.75, 0.95, 0.5),
+                     coloured ? material("bottom (vertex colours)", 1.0, 1.0, 1.0, 1.0) : material("bottom", 0.45, 0.38, 0.30, 1.0),
                      material("wall", 0.6, 0.6, 0.65, 1.0)}},
       {"buffers", {{{"byteLength", bin.size()}}}},
       {"bufferViews", views},

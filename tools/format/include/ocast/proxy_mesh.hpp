@@ -42,6 +42,8 @@ struct GlbPlacement {
   double exaggeration = 1.0;          // depths and heights multiplied by this
   std::string generator = "OceanCast ocast-proxy";
   std::string name = "proxy volume";
+  bool normals = false;                           // write smooth vertex normals (NORMAL)
+  std::vector<std::array<float, 3>> colours;      // per vertex linear RGB (COLOR_0), or none
 };
 std::string encode_glb_on(const Mesh& mesh, const GlbPlacement& placement);
 // The column-major 4x4 that takes the glb's positions, once turned z-up as 3D Tiles readers do
