@@ -73,6 +73,8 @@ foreach(t render_golden render_land render_opacity render_grazing render_precisi
 endforeach()
 ocast_cli_test(render_coast)
 ocast_cli_test(tiles)
+# Headless Chromium and SwiftShader run uninstrumented; the C++ they exercise is cli.tiles's.
+ocast_cli_test(web_viewer LABELS plain-only)
 ocast_cli_test(shaders)
 # glslangValidator and the GL driver compile and link the 219 programs; the only instrumented
 # binary is ocast-shader-source printing strings, so the asan preset skips it (label plain-only:

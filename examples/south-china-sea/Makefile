@@ -50,3 +50,13 @@ preview: $(OUT)/scene.json
 	$(RBIN)/ocast-render $< --var TEMP --camera 114,12,3300,350,38 --width 960 --height 540 --legend outside-right --title "South China Sea, Levitus annual mean" --scale-note --out $(HERE)/preview.png
 
 .PHONY: preview
+
+# The scene as 3D Tiles voxels for CesiumJS (ocast-tiles), and the web viewer on it:
+#   make tiles; make serve   then open the URL it prints (http://127.0.0.1:8765/?tiles=tiles/)
+tiles: $(OUT)/tiles/ocast-tiles.json
+$(OUT)/tiles/ocast-tiles.json: $(OUT)/scene.json
+	$(RBIN)/ocast-tiles $< --var TEMP --subdivide 4 --out $(OUT)/tiles
+serve: $(OUT)/tiles/ocast-tiles.json
+	python3 $(HERE)/../web-viewer/serve.py $(OUT)/tiles
+
+.PHONY: tiles serve
