@@ -31,6 +31,14 @@ PKGS=(
 )
 [ "$CORPUS" = 0 ] || PKGS+=(gmt-gshhg-full gmt-gshhg-high)
 
+# npm_unpack PACKAGE VERSION: a temporary folder holding the package's tarball unpacked (package/).
+npm_unpack() {
+  local tmp
+  tmp=$(mktemp -d)
+  (cd "$tmp" && npm pack --silent "$1@$2" >/dev/null && tar xzf "$(basename "$1")-$2.tgz")
+  echo "$tmp"
+}
+
 # Natural Earth land polygons (TopoJSON) from the npm package world-atlas, for the proxy tests
 # and the examples: installed under /usr/local/share/oceancast/world-atlas.
 WORLD_ATLAS_VERSION=2.0.2
@@ -39,8 +47,7 @@ install_world_atlas() {
   [ -f "$WORLD_ATLAS_DIR/land-110m.json" ] && return 0
   command -v npm >/dev/null || { echo "install-deps: npm is needed for world-atlas" >&2; return 1; }
   local tmp
-  tmp=$(mktemp -d)
-  (cd "$tmp" && npm pack --silent "world-atlas@$WORLD_ATLAS_VERSION" >/dev/null && tar xzf "world-atlas-$WORLD_ATLAS_VERSION.tgz")
+  tmp=$(npm_unpack world-atlas "$WORLD_ATLAS_VERSION")
   $SUDO mkdir -p "$WORLD_ATLAS_DIR"
   $SUDO cp "$tmp/package/land-10m.json" "$tmp/package/land-50m.json" "$tmp/package/land-110m.json" "$tmp/package/LICENSE" "$WORLD_ATLAS_DIR/"
   rm -rf "$tmp"
@@ -54,8 +61,7 @@ GLTF_VALIDATOR_DIR=/usr/local/share/oceancast/gltf-validator
 install_gltf_validator() {
   [ -f "$GLTF_VALIDATOR_DIR/package.json" ] && grep -q "\"$GLTF_VALIDATOR_VERSION\"" "$GLTF_VALIDATOR_DIR/package.json" && return 0
   local tmp
-  tmp=$(mktemp -d)
-  (cd "$tmp" && npm pack --silent "gltf-validator@$GLTF_VALIDATOR_VERSION" >/dev/null && tar xzf "gltf-validator-$GLTF_VALIDATOR_VERSION.tgz")
+  tmp=$(npm_unpack gltf-validator "$GLTF_VALIDATOR_VERSION")
   $SUDO rm -rf "$GLTF_VALIDATOR_DIR"
   $SUDO mkdir -p "$(dirname "$GLTF_VALIDATOR_DIR")"
   $SUDO cp -r "$tmp/package" "$GLTF_VALIDATOR_DIR"
@@ -74,8 +80,7 @@ WEB_TEST_DIR=/usr/local/share/oceancast/web-test
 install_web() {
   if ! { [ -f "$CESIUM_DIR/Cesium.js" ] && grep -q "$CESIUM_VERSION" "$CESIUM_DIR/VERSION" 2>/dev/null; }; then
     local tmp
-    tmp=$(mktemp -d)
-    (cd "$tmp" && npm pack --silent "cesium@$CESIUM_VERSION" >/dev/null && tar xzf "cesium-$CESIUM_VERSION.tgz")
+    tmp=$(npm_unpack cesium "$CESIUM_VERSION")
     $SUDO rm -rf "$CESIUM_DIR"
     $SUDO mkdir -p "$(dirname "$CESIUM_DIR")"
     $SUDO cp -r "$tmp/package/Build/Cesium" "$CESIUM_DIR"

@@ -75,25 +75,6 @@ void pad(std::string& s, char c, std::size_t to) {
   while (s.size() % to) s.push_back(c);
 }
 
-// A GLB container of a glTF document and its binary buffer.
-std::string glb_container(const json& gltf, std::string bin) {
-  std::string js = gltf.dump();
-  pad(js, ' ', 4);
-  pad(bin, '\0', 4);
-  std::string glb;
-  auto u32 = [&](std::uint32_t x) { put(glb, &x, 4); };
-  u32(0x46546C67);  // "glTF"
-  u32(2);
-  u32(static_cast<std::uint32_t>(12 + 8 + js.size() + 8 + bin.size()));
-  u32(static_cast<std::uint32_t>(js.size()));
-  u32(0x4E4F534A);  // "JSON"
-  glb += js;
-  u32(static_cast<std::uint32_t>(bin.size()));
-  u32(0x004E4942);  // "BIN\0"
-  glb += bin;
-  return glb;
-}
-
 struct Names {
   std::string value, valid = "water_fraction";
 };
@@ -174,7 +155,7 @@ std::string voxel_glb(const std::vector<float>& value, const std::vector<float>&
       {"bufferViews", views},
       {"accessors", accessors},
   };
-  return glb_container(gltf, bin);
+  return glb_container(gltf.dump(), std::move(bin));
 }
 
 // The binary subtree (3D Tiles 1.1 implicit tiling): "subt", version 1, JSON and binary chunk

@@ -29,3 +29,12 @@ expect_fail() {
 
 # json_get FILE EXPR: evaluates a Python expression over the parsed document d.
 json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(($2))" "$1"; }
+
+# levitus_scene OUT REGION DEPTH: a scene of any region through the Levitus examples' rules
+# (examples/levitus.mk: Levitus, ETOPO5, Natural Earth 10m), written to OUT/scene.json.
+levitus_scene() {
+  local ex
+  ex="$(cd "$OCAST_TESTS/../examples" && pwd)"
+  printf 'HERE := %s\nREGION := %s\nDEPTH := %s\ninclude %s\n' "$ex/south-china-sea" "$2" "$3" "$ex/levitus.mk" > "$1.mk"
+  make -s -f "$1.mk" OUT="$1" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" "$1/scene.json" > "$1.log" 2>&1 || fail "make $1: $(tail -3 "$1.log")"
+}

@@ -52,13 +52,7 @@ if $PY "$VALIDATE" broken2 > /dev/null 2> broken2.log; then fail "the validator 
 echo "validator refuses: $(cat broken.log); $(cat broken2.log)"
 
 # Across the antimeridian: the Bering Sea, 160E-160W.
-cat > bering.mk <<MK
-HERE := $EX/south-china-sea
-REGION := 160,50,-160,66
-DEPTH := 500
-include $EX/levitus.mk
-MK
-make -s -f bering.mk OUT="$T/bering" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" "$T/bering/scene.json" > make2.log 2>&1 || fail "make bering: $(tail -3 make2.log)"
+levitus_scene "$T/bering" 160,50,-160,66 500
 ocast-tiles "$T/bering/scene.json" --out bering-tiles --levels 2 2> /dev/null
 $PY "$VALIDATE" bering-tiles > bering.json || fail "validate bering"
 # West 160E and east 160W in radians: west > east, as 3D Tiles regions cross the antimeridian.

@@ -14,13 +14,7 @@ trap '[ -z "$serve_pid" ] || kill "$serve_pid" 2> /dev/null || true' EXIT
 
 # The example's own target: make tiles (ocast-tiles --subdivide 4).
 make -s -C "$EX/south-china-sea" OUT="$T/scs" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" tiles > make.log 2>&1 || fail "make tiles: $(tail -3 make.log)"
-cat > bering.mk <<MK
-HERE := $EX/south-china-sea
-REGION := 160,50,-160,66
-DEPTH := 500
-include $EX/levitus.mk
-MK
-make -s -f bering.mk OUT="$T/bering" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" "$T/bering/scene.json" > make2.log 2>&1 || fail "make bering: $(tail -3 make2.log)"
+levitus_scene "$T/bering" 160,50,-160,66 500
 mkdir www
 mv "$T/scs/tiles" www/scs
 ocast-tiles "$T/bering/scene.json" --out www/bering --subdivide 4 2> /dev/null

@@ -215,7 +215,11 @@ std::string encode_glb_on(const Mesh& m, const GlbPlacement& g) {
       {"bufferViews", views},
       {"accessors", accessors},
   };
-  std::string js = gltf.dump();
+  return glb_container(gltf.dump(), std::move(bin));
+}
+
+std::string glb_container(const std::string& gltf_json, std::string bin) {
+  std::string js = gltf_json;
   pad(js, ' ');
   pad(bin, '\0');
   std::string glb;

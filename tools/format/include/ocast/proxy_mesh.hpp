@@ -49,6 +49,8 @@ std::string encode_glb_on(const Mesh& mesh, const GlbPlacement& placement);
 // The column-major 4x4 that takes the glb's positions, once turned z-up as 3D Tiles readers do
 // (x east, y north, z up), to Earth-centred, Earth-fixed metres: a 3D Tiles tile's transform.
 std::array<double, 16> glb_tile_transform(const Mesh& mesh, const GlbPlacement& placement);
+// A glTF 2.0 binary container of a glTF document and its one buffer (chunks padded to 4 bytes).
+std::string glb_container(const std::string& gltf_json, std::string bin);
 // Earth-centred, Earth-fixed metres of geodetic lon, lat (degrees) and height (m) on WGS84.
 std::array<double, 3> wgs84_ecef(double lon_deg, double lat_deg, double height_m);
 
