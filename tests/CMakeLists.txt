@@ -72,7 +72,10 @@ foreach(t render_golden render_land render_opacity render_grazing render_precisi
   ocast_cli_test(${t} FIXTURES_REQUIRED render)
 endforeach()
 ocast_cli_test(render_coast)
-ocast_cli_test(tiles)
+# cli.tiles builds Natural Earth 10m scenes (the GEOS slowdown under the sanitizers, above);
+# cli.tiles_steps runs ocast-tiles under them on a 110m scene.
+ocast_cli_test(tiles LABELS plain-only)
+ocast_cli_test(tiles_steps)
 # Headless Chromium and SwiftShader run uninstrumented; the C++ they exercise is cli.tiles's.
 ocast_cli_test(web_viewer LABELS plain-only)
 ocast_cli_test(shaders)

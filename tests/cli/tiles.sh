@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # ocast-tiles on real data (Levitus, ETOPO5, Natural Earth 10m through the South China Sea
-# example's Makefile, a Bering Sea scene across the antimeridian through the same rules, and the
-# monthly World Ocean Atlas for time steps):
+# example's Makefile and a Bering Sea scene across the antimeridian through the same rules; time
+# steps in tiles_steps.sh):
 # the tileset and surface JSON against the vendored 3D Tiles schemas and CesiumJS's voxel
 # provider's needs, the binary subtrees through our own reader, every .glb through Khronos'
 # validator, byte-identical repeats, the octree levels, and the refusals.
@@ -59,22 +59,6 @@ $PY "$VALIDATE" bering-tiles > bering.json || fail "validate bering"
 json_get bering-tiles/tileset.json "abs(d['root']['boundingVolume']['region'][0] - 2.7925268) < 1e-6 and abs(d['root']['boundingVolume']['region'][2] + 2.7925268) < 1e-6" | grep -q True \
   || fail "bering region: $(json_get bering-tiles/tileset.json "d['root']['boundingVolume']['region']")"
 echo "antimeridian: $(cat bering.json); $(glbs bering-tiles) glb files valid"
-
-# Time steps: one tileset per step of the monthly World Ocean Atlas (Arabian Sea, Natural Earth
-# 110m proxy), on one colour range so that a series of tilesets shares its colours.
-A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
-mkdir woa
-ocast-pack "$A" --var TEMP --region 45,-5,80,28 --depth-max 300 --time all --out woa/temp.png 2> /dev/null
-ocast-depthid "$A" --var TEMP --depth-max 300 --out woa/depth.png 2> /dev/null
-ocast-proxy --land /usr/local/share/oceancast/world-atlas/land-110m.json --region 45,-5,80,28 --pack woa/temp.png.json --out woa/proxy.ply 2> /dev/null
-ocast-manifest woa/temp.png.json woa/depth.png.json woa/proxy.ply.json --out woa/scene.json > /dev/null 2>&1
-ocast-tiles woa/scene.json --out jan --time 0 2> /dev/null
-ocast-tiles woa/scene.json --out jul --time 0000-07-16 2> /dev/null
-[ "$(json_get jan/ocast-tiles.json "d['time']")/$(json_get jul/ocast-tiles.json "d['time']")" = "Jan 16/Jul 16" ] || fail "time steps: $(json_get jul/ocast-tiles.json "d['time']")"
-[ "$(json_get jan/ocast-tiles.json "d['range']")" = "$(json_get jul/ocast-tiles.json "d['range']")" ] || fail "the steps' colour ranges differ"
-cmp -s jan/tiles/0/0/0/0.glb jul/tiles/0/0/0/0.glb && fail "January's and July's voxels are the same"
-$PY "$VALIDATE" jul > /dev/null || fail "validate jul"
-expect_fail 2 "one step per tileset" steps -- ocast-tiles woa/scene.json --out steps --time all
 
 # Refusals: one line, a documented code, nothing left behind.
 expect_fail 2 "--var NOPE: " nope -- ocast-tiles "$S" --out nope --var NOPE
