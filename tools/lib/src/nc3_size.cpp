@@ -30,7 +30,14 @@ class Header {
   std::uint64_t u32() { return be(4); }
   std::uint64_t non_neg() { return be(cdf5_ ? 8 : 4); }
   std::uint64_t offset() { return be(version_ == 1 ? 4 : 8); }
+  // Skips n bytes of a name or values; past the end of the file is a corrupt header (netCDF-C
+  // would go on reading the counts that follow from beyond it: a fuzzed name length of 8962 in
+  // a 10 kB file made it allocate 6.7 GB for a variable).
   void skip(std::uint64_t n) {
+    const std::streamoff at = in_.tellg();
+    if (ok_ && problem_.empty() && at >= 0 && static_cast<std::uint64_t>(at) + n > size_)
+      problem_ = "corrupt header: a name or value of " + std::to_string(n) + " bytes at byte " + std::to_string(at) +
+                 " runs past the end of the file (" + std::to_string(size_) + " bytes)";
     in_.seekg(static_cast<std::streamoff>(n), std::ios::cur);
     ok_ = ok_ && in_.good();
   }
