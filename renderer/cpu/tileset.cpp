@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <random>
 #include <system_error>
@@ -245,20 +244,11 @@ Mesh seabed_mesh(const Scene& s) {
 }
 
 // A one-tile tileset surface/NAME.json of a mesh as a glTF tile on WGS84; returns its path.
-std::string write_surface(const Mesh& mesh, const char* name, const char* title, const TilesOptions& o,
+// `g` brings the mesh's own glTF options (normals, colours); the placement is set here.
+std::string write_surface(const Mesh& mesh, const char* name, const char* title, GlbPlacement g, const TilesOptions& o,
                           const std::filesystem::path& dir, const json& region, double error_m) {
-  GlbPlacement g;
   g.wgs84 = true, g.exaggeration = o.exaggeration, g.generator = "OceanCast ocast-tiles", g.name = title;
   const std::string glb = std::string(name) + ".glb";
-  if (std::string(name) == "seabed") {
-    g.normals = true;
-    // glTF's COLOR_0 is linear; surface.frag's ramp is in display (sRGB) values.
-    auto linear = [](float c) { return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4)); };
-    for (double depth : mesh.depth) {
-      auto c = terrain_colour(-depth);
-      g.colours.push_back({linear(c[0]), linear(c[1]), linear(c[2])});
-    }
-  }
   write_file(dir / "surface" / glb, encode_glb_on(mesh, g));
   const auto t = glb_tile_transform(mesh, g);
   json ts = {{"asset", {{"version", "1.1"}, {"generator", "OceanCast ocast-tiles"}}},
@@ -492,10 +482,18 @@ void write_tileset(const Scene& s, std::size_t variable, const RenderOptions& ro
   // error projects to fewer pixels than its screen-space error, and these have one tile only.
   const double surface_error = radians(s.data.width()) * s.earth_radius_m;
   json proxy = nullptr, seabed = nullptr;
-  if (s.proxy) proxy = write_surface(*s.proxy, "proxy", "proxy volume", o, tmp, surface_region, surface_error);
+  if (s.proxy) proxy = write_surface(*s.proxy, "proxy", "proxy volume", GlbPlacement{}, o, tmp, surface_region, surface_error);
   if (s.dem) {
     const Mesh m = seabed_mesh(s);
-    if (m.triangles() > 0) seabed = write_surface(m, "seabed", "seabed and land", o, tmp, surface_region, surface_error);
+    GlbPlacement look;
+    look.normals = true;
+    // glTF's COLOR_0 is linear; surface.frag's ramp is in display (sRGB) values.
+    auto linear = [](float c) { return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4)); };
+    for (double depth : m.depth) {
+      const auto c = terrain_colour(-depth);
+      look.colours.push_back({linear(c[0]), linear(c[1]), linear(c[2])});
+    }
+    if (m.triangles() > 0) seabed = write_surface(m, "seabed", "seabed and land", look, o, tmp, surface_region, surface_error);
   }
   const json doc = tiles_descriptor(s, var, ro, o, g, names, w, proxy, seabed);
   validate_document(doc, (folder.target() / "ocast-tiles.json").string(), "ocast-tiles");
