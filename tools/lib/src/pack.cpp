@@ -17,7 +17,11 @@
 namespace ocast {
 
 namespace {
-constexpr std::size_t kMaxTexture = 16384;  // GL_MAX_TEXTURE_SIZE of current desktop GPUs and llvmpipe
+// libpng's simplified API (png_image_write_*, png_image_finish_read) refuses an image whose
+// RGBA8 buffer passes 32 bits, and its reader refuses a side above 1,000,000 (its default user
+// limit). The atlas is never a GL texture (the renderer builds its 3D texture from the cells),
+// so these are its only bounds.
+constexpr std::size_t kMaxAtlasBytes = 0xffffffffu, kMaxAtlasSide = 1000000;
 
 json axis_fit_json(const AxisFit& a) { return {{"stored_type", a.stored_type}, {"max_deviation_deg", a.max_deviation}}; }
 
@@ -84,9 +88,9 @@ json run_pack(const PackOptions& o) {
                                      " is missing (_FillValue / missing_value / valid range)");
   const AtlasLayout layout = AtlasLayout::for_grid(f0.nx(), f0.ny(), f0.nz());
   const std::size_t width = layout.width(), height = layout.height();
-  if (width > kMaxTexture || height > kMaxTexture)
+  if (width > kMaxAtlasSide || height > kMaxAtlasSide || width * height > kMaxAtlasBytes / 4)
     throw Error(Exit::selection, o.input + ": atlas of " + std::to_string(width) + " x " + std::to_string(height) +
-                                     " pixels exceeds " + std::to_string(kMaxTexture) +
+                                     " pixels exceeds PNG's 4 GiB image (libpng's simplified API)" +
                                      "; choose a smaller --region or --depth-max");
   // Pass 2: every step encoded on the one range, so a colour means one value in every frame.
   Quantizer q(range.min, range.max);
