@@ -5,8 +5,10 @@
 // (transfer), geo.glsl (lon_lat), defines.glsl. Uniforms set by Renderer::set_volume_uniforms
 // (renderer/gl/renderer.cpp). Defines (required): SAMPLING (SAMPLING_UNIFORM, _PAPER or
 // _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; SKIP
-// 0/1 (step over the macrocells the transfer function hides: the host asks for it where the
-// transfer function is zero somewhere on [0, 1], and never while tweening); PREINT 0/1 (each
+// 0/1 (step over the macrocells the transfer function hides, and with SAMPLING_ADAPTIVE
+// shorten the step where its opacity changes over a macrocell's values: the host asks
+// for it where the transfer function is not one constant on [0, 1], and never while
+// tweening); PREINT 0/1 (each
 // segment between two samples from the pre-integrated table; the host then leaves
 // OPACITY_CORRECTION 0, as the segment's length scales it); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
@@ -47,7 +49,8 @@ uniform vec2 u_cellAngle;         // |lon step|, |lat step| in radians
 uniform vec3 u_background;
 
 // Transfer-function skipping: R8 per macrocell of u_macro x u_macro cells of one layer interval,
-// 0 where the transfer function hides every value it can produce (Renderer::update_occupancy).
+// 0 where the transfer function hides every value it can produce, else the factor (at most 1)
+// its step is scaled by where the opacity changes over those values (Renderer::update_occupancy).
 #if SKIP
 layout(binding = 9) uniform sampler3D u_occupancy;
 uniform int u_macro;
@@ -78,12 +81,16 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
 // the ray (98% of the way), down or up to the layer interval's bounds exactly, since the depth
 // along the ray is not linear (over a macrocell the Earth's curve moves it by more than the
 // thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
-// samples inside it. 0 where not hidden.
+// samples inside it. 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
+// cells and where hidden).
 float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, float hEntry, float b,
-                float rEntry, out bool hidden) {
+                float rEntry, out bool hidden, out float scale) {
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
-  hidden = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy))) && texelFetch(u_occupancy, mc, 0).r == 0.0;
+  bool inside = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)));
+  float occupancy = inside ? texelFetch(u_occupancy, mc, 0).r : 1.0;
+  hidden = occupancy == 0.0;
+  scale = hidden ? 1.0 : occupancy;
   if (!hidden) return 0.0;
   float rxy2 = dot(positionEarth.xy, positionEarth.xy);
   vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
@@ -173,7 +180,15 @@ void main() {
     // the ray leaves it (never less than the normal step).
     bool hidden = false;
 #if SKIP
-    if (depth >= 0.0) ds = max(ds, skip_jump(positionEarth, r, dir, ll, k, s, hEntry, bf, rEntry, hidden));
+    if (depth >= 0.0) {
+      float scale;
+      float jump = skip_jump(positionEarth, r, dir, ll, k, s, hEntry, bf, rEntry, hidden, scale);
+#if SAMPLING == SAMPLING_ADAPTIVE
+      ds = hidden ? max(ds, jump) : max(ds * scale, u_minStep);
+#else
+      ds = max(ds, jump);
+#endif
+    }
 #endif
     float segment = min(ds, sEnd - s);
 

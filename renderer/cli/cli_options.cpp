@@ -43,6 +43,10 @@ void add_method_options(CLI::App& app, RenderOptions& o, CliText& t, bool all) {
   app.add_option("--proxy", t.proxy, "minimal (the manifest's coastline-clipped mesh, default) or shell (double spherical shell)")
       ->check(CLI::IsMember({"minimal", "shell"}));
   app.add_option("--refine", t.refine, "on (default) or off: halve adaptive steps where the value changes fast")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--tf-refine", o.tf_refine,
+                 "Adaptive sampling: shorten the step up to F times in 8 x 8-cell macrocells where the transfer function's "
+                 "opacity changes over their values (default 4; 1: off)")
+      ->check(CLI::Range(1.0, 16.0));
   app.add_option("--preintegrate", t.preintegrate,
                  "on or off (default): colour and opacity of each segment between two samples from a pre-integrated table (Engel, Kraus "
                  "and Ertl 2001) instead of the sample's point value")

@@ -35,6 +35,9 @@ struct RenderOptions {
   std::string title;        // drawn top-left when set
   bool scale_note = false;  // region, depth range and exaggeration in the top-right corner
   double rate_threshold = 0.02;
+  // Adaptive sampling: the most the step is shortened in a macrocell where the
+  // transfer function's opacity changes over its values (1: never).
+  double tf_refine = 4.0;
   std::string time;  // --time selection (ocast/cf_time.hpp); empty: the first packed step
   int fps = 4;       // frames per second of an animation
   std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)

@@ -31,6 +31,7 @@ void apply_method(const json& m, RenderOptions& o, const std::function<bool(cons
   if (m.contains("step_m") && !given("--step-m")) o.step_m = m["step_m"].get<double>();
   if (m.contains("refine") && !given("--refine")) o.refine = m["refine"];
   if (m.contains("preintegrate") && !given("--preintegrate")) o.preintegrate = m["preintegrate"];
+  if (m.contains("tf_refine") && !given("--tf-refine")) o.tf_refine = m["tf_refine"];
   if (m.contains("proxy") && !given("--proxy")) o.proxy = m["proxy"] == "shell" ? ProxyKind::shell : ProxyKind::minimal;
   if (m.contains("interp") && !given("--interp")) o.interp = m["interp"] == "trilinear" ? Interp::trilinear : Interp::seabed;
   if (m.contains("terrain") && !given("--terrain")) o.terrain = m["terrain"];
@@ -72,6 +73,7 @@ json view_document(const RenderOptions& o, const Camera& cam, const std::string&
                  {"sf", o.sf},
                  {"refine", o.refine},
                  {"preintegrate", o.preintegrate},
+                 {"tf_refine", o.tf_refine},
                  {"proxy", o.proxy == ProxyKind::shell ? "shell" : "minimal"},
                  {"interp", o.interp == Interp::trilinear ? "trilinear" : "seabed"},
                  {"terrain", o.terrain},

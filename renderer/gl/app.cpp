@@ -52,6 +52,7 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
       {"interp", o.interp == Interp::seabed ? "seabed" : "trilinear"},
       {"opacity_correction", o.opacity_correction},
       {"refine", o.refine},
+      {"tf_refine", o.tf_refine},
       {"preintegrate", o.preintegrate},
       {"exaggeration", o.exaggeration},
       {"L", r.nonlinear_L()},
@@ -67,6 +68,8 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
                           {"lod", r.volume_grid().lod},
                           {"bytes", r.volume_bytes()}}},
   });
+  const Renderer::GpuBytes gpu = r.gpu_bytes();
+  j["gpu_bytes"] = {{"textures", gpu.textures}, {"buffers", gpu.buffers}, {"total", gpu.textures + gpu.buffers}};
   if (st.depth_checked > 0)
     j["depth_check"] = {{"samples", st.depth_checked},
                         {"max_abs_error_m", st.depth_max_error_m},

@@ -80,6 +80,17 @@ GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum 
   return t;
 }
 
+// Bytes per texel of the internal formats the renderer allocates.
+double texel_bytes(GLenum internal) {
+  switch (internal) {
+    case GL_R8: return 1;
+    case GL_RG16: case GL_RGBA8: case GL_R32F: return 4;
+    case GL_RG32F: return 8;
+    case GL_RGBA32F: return 16;
+    default: throw Error(Exit::internal, "texel_bytes: an internal format it does not know");
+  }
+}
+
 double continuous_lon(double lon, double centre) {
   while (lon < centre - 180) lon += 360;
   while (lon >= centre + 180) lon -= 360;
@@ -208,7 +219,7 @@ void Renderer::set_next_step(const Variable& next) {
   const int nz = static_cast<int>(scene_.depths_m.size());
   if (next.values.size() != scene_.variables[var_].values.size())
     throw Error(Exit::internal, "set_next_step: the next step's volume has another size");
-  if (!volume_next_tex_) volume_next_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, grid_.lon.size(), grid_.lat.size(), nz, GL_LINEAR);
+  if (!volume_next_tex_) volume_next_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, grid_.lon.size(), grid_.lat.size(), nz, GL_LINEAR);
   glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
                       volume_texels(next, grid_, scene_.lon.size(), scene_.lat.size()).data());
   volume_next_scale_ = volume_scale(next);
@@ -229,7 +240,7 @@ void Renderer::upload_volume() {
   const std::string what = "the volume of '" + v.name + "'";
   volume_bytes_ = static_cast<double>(rg.size()) * sizeof(std::uint16_t);
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
-  volume_tex_ = make_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
+  volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(v);
   macro_ranges_.clear();
@@ -246,20 +257,20 @@ void Renderer::upload_lookup_tables() {
     d[2 * t] = did.layer[t];
     d[2 * t + 1] = did.interval_m[t];
   }
-  depthid_tex_ = make_texture(GL_TEXTURE_1D, GL_RG32F, n, 1, 1, GL_NEAREST);
+  depthid_tex_ = new_texture(GL_TEXTURE_1D, GL_RG32F, n, 1, 1, GL_NEAREST);
   glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RG, GL_FLOAT, d.data());
   if (scene_.dem) {
     const int w = scene_.dem->lon.size(), h = scene_.dem->lat.size();
     check_texture_fits(GL_TEXTURE_2D, w, h, 1, "the DEM");
-    dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, w, h, 1, GL_LINEAR);
+    dem_tex_ = new_texture(GL_TEXTURE_2D, GL_R32F, w, h, 1, GL_LINEAR);
     const std::vector<float> elevation(scene_.dem->elevation_m.begin(), scene_.dem->elevation_m.end());
     glTextureSubImage2D(dem_tex_, 0, 0, 0, w, h, GL_RED, GL_FLOAT, elevation.data());
   } else {
     const float deep = static_cast<float>(kNoDataElevation);
-    dem_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, 1, 1, 1, GL_LINEAR);
+    dem_tex_ = new_texture(GL_TEXTURE_2D, GL_R32F, 1, 1, 1, GL_LINEAR);
     glTextureSubImage2D(dem_tex_, 0, 0, 0, 1, 1, GL_RED, GL_FLOAT, &deep);
   }
-  transfer_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_NEAREST);
+  transfer_tex_ = new_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_NEAREST);
 }
 
 // The transfer table: texel i holds the colour and opacity of V = i / (kTransferSize - 1), the
@@ -285,20 +296,24 @@ void Renderer::update_transfer_table() {
   glTextureSubImage1D(transfer_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, table.data());
   if (options_.preintegrate) {  // the integral functions of the point table (preintegration.hpp)
     const std::vector<float> integrals = integral_table(table);
-    if (!preint_tex_) preint_tex_ = make_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_LINEAR);
+    if (!preint_tex_) preint_tex_ = new_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_LINEAR);
     glTextureSubImage1D(preint_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, integrals.data());
   }
 }
 
-// The macrocells the transfer function hides: 1 where the largest opacity over the values a
-// macrocell can produce is above zero, else 0 (the ray caster steps over those). The values are
-// mapped to V through the colour range as the ray caster maps them (texture range first). Only
-// for the SKIP program, which is never built while tweening (the next step's values differ).
+// Per macrocell: 0 where the transfer function hides every value the macrocell can produce
+// (the largest opacity over them is zero; the ray caster steps over those), else 255 x the
+// factor its adaptive step is scaled by, 1 / (1 + (F - 1) c), F = --tf-refine, c the
+// change of opacity over the macrocell's values as a fraction of the function's largest: where
+// a ray crosses a band's edge (the warm pool's V = 0.9) it takes up to F times the samples,
+// where the opacity is one value the normal step. The values are mapped to V through
+// the colour range as the ray caster maps them (texture range first). Only for the SKIP
+// program, which is never built while tweening (the next step's values differ).
 void Renderer::update_occupancy() {
   const Variable& var = variable();
   const ColourRange range = colour_range(var, options_);
   const std::vector<Interval> tf = opacity();
-  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1]};
+  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1], options_.tf_refine};
   for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
   if (key == occupancy_key_) return;
   occupancy_key_ = key;
@@ -308,6 +323,7 @@ void Renderer::update_occupancy() {
     macro_ranges_ = macrocell_ranges(volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size()), grid_.lon.size(),
                                      grid_.lat.size(), nz, options_.interp == Interp::trilinear);
   std::vector<std::uint8_t> occ(macro_ranges_.size());
+  const double largest = opacity_bounds(tf, 0.0, 1.0)[1];
   for (std::size_t m = 0; m < occ.size(); ++m) {
     const auto [lo, hi] = macro_ranges_[m];
     if (lo > hi) continue;  // no water
@@ -315,15 +331,29 @@ void Renderer::update_occupancy() {
       return std::clamp((volume_scale_[0] + n * volume_scale_[1] - range.min) / (range.max - range.min), 0.0, 1.0);
     };
     // Widened by half a transfer-table step: a V the table rounds into a visible texel counts.
-    const double half = 0.5 / (kTransferSize - 1), a = to_v(lo) - half, b = to_v(hi) + half;
-    bool visible = false;
-    for (const Interval& i : tf) visible = visible || (i.alpha > 0 && i.to >= a && i.from <= b);
-    occ[m] = visible ? 255 : 0;
+    const double half = 0.5 / (kTransferSize - 1);
+    const auto [least, most] = opacity_bounds(tf, to_v(lo) - half, to_v(hi) + half);
+    if (most <= 0) continue;  // hidden
+    const double scale = 1.0 / (1.0 + (options_.tf_refine - 1) * (most - least) / largest);
+    occ[m] = static_cast<std::uint8_t>(std::clamp<long>(std::lround(255.0 * scale), 1, 255));
   }
-  if (!occupancy_tex_) occupancy_tex_ = make_texture(GL_TEXTURE_3D, GL_R8, mx, my, nz, GL_NEAREST);
+  if (!occupancy_tex_) occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_R8, mx, my, nz, GL_NEAREST);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of mx bytes
   glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RED, GL_UNSIGNED_BYTE, occ.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
+GLuint Renderer::new_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {
+  const GLuint t = make_texture(target, internal, w, h, d, filter);
+  texture_bytes_[t] = static_cast<double>(w) * h * d * texel_bytes(internal);
+  return t;
+}
+
+Renderer::GpuBytes Renderer::gpu_bytes() const {
+  GpuBytes g;
+  for (const auto& [name, bytes] : texture_bytes_) g.textures += bytes;
+  g.buffers = globe_.bytes + terrain_.bytes + proxy_.bytes + 4.0 * width_ * height_;  // + the DEPTH_COMPONENT32F renderbuffer
+  return g;
 }
 
 void Renderer::free_mesh(MeshBuffers& m) {
@@ -340,6 +370,7 @@ Renderer::MeshBuffers Renderer::upload_mesh(const std::vector<float>& vertices, 
   glCreateBuffers(1, &m.ibo);
   glNamedBufferStorage(m.vbo, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), 0);
   glNamedBufferStorage(m.ibo, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(), 0);
+  m.bytes = static_cast<double>(vertices.size() * sizeof(float) + indices.size() * sizeof(std::uint32_t));
   glVertexArrayVertexBuffer(m.vao, 0, m.vbo, 0, 7 * sizeof(float));
   glVertexArrayElementBuffer(m.vao, m.ibo);
   const int sizes[3] = {3, 3, 1}, offsets[3] = {0, 3, 6};
@@ -451,15 +482,15 @@ Renderer::MeshBuffers Renderer::terrain_mesh() const {
   return upload_mesh(v, idx);
 }
 
-// Whether the ray caster steps over hidden macrocells (SKIP): where the transfer function is
-// zero somewhere on [0, 1] (the default, faint everywhere, hides only dry macrocells, which rays
-// pass cheaply, and the skipping code costs the default 18% on llvmpipe), never while tweening.
+// Whether the ray caster reads the macrocells (SKIP): where the transfer function is zero
+// somewhere on [0, 1], to step over what it hides, and with adaptive sampling where its
+// opacity changes at all, to shorten the step there; never while tweening. The default, faint
+// and uniform, needs neither (it hides only dry macrocells, which rays pass cheaply, and the
+// code costs the default 18% on llvmpipe).
 bool Renderer::skips() const {
   if (options_.tween > 0) return false;
-  const std::vector<Interval> tf = opacity();
-  for (int i = 0; i < 1024; ++i)
-    if (opacity_at(tf, i / 1023.0) == 0.0) return true;
-  return false;
+  const auto [least, most] = opacity_bounds(opacity(), 0.0, 1.0);
+  return least == 0.0 || (options_.sampling == Sampling::adaptive && options_.tf_refine > 1 && least != most);
 }
 
 // Feature defines as NAME VALUE (shaders/defines.glsl): the enums' values are the shaders' constants.
@@ -493,17 +524,18 @@ void Renderer::ensure_targets(int width, int height) {
   if (width == width_ && height == height_) return;
   GLuint tex[] = {color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_, entry_tex_, exit_tex_};
   glDeleteTextures(6, tex);
+  for (GLuint t : tex) texture_bytes_.erase(t);
   glDeleteRenderbuffers(1, &depth_rb_);
   GLuint fbo[] = {surface_fbo_, proxy_fbo_, volume_fbo_};
   glDeleteFramebuffers(3, fbo);
   width_ = width;
   height_ = height;
-  color_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
-  aux_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA32F, width, height, 1, GL_NEAREST);
-  surface_color_tex_ = make_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
-  surface_hit_tex_ = make_texture(GL_TEXTURE_2D, GL_RG32F, width, height, 1, GL_NEAREST);
-  entry_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
-  exit_tex_ = make_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
+  color_tex_ = new_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
+  aux_tex_ = new_texture(GL_TEXTURE_2D, GL_RGBA32F, width, height, 1, GL_NEAREST);
+  surface_color_tex_ = new_texture(GL_TEXTURE_2D, GL_RGBA8, width, height, 1, GL_NEAREST);
+  surface_hit_tex_ = new_texture(GL_TEXTURE_2D, GL_RG32F, width, height, 1, GL_NEAREST);
+  entry_tex_ = new_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
+  exit_tex_ = new_texture(GL_TEXTURE_2D, GL_R32F, width, height, 1, GL_NEAREST);
   glCreateRenderbuffers(1, &depth_rb_);
   glNamedRenderbufferStorage(depth_rb_, GL_DEPTH_COMPONENT32F, width, height);
   auto fbo_with = [](std::initializer_list<GLuint> colors, GLuint depth) {

@@ -5,6 +5,7 @@
 // the surface by depth. Every pass draws into the renderer's own framebuffer.
 #pragma once
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -69,12 +70,18 @@ class Renderer {
   double nonlinear_L() const;        // the L in use
   const VolumeGrid& volume_grid() const { return grid_; }
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
+  // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
+  // (bytes as allocated: texels x texel size, vertices and indices; not the driver's overhead).
+  // Nothing is freed between frames unless the image size changes, so after a render this is
+  // its peak.
+  struct GpuBytes { double textures = 0, buffers = 0; };
+  GpuBytes gpu_bytes() const;
   const Variable& variable() const { return scene_.variables[var_]; }
   std::vector<Interval> opacity() const { return effective_opacity(options_); }
   std::string method_line() const;
 
  private:
-  struct MeshBuffers { unsigned vao = 0, vbo = 0, ibo = 0; int count = 0; bool clockwise = false; };
+  struct MeshBuffers { unsigned vao = 0, vbo = 0, ibo = 0; int count = 0; bool clockwise = false; double bytes = 0; };
   void upload_scene();
   void upload_volume();
   void upload_lookup_tables();
@@ -82,6 +89,8 @@ class Renderer {
   MeshBuffers terrain_mesh() const;
   void build_programs();
   void ensure_targets(int width, int height);
+  // make_texture, with its bytes counted in texture_bytes_ (gpu_bytes).
+  unsigned new_texture(unsigned target, unsigned internal, int w, int h, int d, unsigned filter);
   static MeshBuffers upload_mesh(const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices);
   static void free_mesh(MeshBuffers& m);
   MeshBuffers proxy_mesh(const Mesh& mesh) const;
@@ -124,6 +133,7 @@ class Renderer {
   CameraUniforms proxy_u_;
   RaycastUniforms raycast_u_;
   MeshBuffers globe_, terrain_, proxy_;
+  std::map<unsigned, double> texture_bytes_;  // per texture name, from new_texture
 };
 
 }  // namespace ocast::render

@@ -2,7 +2,8 @@
 # ocast-reference and ocast-compare as programs: the reference image of the HYCOM scene and the
 # renderer's volume-only image of the same view agree (default settings >= 40 dB, as the
 # benchmark measures), an image compared with itself is identical, and every JSON document the
-# three programs write validates against its schema.
+# three programs write validates against its schema; the level of detail, the GPU memory count,
+# pre-integration and the transfer-function-aware step against the reference.
 source "$(dirname "$0")/lib.sh"
 S="$OCAST_WORK/render_scenes/hycom/scene.json"
 view=(--camera 110,10,1500,20,45 --width 160 --height 90 --no-legend)
@@ -55,4 +56,35 @@ assert on["preintegrate"] is True and off["preintegrate"] is False
 assert on["samples_per_ray"]["mean"] == off["samples_per_ray"]["mean"], (on["samples_per_ray"], off["samples_per_ray"])
 assert c_on["psnr"] >= c_off["psnr"] + 1.5, (c_on["psnr"], c_off["psnr"])
 print(f"sf 1: pre-integrated {c_on['psnr']:.2f} dB against point samples {c_off['psnr']:.2f} dB, {on['samples_per_ray']['mean']:.1f} samples per ray")
+PY
+# GPU memory: the renderer counts every texture it holds; the level-of-detail render differs
+# from the full one by the volume texture alone, and the total holds the 160 x 90 targets.
+python3 - <<'PY'
+import json
+gpu, lod = (json.load(open(f)) for f in ("gpu.json", "lod.json"))
+g, l = gpu["gpu_bytes"], lod["gpu_bytes"]
+assert g["textures"] - gpu["volume_texture"]["bytes"] == l["textures"] - lod["volume_texture"]["bytes"], (g, l)
+assert g["textures"] > gpu["volume_texture"]["bytes"] + 160 * 90 * (4 + 16 + 4 + 8 + 4 + 4), g
+assert g["buffers"] > 160 * 90 * 4 and g["total"] == g["textures"] + g["buffers"], g
+PY
+# The step follows the transfer function: with the warm pool (an edge at V = 0.9) the
+# macrocells whose values cross the edge take up to 4 times the samples, and the image comes
+# closer to a reference converged for a step in opacity (64 sub-steps); --tf-refine 1 is the
+# step of the layers alone. On the ROMS scene's thin warm sheets at 160x90 (measured: +1.03 dB
+# for 7.5% more samples); a step factor that was not applied gives equal samples.
+W="$OCAST_WORK/render_scenes/roms/scene.json"
+ocast-reference "$W" --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out warm_ref.png
+for f in 1 4; do
+  ocast-render "$W" --width 160 --height 90 --no-legend --terrain off --globe off --opacity 0.9-1:1 --tf-refine $f \
+    --out warm_$f.png --stats-json warm_$f.json
+  ocast-compare warm_$f.png warm_ref.png --json-out warmcmp_$f.json > /dev/null
+done
+python3 - <<'PY'
+import json
+one, four, c1, c4 = (json.load(open(f)) for f in ("warm_1.json", "warm_4.json", "warmcmp_1.json", "warmcmp_4.json"))
+assert one["tf_refine"] == 1 and four["tf_refine"] == 4, (one["tf_refine"], four["tf_refine"])
+s1, s4 = one["samples_per_ray"]["mean"], four["samples_per_ray"]["mean"]
+assert s1 * 1.02 < s4 < s1 * 4, (s1, s4)
+assert c4["psnr"] >= c1["psnr"] + 0.5, (c4["psnr"], c1["psnr"])
+print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
 PY

@@ -146,3 +146,17 @@ TEST(ColourMapping, InverseUndoesTheMapAndTheLastIntervalWins) {
   EXPECT_EQ(opacity_at(default_transfer_function(), 0.7), 0.02);
   EXPECT_EQ(opacity_reference_length(100, 300), 300);
 }
+
+// The renderer's macrocells take their skip and step factor from these bounds (update_occupancy).
+TEST(ColourMapping, OpacityBoundsSeeEveryIntervalEdgeInTheRange) {
+  const std::vector<Interval> tf = {{0.0, 1.0, 0.1}, {0.4, 0.6, 0.8}, {0.5, 0.5, 0.3}};
+  EXPECT_EQ(opacity_bounds(tf, 0.1, 0.3), (std::array<double, 2>{0.1, 0.1}));
+  EXPECT_EQ(opacity_bounds(tf, 0.3, 0.45), (std::array<double, 2>{0.1, 0.8}));  // the edge at 0.4 inside
+  EXPECT_EQ(opacity_bounds(tf, 0.45, 0.55), (std::array<double, 2>{0.3, 0.8}));  // the point interval at 0.5
+  const std::vector<Interval> warm = {{0.9, 1.0, 1.0}};
+  EXPECT_EQ(opacity_bounds(warm, 0.0, 0.89), (std::array<double, 2>{0.0, 0.0}));  // hidden
+  EXPECT_EQ(opacity_bounds(warm, 0.85, 0.95), (std::array<double, 2>{0.0, 1.0}));
+  EXPECT_EQ(opacity_bounds(warm, 0.92, 0.98), (std::array<double, 2>{1.0, 1.0}));
+  EXPECT_EQ(opacity_bounds(warm, 0.0, 1.0), (std::array<double, 2>{0.0, 1.0}));
+  EXPECT_EQ(opacity_bounds({{0.2, 0.3, 0.0}, {0.0, 1.0, 0.5}}, 0.0, 1.0), (std::array<double, 2>{0.5, 0.5}));  // later wins
+}

@@ -38,6 +38,22 @@ double opacity_at(const std::vector<Interval>& intervals, double v) {
   return a;
 }
 
+// Constant between interval bounds, so its values at a, at b and on both sides of each bound
+// between them are all the values it takes.
+std::array<double, 2> opacity_bounds(const std::vector<Interval>& intervals, double a, double b) {
+  std::vector<double> at{a, b};
+  for (const Interval& i : intervals)
+    for (double e : {i.from, i.to})
+      for (double v : {e - 1e-9, e, e + 1e-9})
+        if (v > a && v < b) at.push_back(v);
+  std::array<double, 2> out{INFINITY, -INFINITY};
+  for (double v : at) {
+    const double o = opacity_at(intervals, v);
+    out = {std::min(out[0], o), std::max(out[1], o)};
+  }
+  return out;
+}
+
 ColourRange checked_range(double min, double max, const std::string& what) {
   if (!std::isfinite(min) || !std::isfinite(max) || !(min < max))
     throw Error(Exit::usage, what + ": MIN " + json(min).dump() + " must be below MAX " + json(max).dump());

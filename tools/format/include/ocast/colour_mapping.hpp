@@ -5,6 +5,7 @@
 // (kind "ocast-tf"), and the reference length opacities are given for. shaders/transfer.glsl
 // mirrors nonlinear_map and opacity_at on the GPU; tests compare the two.
 #pragma once
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ struct Interval { double from, to, alpha; };
 std::vector<Interval> default_transfer_function();
 // The opacity of V: the alpha of the last interval holding V (the later wins), else 0.
 double opacity_at(const std::vector<Interval>& intervals, double v);
+// The least and largest opacity_at over V in [a, b]: {least, largest}.
+std::array<double, 2> opacity_bounds(const std::vector<Interval>& intervals, double a, double b);
 
 // The data values (variable's units) that V = 0 and V = 1 stand for; min < max. Values outside clamp.
 struct ColourRange { double min = 0, max = 1; };
