@@ -247,9 +247,21 @@ void apply_bench_view(const std::string& file, Sweep& w) {
   w.base.proxy = ProxyKind::minimal;
 }
 
-// The reference image of a view, cached as PNG + ocast-reference-stats under refs.
-Image reference_image(const fs::path& refs, const std::string& key, const Scene& scene, const RenderOptions& base,
+// Sub-steps of the reference: 16 (ocast-reference's default) for a transfer function of one
+// opacity, 64 where it has edges. At an edge the opacity is a step in the value, and a midpoint
+// sub-step of 1/16 of a layer misses the thin sheets of water just past it: on the ROMS
+// scene's warm pool (320x180, 30 degrees) 16 sub-steps are 46.4 dB from 256, 64 are 65.5 dB.
+int reference_substeps(const std::vector<Interval>& tf) {
+  const auto [least, most] = opacity_bounds(tf.empty() ? default_transfer_function() : tf, 0.0, 1.0);
+  return least == most ? 16 : 64;
+}
+
+// The reference image of a view, cached as PNG + ocast-reference-stats under refs (the key
+// names the sub-steps).
+Image reference_image(const fs::path& refs, std::string key, const Scene& scene, const RenderOptions& base,
                       const Camera& cam, const BenchOptions& o, int threads, ReferenceStats& rst) {
+  const int substeps = reference_substeps(base.opacity);
+  key += "_s" + std::to_string(substeps);
   const fs::path ref_png = refs / (key + ".png"), ref_json = refs / (key + ".json");
   if (fs::exists(ref_png) && fs::exists(ref_json)) {
     const json j = read_json_file(ref_json);
@@ -257,7 +269,8 @@ Image reference_image(const fs::path& refs, const std::string& key, const Scene&
     rst.nyquist_mean = j.at("nyquist_samples_per_ray").get<double>();
     return read_png_rgba(ref_png);
   }
-  const Reference ref(scene, base);
+  Reference ref(scene, base);
+  ref.set_substeps(substeps);
   Image img = ref.render(cam, o.width, o.height, threads, rst);
   write_png_rgba(ref_png, img);
   write_reference_stats(ref_json.string(), rst, threads);
@@ -424,7 +437,8 @@ void write_summary(const fs::path& out, const std::vector<Row>& rows, const std:
                    const std::string& gl_description, const BenchOptions& o, const std::optional<PeerResult>& peer) {
   std::ostringstream md;
   md << "# ocast-bench summary\n\n" << gl_description << ", " << o.width << "x" << o.height << ", median of " << o.frames
-     << " frame(s) after one warm-up.\n";
+     << " frame(s) after one warm-up. References: ocast-reference at 16 sub-steps for the default transfer function, 64 for"
+        " those with edges (the warm pool).\n";
   json summary = document_head("ocast-bench-summary", "ocast-bench");
   summary.update({{"gl", gl_description}, {"width", o.width}, {"height", o.height}, {"equal_psnr", json::array()}, {"defaults", json::array()}});
   for (const Tf& tf : w.tfs)

@@ -41,7 +41,7 @@ pairs = {(r["view"], r["tf"]) for r in rows}
 assert ("oblique", "view") in pairs and ("view", "default") in pairs, sorted(pairs)
 print("bench --view:", len(rows), "rows, views and transfer functions", sorted(pairs))
 PY
-ls viewed/references | grep -q '_view[0-9a-f]\{16\}\.png$' || fail "references of a view are not keyed by it"
+ls viewed/references | grep -q '_view[0-9a-f]\{16\}_s[0-9]*\.png$' || fail "references of a view are not keyed by it"
 # The side-by-side with VTK's GPU ray caster (python3-vtk9 from tools/install-deps.sh): both
 # renderers measured in this run at 320x180 on the main scene, with consistent per-pixel and
 # per-sample costs and a VTK image that shows the volume.
