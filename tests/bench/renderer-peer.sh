@@ -10,15 +10,9 @@
 #     level of detail it is drawn at, its texture bytes and frame time.
 # Not part of CI (about four minutes here); its last results are committed.
 #   tests/bench/renderer-peer.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/renderer-peer.md)
-set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
-docs=${2:-}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/lib.sh" "$@"
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$build/tools" RBIN="$build/renderer" "$work/hycom/scene.json" > /dev/null
 "$build/renderer/ocast-bench" --peer-only "$work/hycom/scene.json" --out "$work/peer" --frames 5 > /dev/null
-stat() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
 feature=()
 for tf in "0-1:0.02" "0.9-1:1"; do
   "$build/renderer/ocast-render" "$work/hycom/scene.json" --terrain off --globe off --no-legend --opacity "$tf" --frames 5 \

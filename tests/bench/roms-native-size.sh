@@ -5,14 +5,9 @@
 # depthid, dem, stats, proxy and manifest; then the memory guard (exit 6) on a pack asked to
 # fit in 1 GiB. Not part of CI (about two minutes here); its last results are committed.
 #   tests/bench/roms-native-size.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/roms-native-size.md)
-set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
-docs=${2:-}
-bin=$build/tools
+source "$(dirname "$0")/lib.sh" "$@"
+bin=$T
 land=${LAND:-/usr/local/share/oceancast/world-atlas/land-10m.json}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 cd "$work"
 rows=()
 step() {  # NAME COMMAND...: runs it under /usr/bin/time, records seconds and peak RSS
