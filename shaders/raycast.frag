@@ -103,6 +103,19 @@ float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, 
   if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(u_depths[k + 1], s, hEntry, b, rEntry, R));
   return min(0.98 * min(t.x, t.y), sz - s);
 }
+
+// The step ds where the macrocells are read: over a hidden one to where the ray leaves it (never
+// less than ds), and with adaptive sampling shortened by the factor of one whose opacity changes.
+float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, float hEntry, float b,
+                float rEntry, out bool hidden) {
+  float scale;
+  float jump = skip_jump(positionEarth, r, dir, ll, k, s, hEntry, b, rEntry, hidden, scale);
+#if SAMPLING == SAMPLING_ADAPTIVE
+  return hidden ? max(ds, jump) : max(ds * scale, u_minStep);
+#else
+  return max(ds, jump);
+#endif
+}
 #endif
 
 void main() {
@@ -180,15 +193,7 @@ void main() {
     // the ray leaves it (never less than the normal step).
     bool hidden = false;
 #if SKIP
-    if (depth >= 0.0) {
-      float scale;
-      float jump = skip_jump(positionEarth, r, dir, ll, k, s, hEntry, bf, rEntry, hidden, scale);
-#if SAMPLING == SAMPLING_ADAPTIVE
-      ds = hidden ? max(ds, jump) : max(ds * scale, u_minStep);
-#else
-      ds = max(ds, jump);
-#endif
-    }
+    if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, s, hEntry, bf, rEntry, hidden);
 #endif
     float segment = min(ds, sEnd - s);
 
