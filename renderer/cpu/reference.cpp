@@ -30,6 +30,12 @@ Reference::Reference(const Scene& scene, const RenderOptions& options)
   range_ = colour_range(var_, options);
   ds_ref_ = opacity_reference_length(options.exaggeration, scene.depth_max());
   options_.opacity = effective_opacity(options);
+  substeps_ = default_substeps(options_.opacity);
+}
+
+int Reference::default_substeps(const std::vector<Interval>& opacity) {
+  const auto [least, most] = opacity_bounds(opacity.empty() ? default_transfer_function() : opacity, 0.0, 1.0);
+  return least == most ? 16 : 64;
 }
 
 // Bilinear in layer k over the valid cells around fractional cell coordinates (x, y).

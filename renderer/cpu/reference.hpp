@@ -48,8 +48,15 @@ class Reference {
     long voxel = 0;
     return sample(lon, lat, depth, value, voxel);
   }
-  // Sub-steps per local layer interval and per cell (default 16), for convergence checks.
+  // Sub-steps per local layer interval and per cell, for convergence checks. The default is
+  // default_substeps of the transfer function.
   void set_substeps(int n) { substeps_ = n; }
+  int substeps() const { return substeps_; }
+  // 16 for a transfer function of one opacity, 64 where it has edges. At an edge the opacity
+  // is a step in the value, and a midpoint sub-step of 1/16 of a layer misses the thin sheets
+  // of water just past it: on the ROMS bench scene's warm pool (320x180, 30 degrees) 16 are
+  // 46.4 dB from 256 sub-steps, 64 are 65.5 dB.
+  static int default_substeps(const std::vector<Interval>& opacity);
 
  private:
   bool sample(double lon, double lat, double depth, double& value, long& voxel) const;

@@ -247,21 +247,11 @@ void apply_bench_view(const std::string& file, Sweep& w) {
   w.base.proxy = ProxyKind::minimal;
 }
 
-// Sub-steps of the reference: 16 (ocast-reference's default) for a transfer function of one
-// opacity, 64 where it has edges. At an edge the opacity is a step in the value, and a midpoint
-// sub-step of 1/16 of a layer misses the thin sheets of water just past it: on the ROMS
-// scene's warm pool (320x180, 30 degrees) 16 sub-steps are 46.4 dB from 256, 64 are 65.5 dB.
-int reference_substeps(const std::vector<Interval>& tf) {
-  const auto [least, most] = opacity_bounds(tf.empty() ? default_transfer_function() : tf, 0.0, 1.0);
-  return least == most ? 16 : 64;
-}
-
 // The reference image of a view, cached as PNG + ocast-reference-stats under refs (the key
-// names the sub-steps).
+// names the sub-steps: Reference::default_substeps of the transfer function).
 Image reference_image(const fs::path& refs, std::string key, const Scene& scene, const RenderOptions& base,
                       const Camera& cam, const BenchOptions& o, int threads, ReferenceStats& rst) {
-  const int substeps = reference_substeps(base.opacity);
-  key += "_s" + std::to_string(substeps);
+  key += "_s" + std::to_string(Reference::default_substeps(base.opacity));
   const fs::path ref_png = refs / (key + ".png"), ref_json = refs / (key + ".json");
   if (fs::exists(ref_png) && fs::exists(ref_json)) {
     const json j = read_json_file(ref_json);
@@ -269,8 +259,7 @@ Image reference_image(const fs::path& refs, std::string key, const Scene& scene,
     rst.nyquist_mean = j.at("nyquist_samples_per_ray").get<double>();
     return read_png_rgba(ref_png);
   }
-  Reference ref(scene, base);
-  ref.set_substeps(substeps);
+  const Reference ref(scene, base);
   Image img = ref.render(cam, o.width, o.height, threads, rst);
   write_png_rgba(ref_png, img);
   write_reference_stats(ref_json.string(), rst, threads);

@@ -25,8 +25,11 @@ int main(int argc, char** argv) {
   add_method_options(app, o, text, false);
   app.add_option("--threads", threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 256));
   app.add_option("--time", o.time, "Time step: index or ISO 8601 date (default: the first packed step)");
-  int substeps = 16;
-  app.add_option("--substeps", substeps, "Sub-steps per local layer interval and per cell (default 16)")->check(CLI::Range(1, 4096));
+  int substeps = 0;
+  app.add_option("--substeps", substeps,
+                 "Sub-steps per local layer interval and per cell (default 16 for a transfer function of one opacity, 64 where it has "
+                 "edges: a step in opacity needs the finer ones to converge)")
+      ->check(CLI::Range(1, 4096));
   return ocast::cli_main(app, argc, argv, [&] {
     finish_view_options(app, o, text);
     Scene scene = load_scene(o.scene);
@@ -34,7 +37,7 @@ int main(int argc, char** argv) {
     if (steps.size() != 1) throw Error(Exit::usage, "--time " + o.time + ": the reference draws one step");
     load_time_step(scene, steps.front());
     Reference ref(scene, o);
-    ref.set_substeps(substeps);
+    if (substeps > 0) ref.set_substeps(substeps);
     Camera cam;
     if (o.camera) cam = *o.camera;
     else cam = default_camera(scene);
