@@ -10,7 +10,10 @@
 #  2. The warm-pool transfer function (0.9-1:1, the skipping program) at sf 20.
 #  3. VTK's GPU ray caster side by side at 1920x1080 (ocast-bench --peer-only), when python3-vtk9
 #     and xvfb-run are there.
-#  4. A 2400 x 2400 x 20 volume (ocast-synth) at 1920x1080: level of detail, texture bytes, time.
+#  4. A 2400 x 2400 x 20 volume (ocast-synth) at 1920x1080: level of detail, texture bytes, the
+#     GPU memory the renderer holds, time.
+#  5. With OCAST_GPU_SWEEP=1, tests/bench/size-sweep.sh (1 M to 594 M cells at 1280x720, about
+#     8 minutes on 2 cores, most of it packing the 4500 x 3298 x 40 volume; SIZES picks sizes).
 # Refuses to time a software renderer (llvmpipe) unless OCAST_GPU_ALLOW_SOFTWARE=1 (for trying the
 # script itself; then pass small FRAMES). Writes OUT/gpu.md and prints it.
 #   tests/bench/gpu.sh [BUILD_DIR] [OUT] [FRAMES]     (defaults: build, gpu-bench, 20)
@@ -55,6 +58,8 @@ mkdir -p "$work/big" && touch "$work/big/.dir"
 "$T/ocast-synth" --kind hycom --size 2400x2400x20 --out "$work/big/hycom.nc" > /dev/null
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/big" DEPTH=100 BIN="$T" RBIN="$R" "$work/big/scene.json" > /dev/null 2>&1
 "$R/ocast-render" "$work/big/scene.json" --width $W --height $H --frames "$frames" --stats-json "$work/big.json" --out "$work/big.png" 2> /dev/null
+sweep="(not run: OCAST_GPU_SWEEP=1 runs it)"
+[ "${OCAST_GPU_SWEEP:-0}" = 1 ] && sweep=$(bash "$here/tests/bench/size-sweep.sh" "$build" 2> /dev/null)
 {
   echo "# ocast-render on a GPU at ${W}x$H: last results"
   echo
@@ -71,6 +76,10 @@ make -s -C "$here/examples/synthetic-hycom" OUT="$work/big" DEPTH=100 BIN="$T" R
   echo
   echo "$peer"
   echo
-  echo "2400 x 2400 x 20 volume: level of detail $(stat "$work/big.json" "d['volume_texture']['lod']"), texture $(stat "$work/big.json" "round(d['volume_texture']['bytes'] / 2**20, 1)") MiB, $(stat "$work/big.json" "round(d['frame_ms'], 1)") ms per frame."
+  echo "2400 x 2400 x 20 volume: level of detail $(stat "$work/big.json" "d['volume_texture']['lod']"), texture $(stat "$work/big.json" "round(d['volume_texture']['bytes'] / 2**20, 1)") MiB, GPU memory held $(stat "$work/big.json" "round(d['gpu_bytes']['total'] / 2**20, 1)") MiB, $(stat "$work/big.json" "round(d['frame_ms'], 1)") ms per frame."
+  echo
+  echo "Size sweep (1280x720):"
+  echo
+  echo "$sweep"
 } > "$out/gpu.md"
 cat "$out/gpu.md"

@@ -1101,11 +1101,12 @@ json run_proxy(const ProxyOptions& o) {
   std::ifstream(o.land, std::ios::binary).read(head.data(), static_cast<std::streamsize>(head.size()));
   const double per_byte = head.find("\"Topology\"") != std::string::npos ? kBytesPerTopoJsonByte : kBytesPerSourceByte;
   check_memory(per_byte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
-  Land land = load_land(o.land, rg, frame_polygon(b), simplify_deg, o.land_side == "right");
+  const OGRPolygon frame = frame_polygon(b);
+  Land land = load_land(o.land, rg, frame, simplify_deg, o.land_side == "right");
   double coast_margin = 0;
   if (o.coast_margin_deg) coast_margin = *o.coast_margin_deg;
   else if (dem) coast_margin = std::max(std::fabs(dem->lon.step), std::fabs(dem->lat.step)) + simplify_deg;  // simplifying moves the coast too
-  erode_land(land, frame_polygon(b), coast_margin);
+  erode_land(land, frame, coast_margin);
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
                    " (simplify more with --simplify DEG)");
