@@ -28,6 +28,12 @@ layout(binding = 6) uniform sampler2D u_dem;      // R32F elevation (m), linear 
 uniform vec4 u_demAxes;           // lon first, lon step, lat first, lat step
 uniform vec4 u_gridAxes;          // same for the data grid
 uniform ivec3 u_gridSize;         // lon count, lat count, layers
+// The view's window (Renderer::update_window): where the volume is drawn as blocks, the cells
+// the camera sees at a finer level, as u_volume; used where a sample's cells lie inside it.
+layout(binding = 11) uniform sampler3D u_window;
+uniform int u_windowOn;
+uniform vec4 u_windowAxes;        // as u_gridAxes
+uniform ivec3 u_windowSize;       // as u_gridSize
 const int kMaxLayers = 256;
 uniform float u_depths[kMaxLayers];
 
@@ -55,21 +61,22 @@ int layer_index(float depth, out float interval) {
   return k;
 }
 
-// One step's value at cell coordinates xy between layers k and k + 1 (weight w of k + 1); false
-// where neither layer has a valid neighbour (seabed interpolation). scale: the step's min, span.
+// One step's value at cell coordinates xy of a texture of `size` cells between layers k and
+// k + 1 (weight w of k + 1); false where neither layer has a valid neighbour (seabed
+// interpolation). scale: the step's min, span.
 // Where all eight cells are valid (g = 1: the open water, nearly every sample) the one trilinear
 // fetch is the answer. Elsewhere each layer is renormalized on its own, as the reference does:
 // one fetch per layer, and a layer without valid neighbours gives way to the other.
-bool step_value(sampler3D volume, vec2 scale, vec2 xy, int k, float w, out float value) {
-  vec3 at = (vec3(xy, float(k) + w) + 0.5) / vec3(u_gridSize);
+bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w, out float value) {
+  vec3 at = (vec3(xy, float(k) + w) + 0.5) / size;
   vec2 rg = texture(volume, at).rg;
   value = scale.x;
 #if INTERP == INTERP_SEABED
   if (rg.g < 0.9999) {
     if (rg.g <= 1e-6) return false;
-    at.z = (float(k) + 0.5) / float(u_gridSize.z);
+    at.z = (float(k) + 0.5) / size.z;
     vec2 upper = texture(volume, at).rg;
-    at.z += 1.0 / float(u_gridSize.z);
+    at.z += 1.0 / size.z;
     vec2 lower = w > 0.0 ? texture(volume, at).rg : upper;
     float a = upper.g > 1e-6 ? upper.r / upper.g : lower.r / lower.g;
     float b = lower.g > 1e-6 ? lower.r / lower.g : a;
@@ -102,13 +109,19 @@ bool field_sample(vec2 ll, float depth, int k, out float value) {
 #if TWEEN
   // Each step with its own validity; a cell valid in one step only takes the nearer step's rule.
   float a, b;
-  bool va = step_value(u_volume, u_volumeScale.xy, xy, k, w, a), vb = step_value(u_volumeNext, u_volumeScale.zw, xy, k, w, b);
+  vec3 cells = vec3(u_gridSize);
+  bool va = step_value(u_volume, cells, u_volumeScale.xy, xy, k, w, a), vb = step_value(u_volumeNext, cells, u_volumeScale.zw, xy, k, w, b);
   if (va && vb) { value = mix(a, b, u_tween); return true; }
   if (va && u_tween < 0.5) { value = a; return true; }
   if (vb && u_tween >= 0.5) { value = b; return true; }
   return false;
 #else
-  return step_value(u_volume, u_volumeScale.xy, xy, k, w, value);
+  if (u_windowOn != 0) {  // the window's finer cells, where the four around the sample are in it
+    vec2 xyw = (ll - u_windowAxes.xz) / u_windowAxes.yw;
+    if (all(greaterThanEqual(xyw, vec2(0.0))) && all(lessThanEqual(xyw, vec2(u_windowSize.xy) - 1.0)))
+      return step_value(u_window, vec3(u_windowSize), u_volumeScale.xy, xyw, k, w, value);
+  }
+  return step_value(u_volume, vec3(u_gridSize), u_volumeScale.xy, xy, k, w, value);
 #endif
 }
 

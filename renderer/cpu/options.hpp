@@ -43,6 +43,7 @@ struct RenderOptions {
   std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)
   int tween = 0;            // frames interpolated in time (on the GPU) between consecutive steps
   int max_texture = 0;      // largest 3D texture side the volume may take (0: the GL's own limit)
+  bool lod_window = true;   // where the volume is drawn as blocks, the view's cells at a finer level
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

@@ -68,6 +68,10 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
                           {"lod", r.volume_grid().lod},
                           {"bytes", r.volume_bytes()}}},
   });
+  if (const auto& w = r.window_grid())
+    j["volume_texture"]["window"] = {{"cells", {w->i0, w->j0, w->lon.size() * w->lod, w->lat.size() * w->lod}},
+                                     {"size", {w->lon.size(), w->lat.size(), static_cast<int>(scene.depths_m.size())}},
+                                     {"lod", w->lod}};
   const Renderer::GpuBytes gpu = r.gpu_bytes();
   j["gpu_bytes"] = {{"textures", gpu.textures}, {"buffers", gpu.buffers}, {"total", gpu.textures + gpu.buffers}};
   if (st.depth_checked > 0)

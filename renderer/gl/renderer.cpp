@@ -120,7 +120,7 @@ Renderer::~Renderer() {
   for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
     if (p) glDeleteProgram(p);
-  GLuint tex[] = {preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {window_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -140,6 +140,7 @@ namespace {
 // packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value). At level of
 // detail f > 1 each texel is an f x f block of cells in one layer: the mean of its valid cells,
 // valid where any is (the DEM's seabed test still clips what the coarser mask lets through).
+// Block (I, J) starts at scene cell (g.i0 + I f, g.j0 + J f).
 std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g, int nx, int ny) {
   const int f = g.lod, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
   std::vector<std::uint16_t> rg(static_cast<std::size_t>(cx) * cy * nz * 2);
@@ -149,8 +150,8 @@ std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g,
       for (int I = 0; I < cx; ++I) {
         double sum = 0;
         int n = 0;
-        for (int j = J * f; j < std::min(ny, J * f + f); ++j)
-          for (int i = I * f; i < std::min(nx, I * f + f); ++i) {
+        for (int j = g.j0 + J * f; j < std::min(ny, g.j0 + J * f + f); ++j)
+          for (int i = g.i0 + I * f; i < std::min(nx, g.i0 + I * f + f); ++i) {
             const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
             if (v.valid[at]) sum += v.values[at], ++n;
           }
@@ -164,27 +165,41 @@ std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g,
 std::array<float, 2> volume_scale(const Variable& v) {
   return {static_cast<float>(v.tex_min), static_cast<float>(v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0)};
 }
-// Per macrocell (kMacro x kMacro texels of one layer k, the cells a sample between layers k
+// Per macrocell (kMacro x kMacro texels of grid g's layer k, the cells a sample between layers k
 // and k + 1 interpolates from: texels kMacro M .. kMacro M + kMacro in x and y, layers k and
-// k + 1) the range of the normalized values it can produce: the valid texels' min and max, and
-// 0 too where trilinear reads missing texels as the minimum. Empty (min > max) without water.
-std::vector<std::array<float, 2>> macrocell_ranges(const std::vector<std::uint16_t>& rg, int nx, int ny, int nz, bool trilinear) {
-  const int mx = (nx + kMacro - 1) / kMacro, my = (ny + kMacro - 1) / kMacro;
+// k + 1) the range of the normalized values it can produce, from the scene's cells under those
+// texels rather than their block means (the view's window draws the cells themselves): the valid
+// cells' min and max, and 0 too where trilinear reads missing cells as the minimum. Empty
+// (min > max) without water.
+std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const VolumeGrid& g, int nx, int ny, bool trilinear) {
+  const int f = g.lod, mx = (g.lon.size() + kMacro - 1) / kMacro, my = (g.lat.size() + kMacro - 1) / kMacro;
+  const int nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
+  const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   std::vector<std::array<float, 2>> out(static_cast<std::size_t>(mx) * my * nz, {2.0f, -1.0f});
+  // The macrocells whose texel span [kMacro N, kMacro N + kMacro] holds texel t: t / kMacro, and
+  // the one before where t is on its boundary.
+  auto cells_of = [](int t, int n, int (&c)[2]) {
+    c[0] = std::min(t / kMacro, n - 1);
+    c[1] = t % kMacro == 0 && t > 0 ? t / kMacro - 1 : c[0];
+  };
   for (int k = 0; k < nz; ++k)
-    for (int M = 0; M < my; ++M)
-      for (int N = 0; N < mx; ++N) {
-        std::array<float, 2>& r = out[(static_cast<std::size_t>(k) * my + M) * mx + N];
-        for (int kk = k; kk <= std::min(k + 1, nz - 1); ++kk)
-          for (int j = M * kMacro; j <= std::min(ny - 1, M * kMacro + kMacro); ++j)
-            for (int i = N * kMacro; i <= std::min(nx - 1, N * kMacro + kMacro); ++i) {
-              const std::size_t at = 2 * ((static_cast<std::size_t>(kk) * ny + j) * nx + i);
-              float v = rg[at + 1] ? rg[at] / 65535.0f : 0.0f;
-              if (!rg[at + 1] && !trilinear) continue;
-              r[0] = std::min(r[0], v);
-              r[1] = std::max(r[1], v);
+    for (int j = 0; j < ny; ++j) {
+      int mj[2];
+      cells_of(j / f, my, mj);
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+        if (!v.valid[at] && !trilinear) continue;
+        const float value = v.valid[at] ? static_cast<float>(std::clamp((v.values[at] - v.tex_min) / span, 0.0, 1.0)) : 0.0f;
+        int mi[2];
+        cells_of(i / f, mx, mi);
+        for (int kk = std::max(k - 1, 0); kk <= k; ++kk)
+          for (int M : {mj[0], mj[1]})
+            for (int N : {mi[0], mi[1]}) {
+              std::array<float, 2>& r = out[(static_cast<std::size_t>(kk) * my + M) * mx + N];
+              r = {std::min(r[0], value), std::max(r[1], value)};
             }
       }
+    }
   return out;
 }
 
@@ -205,14 +220,96 @@ VolumeGrid volume_grid(const Scene& scene, int max_side) {
   return g;
 }
 
+VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side) {
+  VolumeGrid g;
+  g.i0 = i0;
+  g.j0 = j0;
+  g.lod = std::max({1, (i1 - i0 + max_side - 1) / max_side, (j1 - j0 + max_side - 1) / max_side});
+  auto part = [&](const RegularAxis& a, int from, int to) {
+    return RegularAxis{a.first + (from + 0.5 * (g.lod - 1)) * a.step, a.step * g.lod, (to - from + g.lod - 1) / g.lod};
+  };
+  g.lon = part(scene.lon, i0, i1);
+  g.lat = part(scene.lat, j0, j1);
+  return g;
+}
+
+std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration) {
+  const double R = scene.earth_radius_m, bottom = R - exaggeration * scene.depth_max(), west = scene.longitude_seam();
+  const int nx = scene.lon.size(), ny = scene.lat.size();
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  auto add = [&](const dvec3& p) {
+    const double r = length(p);
+    double lon = degrees(std::atan2(p.y, p.x));
+    lon = west + std::fmod(std::fmod(lon - west, 360.0) + 360.0, 360.0);
+    const double c[2] = {scene.lon.index(lon), scene.lat.index(degrees(std::asin(std::clamp(p.z / r, -1.0, 1.0))))};
+    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+  };
+  // Each ray's path through the water's shell: from where it meets the sea surface to where it
+  // meets the deepest layer's sphere, or leaves the surface again where it passes above that.
+  constexpr int kRays = 64;
+  const double len = length(frame.eye);
+  for (int y = 0; y <= kRays; ++y)
+    for (int x = 0; x <= kRays; ++x) {
+      const dvec3 d = pixel_ray(frame, x * width / double(kRays), y * height / double(kRays), width, height);
+      const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);
+      if (disc < 0 || -b + std::sqrt(disc) <= 0) continue;
+      add(frame.eye + d * std::max(-b - std::sqrt(disc), 0.0));
+      const double disc_bottom = b * b - (len - bottom) * (len + bottom);
+      add(frame.eye + d * (disc_bottom >= 0 ? std::max(-b - std::sqrt(disc_bottom), 0.0) : -b + std::sqrt(disc)));
+    }
+  if (!(lo[0] <= hi[0])) return {0, 0, 0, 0};
+  // Cells between the sampled rays, and room to move: an eighth of the window on each side.
+  const double mx = 2 + (hi[0] - lo[0]) / 8, my = 2 + (hi[1] - lo[1]) / 8;
+  const int i0 = std::clamp(static_cast<int>(std::floor(lo[0] - mx)), 0, nx), i1 = std::clamp(static_cast<int>(std::ceil(hi[0] + mx)) + 1, 0, nx);
+  const int j0 = std::clamp(static_cast<int>(std::floor(lo[1] - my)), 0, ny), j1 = std::clamp(static_cast<int>(std::ceil(hi[1] + my)) + 1, 0, ny);
+  if (i0 >= i1 || j0 >= j1) return {0, 0, 0, 0};
+  return {i0, i1, j0, j1};
+}
+
 void Renderer::reload_volume() {
   const int nz = static_cast<int>(scene_.depths_m.size());
   const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
+  if (window_)
+    glTextureSubImage3D(window_tex_, 0, 0, 0, 0, window_->lon.size(), window_->lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
+                        volume_texels(scene_.variables[var_], *window_, scene_.lon.size(), scene_.lat.size()).data());
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
+}
+
+// The view's window (--lod-window on): where the volume is drawn as blocks (grid_.lod > 1), the
+// cells the camera sees (visible_cells) at the finest level that fits the largest 3D texture,
+// when that is finer than grid_'s; the rest stays at grid_'s. Rebuilt when the view leaves the
+// window or could take a finer level; not while tweening (the next step has no window).
+void Renderer::update_window(int width, int height) {
+  if (!options_.lod_window || grid_.lod == 1 || options_.tween > 0) {
+    window_.reset();
+    return;
+  }
+  const auto [i0, i1, j0, j1] = visible_cells(scene_, frame_, width, height, options_.exaggeration);
+  const VolumeGrid want = render::window_grid(scene_, i0, i1, j0, j1, max_side_);
+  if (i0 == i1 || want.lod >= grid_.lod) {
+    window_.reset();
+    return;
+  }
+  if (window_ && window_->lod <= want.lod && window_->i0 <= i0 && window_->j0 <= j0 &&
+      window_->i0 + window_->lon.size() * window_->lod >= i1 && window_->j0 + window_->lat.size() * window_->lod >= j1)
+    return;  // the window still holds the view at a level as fine
+  const int nz = static_cast<int>(scene_.depths_m.size());
+  if (window_tex_ && (!window_ || window_->lon.size() != want.lon.size() || window_->lat.size() != want.lat.size())) {
+    glDeleteTextures(1, &window_tex_);
+    texture_bytes_.erase(window_tex_);
+    window_tex_ = 0;
+  }
+  if (!window_tex_) window_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, want.lon.size(), want.lat.size(), nz, GL_LINEAR);
+  glTextureSubImage3D(window_tex_, 0, 0, 0, 0, want.lon.size(), want.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
+                      volume_texels(variable(), want, scene_.lon.size(), scene_.lat.size()).data());
+  check_allocation(static_cast<double>(want.lon.size()) * want.lat.size() * nz * 4, "the view's window of the volume");
+  window_ = want;
+  std::fprintf(stderr, "ocast-render: the view's cells %d-%d x %d-%d drawn as %d x %d blocks of %d x %d\n", i0, i1 - 1, j0, j1 - 1,
+               want.lon.size(), want.lat.size(), want.lod, want.lod);
 }
 
 void Renderer::set_next_step(const Variable& next) {
@@ -231,7 +328,8 @@ void Renderer::upload_volume() {
   GLint max = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);
   if (options_.max_texture > 0) max = max > 0 ? std::min(max, options_.max_texture) : options_.max_texture;
-  grid_ = render::volume_grid(scene_, max > 0 ? max : 1 << 30);
+  max_side_ = max > 0 ? max : 1 << 30;
+  grid_ = render::volume_grid(scene_, max_side_);
   if (grid_.lod > 1)
     std::fprintf(stderr, "ocast-render: the volume's %d x %d cells exceed the largest 3D texture side (%d): drawn as %d x %d blocks of %d x %d\n",
                  scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.lod, grid_.lod);
@@ -320,8 +418,7 @@ void Renderer::update_occupancy() {
   const int mx = (grid_.lon.size() + kMacro - 1) / kMacro, my = (grid_.lat.size() + kMacro - 1) / kMacro;
   const int nz = static_cast<int>(scene_.depths_m.size());
   if (macro_ranges_.empty())  // once per volume, and only for the SKIP program
-    macro_ranges_ = macrocell_ranges(volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size()), grid_.lon.size(),
-                                     grid_.lat.size(), nz, options_.interp == Interp::trilinear);
+    macro_ranges_ = macrocell_ranges(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size(), options_.interp == Interp::trilinear);
   std::vector<std::uint8_t> occ(macro_ranges_.size());
   const double largest = opacity_bounds(tf, 0.0, 1.0)[1];
   for (std::size_t m = 0; m < occ.size(); ++m) {
@@ -579,6 +676,7 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   build_programs();
   ensure_targets(width, height);
   frame_ = camera_frame(camera, scene_.earth_radius_m, width, height);
+  update_window(width, height);
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
   glQueryCounter(timers_[0], GL_TIMESTAMP);
   glViewport(0, 0, width, height);
@@ -657,6 +755,7 @@ void Renderer::draw_volume(int width, int height) {
   glBindTextures(0, 9, units);
   update_transfer_table();
   if (options_.preintegrate) glBindTextureUnit(10, preint_tex_);
+  glBindTextureUnit(11, window_ ? window_tex_ : volume_tex_);
   if (skips()) {
     update_occupancy();
     glBindTextureUnit(9, occupancy_tex_);
@@ -696,7 +795,8 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set1f(p, u.minStep, 1e-3 * K * scene_.min_interval());
   set1i(p, u.maxSamples, kMaxSamples);
   set1f(p, u.rateThreshold, options_.rate_threshold);
-  set2f(p, u.cellAngle, radians(std::fabs(grid_.lon.step)), radians(std::fabs(grid_.lat.step)));
+  const VolumeGrid& finest = window_ ? *window_ : grid_;
+  set2f(p, u.cellAngle, radians(std::fabs(finest.lon.step)), radians(std::fabs(finest.lat.step)));
   set3f(p, u.background, kBackground);
   set1f(p, u.depthidResolution, scene_.depthid.resolution_m);
   const RegularAxis none{0, 1, 1};
@@ -704,6 +804,10 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set4f(p, u.demAxes, dlon.first, dlon.step, dlat.first, dlat.step);
   set4f(p, u.gridAxes, grid_.lon.first, grid_.lon.step, grid_.lat.first, grid_.lat.step);
   glProgramUniform3i(p, u.gridSize, grid_.lon.size(), grid_.lat.size(), static_cast<int>(scene_.depths_m.size()));
+  const VolumeGrid& w = window_ ? *window_ : grid_;
+  set1i(p, u.windowOn, window_ ? 1 : 0);
+  set4f(p, u.windowAxes, w.lon.first, w.lon.step, w.lat.first, w.lat.step);
+  glProgramUniform3i(p, u.windowSize, w.lon.size(), w.lat.size(), static_cast<int>(scene_.depths_m.size()));
   std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
   glProgramUniform1fv(p, u.depths, static_cast<GLsizei>(depths.size()), depths.data());
 }

@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,13 +36,20 @@ struct FrameStats {
 // Macrocell side in volume texels: the unit of transfer-function skipping (u_macro).
 inline constexpr int kMacro = 8;
 
-// The grid the volume texture holds: the scene's cells, or lod x lod blocks of them where the
-// scene exceeds the largest 3D texture.
+// The grid a volume texture holds: the scene's cells, or lod x lod blocks of them where the
+// scene exceeds the largest 3D texture; from scene cell (i0, j0) on (0, 0 for the whole volume,
+// else the view's window).
 struct VolumeGrid {
   RegularAxis lon, lat;
-  int lod = 1;
+  int lod = 1, i0 = 0, j0 = 0;
 };
 VolumeGrid volume_grid(const Scene& scene, int max_side);
+// The window of scene cells [i0, i1) x [j0, j1) at the smallest block side that fits max_side.
+VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side);
+// The scene cells [i0, i1) x [j0, j1) the camera can see: rays through a grid of pixels met with
+// the sea surface and the deepest layer's sphere, widened by a margin (cells beyond the sampled
+// rays' hits, and room to move). Empty (i0 == i1) where no ray meets the water's shell.
+std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration);
 
 class Renderer {
  public:
@@ -69,6 +77,8 @@ class Renderer {
 
   double nonlinear_L() const;        // the L in use
   const VolumeGrid& volume_grid() const { return grid_; }
+  // The view's window at a finer level (--lod-window), when the last frame used one.
+  const std::optional<VolumeGrid>& window_grid() const { return window_; }
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
   // (bytes as allocated: texels x texel size, vertices and indices; not the driver's overhead).
@@ -114,6 +124,10 @@ class Renderer {
   std::string built_defines_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
   VolumeGrid grid_;          // what volume_tex_ holds
+  std::optional<VolumeGrid> window_;  // what window_tex_ holds: the view's cells, finer than grid_
+  unsigned window_tex_ = 0;
+  int max_side_ = 1 << 30;  // the largest 3D texture side the volume may take
+  void update_window(int width, int height);
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
