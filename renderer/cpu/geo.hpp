@@ -3,6 +3,7 @@
 // computes about positions is in double; only camera-relative or origin-relative offsets
 // are ever converted to float for the GPU.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -27,6 +28,12 @@ inline dvec3 normalize(const dvec3& a) { return a * (1.0 / length(a)); }
 inline dvec3 ecef(double lon_deg, double lat_deg, double radius) {
   const double lo = radians(lon_deg), la = radians(lat_deg);
   return {radius * std::cos(la) * std::cos(lo), radius * std::cos(la) * std::sin(lo), radius * std::sin(la)};
+}
+// The inverse of ecef for p at distance r = length(p): (lon, lat) in degrees, the longitude in
+// [west, west + 360) (a scene's frame: Scene::longitude_seam).
+inline std::array<double, 2> lon_lat(const dvec3& p, double r, double west) {
+  const double lon = degrees(std::atan2(p.y, p.x));
+  return {west + std::fmod(std::fmod(lon - west, 360.0) + 360.0, 360.0), degrees(std::asin(std::clamp(p.z / r, -1.0, 1.0)))};
 }
 
 // Column-major 4x4 matrix in double (OpenGL's layout).

@@ -181,9 +181,7 @@ RayResult Reference::trace(const dvec3& eye, const dvec3& dir) const {
       const dvec3 m = eye + dir * (t + h / 2);  // midpoint rule
       const double rm = length(m);
       const double dm = (R - rm) / K;
-      double lon = degrees(std::atan2(m.y, m.x));
-      lon = west + std::fmod(std::fmod(lon - west, 360.0) + 360.0, 360.0);
-      const double lat = degrees(std::asin(std::clamp(m.z / rm, -1.0, 1.0)));
+      const auto [lon, lat] = lon_lat(m, rm, west);
       double value = 0;
       long voxel = -1;
       ++out.substeps;

@@ -238,10 +238,8 @@ std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, i
   const int nx = scene.lon.size(), ny = scene.lat.size();
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   auto add = [&](const dvec3& p) {
-    const double r = length(p);
-    double lon = degrees(std::atan2(p.y, p.x));
-    lon = west + std::fmod(std::fmod(lon - west, 360.0) + 360.0, 360.0);
-    const double c[2] = {scene.lon.index(lon), scene.lat.index(degrees(std::asin(std::clamp(p.z / r, -1.0, 1.0))))};
+    const auto [lon, lat] = lon_lat(p, length(p), west);
+    const double c[2] = {scene.lon.index(lon), scene.lat.index(lat)};
     for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
   };
   // Each ray's path through the water's shell: from where it meets the sea surface to where it
@@ -271,9 +269,7 @@ void Renderer::reload_volume() {
   const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
-  if (window_)
-    glTextureSubImage3D(window_tex_, 0, 0, 0, 0, window_->lon.size(), window_->lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
-                        volume_texels(scene_.variables[var_], *window_, scene_.lon.size(), scene_.lat.size()).data());
+  if (window_) upload_window(*window_);
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
@@ -304,12 +300,17 @@ void Renderer::update_window(int width, int height) {
     window_tex_ = 0;
   }
   if (!window_tex_) window_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, want.lon.size(), want.lat.size(), nz, GL_LINEAR);
-  glTextureSubImage3D(window_tex_, 0, 0, 0, 0, want.lon.size(), want.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
-                      volume_texels(variable(), want, scene_.lon.size(), scene_.lat.size()).data());
+  upload_window(want);
   check_allocation(static_cast<double>(want.lon.size()) * want.lat.size() * nz * 4, "the view's window of the volume");
   window_ = want;
   std::fprintf(stderr, "ocast-render: the view's cells %d-%d x %d-%d drawn as %d x %d blocks of %d x %d\n", i0, i1 - 1, j0, j1 - 1,
                want.lon.size(), want.lat.size(), want.lod, want.lod);
+}
+
+// The variable's cells of window w into window_tex_ (sized for w).
+void Renderer::upload_window(const VolumeGrid& w) {
+  glTextureSubImage3D(window_tex_, 0, 0, 0, 0, w.lon.size(), w.lat.size(), static_cast<int>(scene_.depths_m.size()), GL_RG,
+                      GL_UNSIGNED_SHORT, volume_texels(variable(), w, scene_.lon.size(), scene_.lat.size()).data());
 }
 
 void Renderer::set_next_step(const Variable& next) {

@@ -128,6 +128,7 @@ class Renderer {
   unsigned window_tex_ = 0;
   int max_side_ = 1 << 30;  // the largest 3D texture side the volume may take
   void update_window(int width, int height);
+  void upload_window(const VolumeGrid& w);
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
