@@ -34,6 +34,18 @@ Scene column_scene(bool linear) {
   return s;
 }
 
+// A constant field on a grid round the globe, -180..180 in 1 degree cells, 60-70N, to 300 m.
+Scene global_scene() {
+  Scene s = column_scene(false);
+  s.lon = {-179.5, 1.0, 360};
+  s.lat = {69.5, -1.0, 10};
+  s.region = s.data = {-180, 60, 180, 70};
+  Variable& v = s.variables[0];
+  v.values.assign(s.depths_m.size() * 3600, 10.0f);
+  v.valid.assign(v.values.size(), 1);
+  return s;
+}
+
 // The ray straight down through (113.02, 13.02), inside one cell, from 100 km above the surface,
 // with opacity 0.05 per reference length everywhere, viridis and linear colour mapping.
 RayResult vertical_ray(const Scene& s, double* ds_ref = nullptr) {
@@ -86,4 +98,26 @@ TEST(Reference, LinearFieldGivesTheAnalyticIntegral) {
   EXPECT_NEAR(r.g, expected[1], 2e-5);
   EXPECT_NEAR(r.b, expected[2], 2e-5);
   EXPECT_GT(r.g, 0.1);
+}
+
+// Round the globe every longitude is the data's: the last column's cells (179-180E) were lost
+// when the longitude seam sat one degree west of the data (at -181, so 179.7E read as -180.3).
+TEST(Reference, GlobalGridHasNoGapAtItsSeam) {
+  const Scene s = global_scene();
+  EXPECT_DOUBLE_EQ(s.longitude_seam(), -180.0);
+  RenderOptions o;
+  o.opacity = {{0.0, 1.0, 0.05}};
+  o.colormap = "viridis";
+  o.nonlinear_L = 1.0;
+  const Reference ref(s, o);
+  const double alpha = 1 - std::pow(0.95, 100.0);
+  for (double lon : {-179.7, -0.3, 179.3, 179.7, 179.99}) {
+    const dvec3 eye = ecef(lon, 65.2, s.earth_radius_m + 1e5);
+    EXPECT_NEAR(ref.trace(eye, normalize(eye) * -1.0).alpha, alpha, 1e-10) << lon;
+  }
+  // A regional grid keeps its seam a degree west of the data, or in the middle of a smaller gap.
+  Scene r = column_scene(false);
+  EXPECT_DOUBLE_EQ(r.longitude_seam(), 111.6);
+  r.data = {-179.75, 12.6, 179.75, 13.4};
+  EXPECT_DOUBLE_EQ(r.longitude_seam(), -180.0);
 }

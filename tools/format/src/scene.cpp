@@ -58,6 +58,8 @@ double Scene::min_interval() const {
   return m;
 }
 
+double Scene::longitude_seam() const { return data.west - std::clamp((360.0 - (data.east - data.west)) / 2, 0.0, 1.0); }
+
 double Scene::cell_extent_m(double lat_deg) const {
   const double dx = radians(std::fabs(lon.step)) * earth_radius_m * std::cos(radians(lat_deg));
   const double dy = radians(std::fabs(lat.step)) * earth_radius_m;

@@ -56,9 +56,10 @@ struct Scene {
   double min_interval() const;
   // Horizontal cell extent in metres at the surface (the smaller of the two directions) at latitude lat.
   double cell_extent_m(double lat_deg) const;
-  // Longitudes of positions on the sphere are taken in [seam, seam + 360): one degree west of
-  // the data, so that the data's longitudes are continuous.
-  double longitude_seam() const { return data.west - 1.0; }
+  // Longitudes of positions on the sphere are taken in [seam, seam + 360), so that the data's
+  // longitudes are continuous: one degree west of the data, or the middle of a narrower gap
+  // between its east and west edges; the data's west edge where it goes round the globe.
+  double longitude_seam() const;
 };
 
 // Reads and validates a manifest and everything it references, with the variables' values of
