@@ -34,6 +34,7 @@ layout(binding = 11) uniform sampler3D u_window;
 uniform int u_windowOn;
 uniform vec4 u_windowAxes;        // as u_gridAxes
 uniform ivec3 u_windowSize;       // as u_gridSize
+uniform float u_windowPeriod;     // a window across the seam of a grid round the globe: its texels per 360 degrees, else 0
 const int kMaxLayers = 256;
 uniform float u_depths[kMaxLayers];
 
@@ -118,6 +119,7 @@ bool field_sample(vec2 ll, float depth, int k, out float value) {
 #else
   if (u_windowOn != 0) {  // the window's finer cells, where the four around the sample are in it
     vec2 xyw = (ll - u_windowAxes.xz) / u_windowAxes.yw;
+    if (xyw.x < 0.0) xyw.x += u_windowPeriod;  // the columns past the seam
     if (all(greaterThanEqual(xyw, vec2(0.0))) && all(lessThanEqual(xyw, vec2(u_windowSize.xy) - 1.0)))
       return step_value(u_window, vec3(u_windowSize), u_volumeScale.xy, xyw, k, w, value);
   }

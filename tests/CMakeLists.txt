@@ -72,6 +72,7 @@ foreach(t render_golden render_land render_opacity render_grazing render_precisi
   ocast_cli_test(${t} FIXTURES_REQUIRED render)
 endforeach()
 ocast_cli_test(render_coast)
+ocast_cli_test(render_globe)
 # cli.tiles builds Natural Earth 10m scenes (the GEOS slowdown under the sanitizers, above);
 # cli.tiles_steps runs ocast-tiles under them on a 110m scene.
 ocast_cli_test(tiles LABELS plain-only)

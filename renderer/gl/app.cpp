@@ -65,13 +65,15 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
       {"opaque_pixels", st.opaque_pixels},
       {"land", {{"pixels", st.land_pixels}, {"pixels_with_volume", st.land_pixels_with_volume}}},
       {"volume_texture", {{"size", {r.volume_grid().lon.size(), r.volume_grid().lat.size(), static_cast<int>(scene.depths_m.size())}},
-                          {"lod", r.volume_grid().lod},
+                          {"lod", r.volume_grid().lod()},
+                          {"block", {r.volume_grid().fx, r.volume_grid().fy}},
                           {"bytes", r.volume_bytes()}}},
   });
   if (const auto& w = r.window_grid())
-    j["volume_texture"]["window"] = {{"cells", {w->i0, w->j0, w->lon.size() * w->lod, w->lat.size() * w->lod}},
+    j["volume_texture"]["window"] = {{"cells", {w->i0, w->j0, w->lon.size() * w->fx, w->lat.size() * w->fy}},
                                      {"size", {w->lon.size(), w->lat.size(), static_cast<int>(scene.depths_m.size())}},
-                                     {"lod", w->lod}};
+                                     {"lod", w->lod()},
+                                     {"block", {w->fx, w->fy}}};
   const Renderer::GpuBytes gpu = r.gpu_bytes();
   j["gpu_bytes"] = {{"textures", gpu.textures}, {"buffers", gpu.buffers}, {"total", gpu.textures + gpu.buffers}};
   if (st.depth_checked > 0)

@@ -137,12 +137,14 @@ void Renderer::upload_scene() {
 
 namespace {
 // The volume texture's texels, RG16 premultiplied: valid x the value scaled to [0, 1] over the
-// packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value). At level of
-// detail f > 1 each texel is an f x f block of cells in one layer: the mean of its valid cells,
-// valid where any is (the DEM's seabed test still clips what the coarser mask lets through).
-// Block (I, J) starts at scene cell (g.i0 + I f, g.j0 + J f).
+// packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value). With blocks
+// (fx or fy > 1) each texel is an fx x fy block of cells in one layer: the mean of its valid
+// cells, valid where any is (the DEM's seabed test still clips what the coarser mask lets
+// through). Block (I, J) starts at scene cell (g.i0 + I fx, g.j0 + J fy); a wrapping window's
+// columns past the last go on from the first.
 std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g, int nx, int ny) {
-  const int f = g.lod, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
+  const int fx = g.fx, fy = g.fy, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
+  const int end = g.wrap ? g.i0 + cx * fx : nx;
   std::vector<std::uint16_t> rg(static_cast<std::size_t>(cx) * cy * nz * 2);
   const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   for (int k = 0; k < nz; ++k)
@@ -150,9 +152,9 @@ std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g,
       for (int I = 0; I < cx; ++I) {
         double sum = 0;
         int n = 0;
-        for (int j = g.j0 + J * f; j < std::min(ny, g.j0 + J * f + f); ++j)
-          for (int i = g.i0 + I * f; i < std::min(nx, g.i0 + I * f + f); ++i) {
-            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+        for (int j = g.j0 + J * fy; j < std::min(ny, g.j0 + J * fy + fy); ++j)
+          for (int i = g.i0 + I * fx; i < std::min(end, g.i0 + I * fx + fx); ++i) {
+            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i % nx;
             if (v.valid[at]) sum += v.values[at], ++n;
           }
         const std::size_t out = 2 * ((static_cast<std::size_t>(k) * cy + J) * cx + I);
@@ -172,7 +174,7 @@ std::array<float, 2> volume_scale(const Variable& v) {
 // cells' min and max, and 0 too where trilinear reads missing cells as the minimum. Empty
 // (min > max) without water.
 std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const VolumeGrid& g, int nx, int ny, bool trilinear) {
-  const int f = g.lod, mx = (g.lon.size() + kMacro - 1) / kMacro, my = (g.lat.size() + kMacro - 1) / kMacro;
+  const int fx = g.fx, fy = g.fy, mx = (g.lon.size() + kMacro - 1) / kMacro, my = (g.lat.size() + kMacro - 1) / kMacro;
   const int nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
   const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   std::vector<std::array<float, 2>> out(static_cast<std::size_t>(mx) * my * nz, {2.0f, -1.0f});
@@ -185,13 +187,13 @@ std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const Volu
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j) {
       int mj[2];
-      cells_of(j / f, my, mj);
+      cells_of(j / fy, my, mj);
       for (int i = 0; i < nx; ++i) {
         const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
         if (!v.valid[at] && !trilinear) continue;
         const float value = v.valid[at] ? static_cast<float>(std::clamp((v.values[at] - v.tex_min) / span, 0.0, 1.0)) : 0.0f;
         int mi[2];
-        cells_of(i / f, mx, mi);
+        cells_of(i / fx, mx, mi);
         for (int kk = std::max(k - 1, 0); kk <= k; ++kk)
           for (int M : {mj[0], mj[1]})
             for (int N : {mi[0], mi[1]}) {
@@ -205,41 +207,38 @@ std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const Volu
 
 }  // namespace
 
-// The coarsest level the volume needs: 1 (every cell) unless a side exceeds the largest 3D
-// texture (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then f x f blocks, f the
-// smallest factor that fits. The block's centre is the mean of its cells' centres.
-VolumeGrid volume_grid(const Scene& scene, int max_side) {
-  VolumeGrid g;
-  const int nx = scene.lon.size(), ny = scene.lat.size();
-  g.lod = std::max({1, (nx + max_side - 1) / max_side, (ny + max_side - 1) / max_side});
-  auto coarse = [&](const RegularAxis& a) {
-    return RegularAxis{a.first + 0.5 * (g.lod - 1) * a.step, a.step * g.lod, (a.count + g.lod - 1) / g.lod};
-  };
-  g.lon = coarse(scene.lon);
-  g.lat = coarse(scene.lat);
-  return g;
-}
+// The coarsest level the volume needs: every cell unless a side exceeds the largest 3D texture
+// (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then blocks of that side's smallest
+// factor that fits. The block's centre is the mean of its cells' centres.
+VolumeGrid volume_grid(const Scene& scene, int max_side) { return window_grid(scene, 0, scene.lon.size(), 0, scene.lat.size(), max_side); }
 
 VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side) {
   VolumeGrid g;
   g.i0 = i0;
   g.j0 = j0;
-  g.lod = std::max({1, (i1 - i0 + max_side - 1) / max_side, (j1 - j0 + max_side - 1) / max_side});
-  auto part = [&](const RegularAxis& a, int from, int to) {
-    return RegularAxis{a.first + (from + 0.5 * (g.lod - 1)) * a.step, a.step * g.lod, (to - from + g.lod - 1) / g.lod};
+  g.wrap = i1 > static_cast<int>(scene.lon.size());
+  g.fx = std::max(1, (i1 - i0 + max_side - 1) / max_side);
+  g.fy = std::max(1, (j1 - j0 + max_side - 1) / max_side);
+  auto part = [](const RegularAxis& a, int from, int to, int f) {
+    return RegularAxis{a.first + (from + 0.5 * (f - 1)) * a.step, a.step * f, static_cast<std::size_t>((to - from + f - 1) / f)};
   };
-  g.lon = part(scene.lon, i0, i1);
-  g.lat = part(scene.lat, j0, j1);
+  g.lon = part(scene.lon, i0, i1, g.fx);
+  g.lat = part(scene.lat, j0, j1, g.fy);
   return g;
 }
 
 std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration) {
   const double R = scene.earth_radius_m, bottom = R - exaggeration * scene.depth_max(), west = scene.longitude_seam();
   const int nx = scene.lon.size(), ny = scene.lat.size();
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  const bool globe = scene.round_the_globe();
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY}, first = NAN;
   auto add = [&](const dvec3& p) {
     const auto [lon, lat] = lon_lat(p, length(p), west);
-    const double c[2] = {scene.lon.index(lon), scene.lat.index(lat)};
+    double c[2] = {scene.lon.index(lon), scene.lat.index(lat)};
+    // Round the globe, columns within half a turn of the first hit's: a view across the seam
+    // sees one run of columns, not both ends of the grid.
+    if (globe && std::isnan(first)) first = c[0];
+    if (globe) c[0] -= nx * std::round((c[0] - first) / nx);
     for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
   };
   // Each ray's path through the water's shell: from where it meets the sea surface to where it
@@ -258,7 +257,13 @@ std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, i
   if (!(lo[0] <= hi[0])) return {0, 0, 0, 0};
   // Cells between the sampled rays, and room to move: an eighth of the window on each side.
   const double mx = 2 + (hi[0] - lo[0]) / 8, my = 2 + (hi[1] - lo[1]) / 8;
-  const int i0 = std::clamp(static_cast<int>(std::floor(lo[0] - mx)), 0, nx), i1 = std::clamp(static_cast<int>(std::ceil(hi[0] + mx)) + 1, 0, nx);
+  int i0 = static_cast<int>(std::floor(lo[0] - mx)), i1 = static_cast<int>(std::ceil(hi[0] + mx)) + 1;
+  if (!globe || i1 - i0 >= nx) {
+    i0 = std::clamp(i0, 0, nx), i1 = std::clamp(i1, 0, nx);
+  } else {  // the run of columns from i0 in [0, nx), past the last column where it crosses the seam
+    const int turns = static_cast<int>(std::floor(static_cast<double>(i0) / nx));
+    i0 -= turns * nx, i1 -= turns * nx;
+  }
   const int j0 = std::clamp(static_cast<int>(std::floor(lo[1] - my)), 0, ny), j1 = std::clamp(static_cast<int>(std::ceil(hi[1] + my)) + 1, 0, ny);
   if (i0 >= i1 || j0 >= j1) return {0, 0, 0, 0};
   return {i0, i1, j0, j1};
@@ -275,24 +280,27 @@ void Renderer::reload_volume() {
   check_gl("uploading a time step");
 }
 
-// The view's window (--lod-window on): where the volume is drawn as blocks (grid_.lod > 1), the
-// cells the camera sees (visible_cells) at the finest level that fits the largest 3D texture,
-// when that is finer than grid_'s; the rest stays at grid_'s. Rebuilt when the view leaves the
+// The view's window (--lod-window on): where the volume is drawn as blocks (grid_.lod() > 1),
+// the cells the camera sees (visible_cells) at the finest level that fits the largest 3D
+// texture, when that is finer than grid_'s on either side; the rest stays at grid_'s. Rebuilt when the view leaves the
 // window or could take a finer level; not while tweening (the next step has no window).
 void Renderer::update_window(int width, int height) {
-  if (!options_.lod_window || grid_.lod == 1 || options_.tween > 0) {
+  if (!options_.lod_window || grid_.lod() == 1 || options_.tween > 0) {
     window_.reset();
     return;
   }
   const auto [i0, i1, j0, j1] = visible_cells(scene_, frame_, width, height, options_.exaggeration);
   const VolumeGrid want = render::window_grid(scene_, i0, i1, j0, j1, max_side_);
-  if (i0 == i1 || want.lod >= grid_.lod) {
+  if (i0 == i1 || (want.fx >= grid_.fx && want.fy >= grid_.fy)) {
     window_.reset();
     return;
   }
-  if (window_ && window_->lod <= want.lod && window_->i0 <= i0 && window_->j0 <= j0 &&
-      window_->i0 + window_->lon.size() * window_->lod >= i1 && window_->j0 + window_->lat.size() * window_->lod >= j1)
-    return;  // the window still holds the view at a level as fine
+  if (window_ && window_->fx <= want.fx && window_->fy <= want.fy && window_->j0 <= j0 &&
+      window_->j0 + static_cast<int>(window_->lat.size()) * window_->fy >= j1) {
+    const int nx = scene_.lon.size(), w0 = window_->i0, w1 = w0 + static_cast<int>(window_->lon.size()) * window_->fx;
+    for (int turn : {-nx, 0, nx})  // round the globe, either run may cross the seam
+      if (w0 <= i0 + turn && w1 >= i1 + turn) return;  // the window still holds the view at a level as fine
+  }
   const int nz = static_cast<int>(scene_.depths_m.size());
   if (window_tex_ && (!window_ || window_->lon.size() != want.lon.size() || window_->lat.size() != want.lat.size())) {
     glDeleteTextures(1, &window_tex_);
@@ -303,8 +311,9 @@ void Renderer::update_window(int width, int height) {
   upload_window(want);
   check_allocation(static_cast<double>(want.lon.size()) * want.lat.size() * nz * 4, "the view's window of the volume");
   window_ = want;
-  std::fprintf(stderr, "ocast-render: the view's cells %d-%d x %d-%d drawn as %d x %d blocks of %d x %d\n", i0, i1 - 1, j0, j1 - 1,
-               want.lon.size(), want.lat.size(), want.lod, want.lod);
+  std::fprintf(stderr, "ocast-render: the view's cells %d-%d x %d-%d%s drawn as %d x %d blocks of %d x %d\n", i0,
+               (i1 - 1) % static_cast<int>(scene_.lon.size()), j0, j1 - 1, want.wrap ? " (across the seam)" : "",
+               static_cast<int>(want.lon.size()), static_cast<int>(want.lat.size()), want.fx, want.fy);
 }
 
 // The variable's cells of window w into window_tex_ (sized for w).
@@ -331,9 +340,9 @@ void Renderer::upload_volume() {
   if (options_.max_texture > 0) max = max > 0 ? std::min(max, options_.max_texture) : options_.max_texture;
   max_side_ = max > 0 ? max : 1 << 30;
   grid_ = render::volume_grid(scene_, max_side_);
-  if (grid_.lod > 1)
+  if (grid_.lod() > 1)
     std::fprintf(stderr, "ocast-render: the volume's %d x %d cells exceed the largest 3D texture side (%d): drawn as %d x %d blocks of %d x %d\n",
-                 scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.lod, grid_.lod);
+                 scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.fx, grid_.fy);
   const int nx = grid_.lon.size(), ny = grid_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   const std::vector<std::uint16_t> rg = volume_texels(v, grid_, scene_.lon.size(), scene_.lat.size());
   const std::string what = "the volume of '" + v.name + "'";
@@ -808,6 +817,7 @@ void Renderer::set_volume_uniforms(int width, int height) {
   const VolumeGrid& w = window_ ? *window_ : grid_;
   set1i(p, u.windowOn, window_ ? 1 : 0);
   set4f(p, u.windowAxes, w.lon.first, w.lon.step, w.lat.first, w.lat.step);
+  set1f(p, u.windowPeriod, w.wrap ? 360.0 / std::fabs(w.lon.step) : 0.0);
   glProgramUniform3i(p, u.windowSize, w.lon.size(), w.lat.size(), static_cast<int>(scene_.depths_m.size()));
   std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
   glProgramUniform1fv(p, u.depths, static_cast<GLsizei>(depths.size()), depths.data());

@@ -4,6 +4,7 @@
 // back faces -> ray entry and exit distances; (3) ray casting between them, composited over
 // the surface by depth. Every pass draws into the renderer's own framebuffer.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <map>
 #include <optional>
@@ -36,19 +37,25 @@ struct FrameStats {
 // Macrocell side in volume texels: the unit of transfer-function skipping (u_macro).
 inline constexpr int kMacro = 8;
 
-// The grid a volume texture holds: the scene's cells, or lod x lod blocks of them where the
-// scene exceeds the largest 3D texture; from scene cell (i0, j0) on (0, 0 for the whole volume,
-// else the view's window).
+// The grid a volume texture holds: the scene's cells, or fx x fy blocks of them (fx lon cells,
+// fy lat cells) where the scene exceeds the largest 3D texture, each side on its own (round a
+// pole a window spans every longitude but few latitudes); from scene cell (i0, j0) on (0, 0 for
+// the whole volume, else the view's window). A window of a grid round the globe may pass its
+// last column and go on from its first (wrap).
 struct VolumeGrid {
   RegularAxis lon, lat;
-  int lod = 1, i0 = 0, j0 = 0;
+  int fx = 1, fy = 1, i0 = 0, j0 = 0;
+  bool wrap = false;
+  int lod() const { return std::max(fx, fy); }  // the larger block side
 };
 VolumeGrid volume_grid(const Scene& scene, int max_side);
-// The window of scene cells [i0, i1) x [j0, j1) at the smallest block side that fits max_side.
+// The window of scene cells [i0, i1) x [j0, j1) at the smallest block sides that fit max_side;
+// i1 past the scene's last column wraps (a grid round the globe).
 VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side);
 // The scene cells [i0, i1) x [j0, j1) the camera can see: rays through a grid of pixels met with
 // the sea surface and the deepest layer's sphere, widened by a margin (cells beyond the sampled
-// rays' hits, and room to move). Empty (i0 == i1) where no ray meets the water's shell.
+// rays' hits, and room to move). Empty (i0 == i1) where no ray meets the water's shell. On a grid
+// round the globe the columns may cross its seam: 0 <= i0 < nx and i1 up to i0 + nx.
 std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration);
 
 class Renderer {

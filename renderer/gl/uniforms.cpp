@@ -47,6 +47,7 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   windowOn = at("u_windowOn");
   windowAxes = at("u_windowAxes");
   windowSize = at("u_windowSize");
+  windowPeriod = at("u_windowPeriod");
 }
 
 }  // namespace ocast::render

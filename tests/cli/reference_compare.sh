@@ -34,8 +34,8 @@ python3 - <<'PY'
 import json
 gpu, lod, cmp, full = (json.load(open(f)) for f in ("gpu.json", "lod.json", "lodcmp.json", "cmp.json"))
 nz = gpu["volume_texture"]["size"][2]
-assert gpu["volume_texture"] == {"size": [151, 150, nz], "lod": 1, "bytes": 151 * 150 * nz * 4}, gpu["volume_texture"]
-assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "bytes": 51 * 50 * nz * 4}, lod["volume_texture"]
+assert gpu["volume_texture"] == {"size": [151, 150, nz], "lod": 1, "block": [1, 1], "bytes": 151 * 150 * nz * 4}, gpu["volume_texture"]
+assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "block": [3, 3], "bytes": 51 * 50 * nz * 4}, lod["volume_texture"]
 # Block averages prefilter what a pixel covers: no worse than every cell by more than 0.5 dB
 # (blocks misplaced by one cell lose 1.1 dB here).
 assert cmp["psnr"] >= full["psnr"] - 0.5, (cmp["psnr"], full["psnr"])

@@ -58,7 +58,9 @@ double Scene::min_interval() const {
   return m;
 }
 
-double Scene::longitude_seam() const { return data.west - std::clamp((360.0 - (data.east - data.west)) / 2, 0.0, 1.0); }
+double Scene::longitude_seam() const {
+  return round_the_globe() ? data.west : data.west - std::clamp((360.0 - (data.east - data.west)) / 2, 0.0, 1.0);
+}
 
 double Scene::cell_extent_m(double lat_deg) const {
   const double dx = radians(std::fabs(lon.step)) * earth_radius_m * std::cos(radians(lat_deg));

@@ -5,6 +5,7 @@
 // ocast-manifest (scene_document), read by ocast-render, ocast-reference and ocast-bench
 // (load_scene).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -60,6 +61,9 @@ struct Scene {
   // longitudes are continuous: one degree west of the data, or the middle of a narrower gap
   // between its east and west edges; the data's west edge where it goes round the globe.
   double longitude_seam() const;
+  // Whether the data's columns go round the globe (east edge within a thousandth of a cell of
+  // west + 360): the first column follows the last.
+  bool round_the_globe() const { return data.east - data.west >= 360.0 - 1e-3 * std::fabs(lon.step); }
 };
 
 // Reads and validates a manifest and everything it references, with the variables' values of
