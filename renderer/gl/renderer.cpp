@@ -208,23 +208,35 @@ std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const Volu
 }  // namespace
 
 // The coarsest level the volume needs: every cell unless a side exceeds the largest 3D texture
-// (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then blocks of that side's smallest
-// factor that fits. The block's centre is the mean of its cells' centres.
-VolumeGrid volume_grid(const Scene& scene, int max_side) { return window_grid(scene, 0, scene.lon.size(), 0, scene.lat.size(), max_side); }
-
-VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side) {
+// (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then f x f blocks, f the smallest factor
+// that fits both sides (the view's window refines what the camera sees closer, side by side).
+// The block's centre is the mean of its cells' centres.
+namespace {
+// Scene cells [i0, i1) x [j0, j1) as blocks of fx x fy.
+VolumeGrid block_grid(const Scene& scene, int i0, int i1, int j0, int j1, int fx, int fy) {
   VolumeGrid g;
   g.i0 = i0;
   g.j0 = j0;
   g.wrap = i1 > static_cast<int>(scene.lon.size());
-  g.fx = std::max(1, (i1 - i0 + max_side - 1) / max_side);
-  g.fy = std::max(1, (j1 - j0 + max_side - 1) / max_side);
+  g.fx = fx;
+  g.fy = fy;
   auto part = [](const RegularAxis& a, int from, int to, int f) {
     return RegularAxis{a.first + (from + 0.5 * (f - 1)) * a.step, a.step * f, static_cast<std::size_t>((to - from + f - 1) / f)};
   };
-  g.lon = part(scene.lon, i0, i1, g.fx);
-  g.lat = part(scene.lat, j0, j1, g.fy);
+  g.lon = part(scene.lon, i0, i1, fx);
+  g.lat = part(scene.lat, j0, j1, fy);
   return g;
+}
+int fit(int cells, int max_side) { return std::max(1, (cells + max_side - 1) / max_side); }
+}  // namespace
+
+VolumeGrid volume_grid(const Scene& scene, int max_side) {
+  const int nx = scene.lon.size(), ny = scene.lat.size(), f = std::max(fit(nx, max_side), fit(ny, max_side));
+  return block_grid(scene, 0, nx, 0, ny, f, f);
+}
+
+VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side) {
+  return block_grid(scene, i0, i1, j0, j1, fit(i1 - i0, max_side), fit(j1 - j0, max_side));
 }
 
 std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration) {
@@ -258,8 +270,10 @@ std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, i
   // Cells between the sampled rays, and room to move: an eighth of the window on each side.
   const double mx = 2 + (hi[0] - lo[0]) / 8, my = 2 + (hi[1] - lo[1]) / 8;
   int i0 = static_cast<int>(std::floor(lo[0] - mx)), i1 = static_cast<int>(std::ceil(hi[0] + mx)) + 1;
-  if (!globe || i1 - i0 >= nx) {
+  if (!globe) {
     i0 = std::clamp(i0, 0, nx), i1 = std::clamp(i1, 0, nx);
+  } else if (i1 - i0 >= nx) {  // every column (round a pole)
+    i0 = 0, i1 = nx;
   } else {  // the run of columns from i0 in [0, nx), past the last column where it crosses the seam
     const int turns = static_cast<int>(std::floor(static_cast<double>(i0) / nx));
     i0 -= turns * nx, i1 -= turns * nx;
@@ -280,9 +294,10 @@ void Renderer::reload_volume() {
   check_gl("uploading a time step");
 }
 
-// The view's window (--lod-window on): where the volume is drawn as blocks (grid_.lod() > 1),
-// the cells the camera sees (visible_cells) at the finest level that fits the largest 3D
-// texture, when that is finer than grid_'s on either side; the rest stays at grid_'s. Rebuilt when the view leaves the
+// The view's window (--lod-window on): where the volume is drawn as blocks (grid_.lod() > 1)
+// and the camera sees less than the whole, the cells it sees (visible_cells) at the finest level
+// that fits the largest 3D texture on each side, when that is finer than grid_'s on either side;
+// the rest stays at grid_'s. Rebuilt when the view leaves the
 // window or could take a finer level; not while tweening (the next step has no window).
 void Renderer::update_window(int width, int height) {
   if (!options_.lod_window || grid_.lod() == 1 || options_.tween > 0) {
@@ -291,7 +306,8 @@ void Renderer::update_window(int width, int height) {
   }
   const auto [i0, i1, j0, j1] = visible_cells(scene_, frame_, width, height, options_.exaggeration);
   const VolumeGrid want = render::window_grid(scene_, i0, i1, j0, j1, max_side_);
-  if (i0 == i1 || (want.fx >= grid_.fx && want.fy >= grid_.fy)) {
+  const bool whole = i1 - i0 >= static_cast<int>(scene_.lon.size()) && j1 - j0 >= static_cast<int>(scene_.lat.size());
+  if (i0 == i1 || whole || (want.fx >= grid_.fx && want.fy >= grid_.fy)) {
     window_.reset();
     return;
   }

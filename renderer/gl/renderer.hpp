@@ -38,10 +38,10 @@ struct FrameStats {
 inline constexpr int kMacro = 8;
 
 // The grid a volume texture holds: the scene's cells, or fx x fy blocks of them (fx lon cells,
-// fy lat cells) where the scene exceeds the largest 3D texture, each side on its own (round a
-// pole a window spans every longitude but few latitudes); from scene cell (i0, j0) on (0, 0 for
-// the whole volume, else the view's window). A window of a grid round the globe may pass its
-// last column and go on from its first (wrap).
+// fy lat cells) where the scene exceeds the largest 3D texture (the whole volume: f x f; the
+// view's window: each side on its own, as round a pole it spans every longitude but few
+// latitudes); from scene cell (i0, j0) on (0, 0 for the whole volume). A window of a grid round
+// the globe may pass its last column and go on from its first (wrap).
 struct VolumeGrid {
   RegularAxis lon, lat;
   int fx = 1, fy = 1, i0 = 0, j0 = 0;

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--fps", o.fps, "Frames per second of an MP4 animation (default 4)")->check(CLI::Range(1, 120));
   app.add_option("--tween", o.tween, "Frames interpolated in time between consecutive steps, on the GPU (default 0)")->check(CLI::Range(0, 1000));
   app.add_option("--camera-path", o.camera_path, "Camera keyframes JSON (schemas/camera-path.schema.json): frame k's camera is the path's at k / fps");
-  app.add_option("--max-texture", o.max_texture, "Largest 3D texture side the volume may take (default: the GL's); a larger grid is drawn as blocks of cells, each side's the smallest factor that fits")
+  app.add_option("--max-texture", o.max_texture, "Largest 3D texture side the volume may take (default: the GL's); a larger grid is drawn as blocks of f x f cells")
       ->check(CLI::Range(16, 65536));
   std::string lod_window;
   app.add_option("--lod-window", lod_window,

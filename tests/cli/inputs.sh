@@ -106,9 +106,9 @@ print(f"ok: GSHHG crude: {land['closed_lines']} closed rings, {land['joined_line
       f"{land['edge_closed_lines']} closed along the edge; sea {fg:.0f} km2 against Natural Earth 50m {fn:.0f} km2")
 PY
 
-# A volume wider than the GL's largest 3D texture (llvmpipe: 2048) draws as blocks of cells, each
-# side's the smallest factor that fits (its 13 rows need none), and says so in one line naming
-# the sizes; --max-texture lowers the limit on any GL.
+# A volume wider than the GL's largest 3D texture (llvmpipe: 2048) draws as blocks of f x f cells,
+# f the smallest factor that fits, and says so in one line naming the sizes; --max-texture
+# lowers the limit on any GL.
 ocast-pack "$OCAST_ETOPO5" --var ROSE --region 0,0,180,1 --out wide.png
 ocast-synth --kind probe --out probe.nc
 ocast-depthid probe.nc --depth-max 0 --out d0.png
@@ -122,7 +122,7 @@ if [ "$lod" -gt 1 ]; then
   grep -q "the volume's $nx x 13 cells exceed the largest 3D texture side" err.txt || fail "no level-of-detail line: $(cat err.txt)"
 fi
 ocast-render wide.json --proxy shell --width 64 --height 36 --max-texture 1000 --out wide3.png --stats-json wide3.json 2> err3.txt
-grep -q "the volume's $nx x 13 cells exceed the largest 3D texture side (1000): drawn as 720 x 13 blocks of 3 x 1" err3.txt ||
+grep -q "the volume's $nx x 13 cells exceed the largest 3D texture side (1000): drawn as 720 x 5 blocks of 3 x 3" err3.txt ||
   fail "--max-texture 1000: $(cat err3.txt)"
-[ "$(json_get wide3.json 'd["volume_texture"]["size"]')" = "[720, 13, 1]" ] || fail "texture size: $(json_get wide3.json 'd["volume_texture"]')"
+[ "$(json_get wide3.json 'd["volume_texture"]["size"]')" = "[720, 5, 1]" ] || fail "texture size: $(json_get wide3.json 'd["volume_texture"]')"
 echo "ok: $nx x 13 cells drawn at level $lod here; $(cat err3.txt)"
