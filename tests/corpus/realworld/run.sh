@@ -9,7 +9,7 @@
 #   run.sh OUT [--subset] [--docs]
 #
 # OUT gets results.csv (one row per step: region, source, step, exit, seconds, peak MB,
-# triangles, first line of stderr) and corpus.md (the table). A case passes when every step exits
+# triangles and footprint km2 (on the rows after the proxy), first line of stderr) and corpus.md (the table). A case passes when every step exits
 # 0, or exits with a documented code and one error line; a crash (exit >= 128), exit 1 (internal)
 # or a step over its time or memory bound fails the run (exit 1). --subset runs the CI's share
 # (5 regions x 4 sources); --docs copies the table and CSV to docs/ (the committed last results).
@@ -33,7 +33,7 @@ MAX_MB=${MAX_MB:-3072}            # per step
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 CSV=$OUT/results.csv
-echo "region,source,step,exit,seconds,peak_mb,triangles,message" > "$CSV"
+echo "region,source,step,exit,seconds,peak_mb,triangles,footprint_km2,message" > "$CSV"
 
 # name | region W,S,E,N | grid (levitus|atlas) | DEM (etopo5|etopo20|etopo60) | depth max | DCW codes
 REGIONS=(
@@ -73,7 +73,7 @@ step() {
   elif [ "${mb:-0}" -gt "$MAX_MB" ]; then verdict=FAIL
   fi
   [ "$verdict" = FAIL ] && FAILED=$((FAILED + 1))
-  echo "$region,$source,$name,$rc,$secs,$mb,${TRIS:-},\"$msg\"" >> "$CSV"
+  echo "$region,$source,$name,$rc,$secs,$mb,${TRIS:-},${AREA:-},\"$msg\"" >> "$CSV"
   printf '%-18s %-8s %-9s exit %-3s %6ss %6s MB %s\n' "$region" "$source" "$name" "$rc" "$secs" "$mb" "$([ "$verdict" = FAIL ] && echo FAIL)"
   return "$rc"
 }
@@ -103,7 +103,7 @@ for entry in "${REGIONS[@]}"; do
   IFS='|' read -r name region grid dem depth dcw <<<"$entry"
   dir=$OUT/$name
   rm -rf "$dir" && mkdir -p "$dir"
-  TRIS=
+  TRIS= AREA=
   case $grid in
     levitus) nc=$DATA/levitus_climatology.cdf var=TEMP time=() ;;
     atlas) nc=$DATA/ocean_atlas_subset.nc var=TEMP time=(--time 7) ;;
@@ -118,15 +118,15 @@ for entry in "${REGIONS[@]}"; do
   for source in "${SOURCES[@]}"; do
     sdir=$dir/$source
     mkdir -p "$sdir"
-    TRIS=
+    TRIS= AREA=
     if ! land=$(land_file "$source" "$region" "$dcw" "$sdir"); then
-      echo "$name,$source,land,,,,,\"skipped: gmt-gshhg-${source#gshhg-} data not installed (tools/install-deps.sh --corpus)\"" >> "$CSV"
+      echo "$name,$source,land,,,,,,\"skipped: gmt-gshhg-${source#gshhg-} data not installed (tools/install-deps.sh --corpus)\"" >> "$CSV"
       echo "$name $source: skipped (not installed)"
       continue
     fi
     step "$name" "$source" proxy "$sdir/proxy.log" "$BIN/ocast-proxy" --land "$land" --region "$region" --pack "$dir/temp.png.json" \
       --dem "$dir/dem.png.json" --out "$sdir/proxy.ply" || continue
-    TRIS=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['mesh']['triangles'])" "$sdir/proxy.ply.json")
+    read -r TRIS AREA < <(python3 -c "import json,sys; d = json.load(open(sys.argv[1])); print(d['mesh']['triangles'], round(d['footprint_area_km2']))" "$sdir/proxy.ply.json")
     step "$name" "$source" manifest "$sdir/manifest.log" "$BIN/ocast-manifest" "$dir/temp.png.json" "$dir/depth.png.json" \
       "$dir/dem.png.json" "$dir/temp.stats.json" "$sdir/proxy.ply.json" --out "$sdir/scene.json" || continue
     step "$name" "$source" render "$sdir/render.log" "$RBIN/ocast-render" "$sdir/scene.json" --width 320 --height 200 \

@@ -9,8 +9,13 @@ for r in rows:  # only error and warning lines are notes (older runs kept any li
 out = open(sys.argv[2], "w")
 out.write("# The real-world corpus: last results\n\n")
 out.write("Written by `tests/corpus/realworld/run.sh`" + (" --subset" if sys.argv[3] == "1" else "") +
-          " (issue 14, item 9). One row per region and coastline source: the proxy's time, peak memory and "
-          "triangles, then the outcome of proxy, manifest and render. Grid steps (pack, depthid, dem, stats) "
+          " (issue 14, item 9). One row per region and coastline source: the proxy's time, peak memory, "
+          "triangles and sea footprint (km2, and against the region's most detailed GSHHG coast that ran, full in the "
+          "whole corpus). The footprint is the proxy's: its land is pulled back from the sea by the coast margin "
+          "(the DEM's cell plus the simplification: coast_margin_deg in the proxy's JSON), so islands narrower than twice that "
+          "leave no hole and coarse and fine coasts agree more than their land does. Sources differ in coasts, lakes "
+          "and ice shelves; a footprint far from the others is a bug to look at. Then the outcome of proxy, "
+          "manifest and render. Grid steps (pack, depthid, dem, stats) "
           "are listed per region below. Exit codes are those of the README's table.\n\n")
 steps = [r for r in rows if r["step"] != "land"]
 proxies = [r for r in steps if r["step"] == "proxy" and r["seconds"]]
@@ -23,10 +28,19 @@ if slow:
     out.write(f" Slowest proxy: {slow['region']} / {slow['source']}, {slow['seconds']} s; largest: {big['region']} / "
               f"{big['source']}, {big['peak_mb']} MB.")
 out.write("\n\n")
-out.write("| region | source | proxy s | proxy MB | triangles | manifest | render | render s | note |\n|---|---|---:|---:|---:|---|---|---:|---|\n")
+out.write("| region | source | proxy s | proxy MB | triangles | sea km2 | vs finest | manifest | render | render s | note |\n"
+          "|---|---|---:|---:|---:|---:|---:|---|---|---:|---|\n")
 by = collections.OrderedDict()
 for r in rows:
     by.setdefault((r["region"], r["source"]), {})[r["step"]] = r
+finest = {}  # region: (rank, footprint) of its most detailed GSHHG source that ran (full, high, ..., crude)
+for (region, source), steps in by.items():
+    area = steps.get("manifest", {}).get("footprint_km2")
+    if area and source.startswith("gshhg-"):
+        rank = "fhilc".index(source[-1])
+        if rank < finest.get(region, (9, 0))[0]:
+            finest[region] = (rank, float(area))
+finest = {region: area for region, (rank, area) in finest.items()}
 for (region, source), steps in by.items():
     if "proxy" not in steps and "land" not in steps:
         continue
@@ -37,7 +51,9 @@ for (region, source), steps in by.items():
     m, rd = steps.get("manifest"), steps.get("render")
     outcome = lambda s: "" if s is None else ("ok" if s["exit"] == "0" else "exit " + s["exit"])
     note = p["message"] or (m["message"] if m and m["exit"] != "0" else "") or (rd["message"] if rd and rd["exit"] != "0" else "")
-    out.write(f"| {region} | {source} | {p['seconds']} | {p['peak_mb']} | {steps.get('manifest', p).get('triangles') or ''} | "
+    area = (m or {}).get("footprint_km2") or ""
+    versus = f"{100 * (float(area) / finest[region] - 1):+.1f}%" if area and region in finest else ""
+    out.write(f"| {region} | {source} | {p['seconds']} | {p['peak_mb']} | {(m or p).get('triangles') or ''} | {area} | {versus} | "
               f"{outcome(m)} | {outcome(rd)} | {rd['seconds'] if rd else ''} | {note[:160]} |\n")
 out.write("\n## Grid steps\n\n| region | grid | pack | depthid | dem | stats | note |\n|---|---|---|---|---|---|---|\n")
 for (region, source), steps in by.items():
