@@ -45,6 +45,10 @@ uniform float u_dsRef;            // reference length of the transfer function's
 uniform float u_minStep;
 uniform int u_maxSamples;
 uniform float u_rateThreshold;    // change of V between samples that halves the step
+// Early ray termination: what is left behind weighs at most 1 - kOpaque, a fortieth of an 8-bit
+// level (at 0.995 a ray stopped up to 1.3 levels short of what lies behind: an opaque warm pool's
+// gap to the reference, which grew as the step shrank and each sample overshot 0.995 less).
+const float kOpaque = 0.9999;
 uniform vec2 u_cellAngle;         // |lon step|, |lat step| in radians
 uniform vec3 u_background;
 
@@ -218,7 +222,7 @@ void main() {
 #endif
       lastDepth = depth;
       lastS = s;
-      if (alpha > 0.995) break;  // early ray termination
+      if (alpha > kOpaque) break;  // early ray termination
     } else {
 #if PREINT
       composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
@@ -228,7 +232,7 @@ void main() {
     s += segment;
   }
 #if PREINT
-  if (alpha <= 0.995) composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
+  if (alpha <= kOpaque) composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
 #endif
   out_color = vec4(color + (1.0 - alpha) * under, 1.0);
   // The depth computed for the last contributing sample and its s, for the precision check.

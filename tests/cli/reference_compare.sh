@@ -3,7 +3,8 @@
 # renderer's volume-only image of the same view agree (default settings >= 40 dB, as the
 # benchmark measures), an image compared with itself is identical, and every JSON document the
 # three programs write validates against its schema; the level of detail and the view's window,
-# the GPU memory count, pre-integration and the transfer-function-aware step against the reference.
+# the GPU memory count, pre-integration, the transfer-function-aware step and early termination
+# against the reference.
 source "$(dirname "$0")/lib.sh"
 S="$OCAST_WORK/render_scenes/hycom/scene.json"
 view=(--camera 110,10,1500,20,45 --width 160 --height 90 --no-legend)
@@ -108,4 +109,19 @@ s1, s4 = one["samples_per_ray"]["mean"], four["samples_per_ray"]["mean"]
 assert s1 * 1.02 < s4 < s1 * 4, (s1, s4)
 assert c4["psnr"] >= c1["psnr"] + 0.5, (c4["psnr"], c1["psnr"])
 print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
+PY
+# Early ray termination leaves less than the output can show: an opaque warm pool converges to the
+# reference as the step shrinks (measured 61.7 dB at sf 4, 68.1 at sf 16). Terminating at 0.995
+# stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
+# 55.5 dB at sf 4, 53.4 at sf 16.
+ocast-reference "$S" "${view[@]}" --opacity 0.9-1:1 --out pool_ref.png
+for sf in 4 16; do
+  ocast-render "$S" "${view[@]}" --terrain off --globe off --opacity 0.9-1:1 --sf $sf --out pool_$sf.png
+  ocast-compare pool_$sf.png pool_ref.png --json-out poolcmp_$sf.json > /dev/null
+done
+python3 - <<'PY'
+import json
+c4, c16 = (json.load(open(f"poolcmp_{sf}.json"))["psnr"] for sf in (4, 16))
+assert c16 >= 64 and c16 > c4 + 3, (c4, c16)
+print(f"opaque warm pool: {c4:.2f} dB at sf 4, {c16:.2f} dB at sf 16")
 PY
