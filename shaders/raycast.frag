@@ -122,6 +122,15 @@ float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k,
 }
 #endif
 
+// The part of a step `segment` long from `depth` (m) that lies above `bottom` (field_sample's:
+// the seabed or the last layer): the last sample above the seabed weighs only the water down to
+// it, as the reference's sub-steps stop there (a full step counted rock as water, and brightened
+// shallow seas: Yellow/Bohai's sf 20 image lay above the reference nearly everywhere).
+float water_length(float segment, float depth, float bottom, vec3 dir, vec3 position, float r) {
+  float fall = -dot(dir, position) / (r * u_exaggeration);  // depth (m) per unit of s
+  return fall > 0.0 && depth + segment * fall > bottom ? max((bottom - depth) / fall, 0.0) : segment;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 surface = texelFetch(u_surfaceColor, pixel, 0);
@@ -201,16 +210,17 @@ void main() {
 #endif
     float segment = min(ds, sEnd - s);
 
-    float value;
-    if (!hidden && field_sample(ll, depth, k, value)) {
+    float value, bottom;
+    if (!hidden && field_sample(ll, depth, k, value, bottom)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
+      float water = water_length(segment, depth, bottom, dir, positionEarth, r);
 #if PREINT
       // The segment from the last sample to this one, when nothing lies between them unsampled.
       composite_segment(front, v, frontSegment / u_dsRef, color, alpha);
       front = v;
-      frontSegment = segment;
+      frontSegment = water;
 #else
-      composite_point(v, segment / u_dsRef, color, alpha);
+      composite_point(v, water / u_dsRef, color, alpha);
 #endif
 #if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {

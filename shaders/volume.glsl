@@ -92,9 +92,11 @@ bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
 // (layer_index's, which the caller also needs for its step); false where the sample must not
-// contribute.
-bool field_sample(vec2 ll, float depth, int k, out float value) {
+// contribute. bottom: the depth (m) where the water under the sample ends, the seabed or the last
+// layer.
+bool field_sample(vec2 ll, float depth, int k, out float value, out float bottom) {
   value = 0.0;
+  bottom = u_depths[u_gridSize.z - 1];
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
   // Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
@@ -105,7 +107,8 @@ bool field_sample(vec2 ll, float depth, int k, out float value) {
   float w = 0.0;
   if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
 #if INTERP == INTERP_SEABED
-  if (depth >= seabed_depth(ll)) return false;  // no sample below the seabed ever contributes
+  bottom = min(bottom, seabed_depth(ll));
+  if (depth >= bottom) return false;  // no sample below the seabed ever contributes
 #endif
 #if TWEEN
   // Each step with its own validity; a cell valid in one step only takes the nearer step's rule.

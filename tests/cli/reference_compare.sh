@@ -3,8 +3,8 @@
 # renderer's volume-only image of the same view agree (default settings >= 40 dB, as the
 # benchmark measures), an image compared with itself is identical, and every JSON document the
 # three programs write validates against its schema; the level of detail and the view's window,
-# the GPU memory count, pre-integration, the transfer-function-aware step and early termination
-# against the reference.
+# the GPU memory count, pre-integration, the transfer-function-aware step, early termination and
+# the step at the seabed against the reference.
 source "$(dirname "$0")/lib.sh"
 S="$OCAST_WORK/render_scenes/hycom/scene.json"
 view=(--camera 110,10,1500,20,45 --width 160 --height 90 --no-legend)
@@ -124,4 +124,16 @@ import json
 c4, c16 = (json.load(open(f"poolcmp_{sf}.json"))["psnr"] for sf in (4, 16))
 assert c16 >= 64 and c16 > c4 + 3, (c4, c16)
 print(f"opaque warm pool: {c4:.2f} dB at sf 4, {c16:.2f} dB at sf 16")
+PY
+# The last sample above the seabed weighs only the water down to it: on the ROMS scene's shallow
+# shelf a full step counted rock as water and the image lay above the reference nearly everywhere
+# (measured: default settings 47.9 dB before, 56.3 after; sf 20 57.7, 60.7).
+ocast-reference "$W" --width 160 --height 90 --no-legend --out shelf_ref.png
+ocast-render "$W" --width 160 --height 90 --no-legend --terrain off --globe off --out shelf.png
+ocast-compare shelf.png shelf_ref.png --json-out shelfcmp.json > /dev/null
+python3 - <<'PY'
+import json
+c = json.load(open("shelfcmp.json"))["psnr"]
+assert c >= 53, c
+print(f"shallow shelf, default settings: {c:.2f} dB")
 PY
