@@ -111,7 +111,7 @@ assert c4["psnr"] >= c1["psnr"] + 0.5, (c4["psnr"], c1["psnr"])
 print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
 PY
 # Early ray termination leaves less than the output can show: an opaque warm pool converges to the
-# reference as the step shrinks (measured 61.7 dB at sf 4, 68.1 at sf 16). Terminating at 0.995
+# reference as the step shrinks (measured 60.9 dB at sf 4, 67.9 at sf 16). Terminating at 0.995
 # stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
 # 55.5 dB at sf 4, 53.4 at sf 16.
 ocast-reference "$S" "${view[@]}" --opacity 0.9-1:1 --out pool_ref.png
