@@ -4,12 +4,13 @@
 // Renderer::draw_volume. Defines (required): INTERP (INTERP_SEABED: bilinear over valid
 // neighbours, linear between layers, seabed rule; INTERP_TRILINEAR: the paper's conventional
 // baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1;
-// TWEEN 0/1 (1: the value between two time steps, u_volume's and u_volumeNext's, at u_tween).
+// TWEEN 0/1 (1: the value between two time steps, u_volume's and u_volumeNext's, at u_tween);
+// WINDOW 0/1 (1: the view's window, u_window, where a sample's cells lie in it; never with TWEEN).
 #ifndef OCAST_VOLUME_GLSL
 #define OCAST_VOLUME_GLSL
 #include "defines.glsl"
-#if !defined(INTERP) || !defined(HAS_DEM) || !defined(TWEEN)
-#error "volume.glsl needs INTERP, HAS_DEM and TWEEN"
+#if !defined(INTERP) || !defined(HAS_DEM) || !defined(TWEEN) || !defined(WINDOW)
+#error "volume.glsl needs INTERP, HAS_DEM, TWEEN and WINDOW"
 #endif
 
 // RG16 (unorm), premultiplied: r = valid x (value - min) / span, g = valid, with the step's
@@ -31,7 +32,6 @@ uniform ivec3 u_gridSize;         // lon count, lat count, layers
 // The view's window (Renderer::update_window): where the volume is drawn as blocks, the cells
 // the camera sees at a finer level, as u_volume; used where a sample's cells lie inside it.
 layout(binding = 11) uniform sampler3D u_window;
-uniform int u_windowOn;
 uniform vec4 u_windowAxes;        // as u_gridAxes
 uniform ivec3 u_windowSize;       // as u_gridSize
 uniform float u_windowPeriod;     // a window across the seam of a grid round the globe: its texels per 360 degrees, else 0
@@ -120,12 +120,14 @@ bool field_sample(vec2 ll, float depth, int k, out float value, out float bottom
   if (vb && u_tween >= 0.5) { value = b; return true; }
   return false;
 #else
-  if (u_windowOn != 0) {  // the window's finer cells, where the four around the sample are in it
+#if WINDOW
+  {  // the window's finer cells, where the four around the sample are in it
     vec2 xyw = (ll - u_windowAxes.xz) / u_windowAxes.yw;
     if (xyw.x < 0.0) xyw.x += u_windowPeriod;  // the columns past the seam
     if (all(greaterThanEqual(xyw, vec2(0.0))) && all(lessThanEqual(xyw, vec2(u_windowSize.xy) - 1.0)))
       return step_value(u_window, vec3(u_windowSize), u_volumeScale.xy, xyw, k, w, value);
   }
+#endif
   return step_value(u_volume, vec3(u_gridSize), u_volumeScale.xy, xy, k, w, value);
 #endif
 }

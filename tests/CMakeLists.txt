@@ -80,7 +80,7 @@ ocast_cli_test(tiles_steps)
 # Headless Chromium and SwiftShader run uninstrumented; the C++ they exercise is cli.tiles's.
 ocast_cli_test(web_viewer LABELS plain-only)
 ocast_cli_test(shaders)
-# glslangValidator and the GL driver compile and link the 219 programs; the only instrumented
+# glslangValidator and the GL driver compile and link the 363 programs; the only instrumented
 # binary is ocast-shader-source printing strings, so the asan preset skips it (label plain-only:
 # about 70 s there).
 set_tests_properties(cli.shaders PROPERTIES LABELS plain-only)

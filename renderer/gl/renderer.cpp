@@ -118,8 +118,9 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
 
 Renderer::~Renderer() {
   for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
-  for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_, raycast_prog_})
+  for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_})
     if (p) glDeleteProgram(p);
+  for (const auto& [key, program] : raycast_programs_) glDeleteProgram(program.first);
   GLuint tex[] = {window_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
@@ -625,7 +626,10 @@ void Renderer::build_programs() {
                                             define("OPACITY_CORRECTION", options_.opacity_correction && !options_.preintegrate),
                                             define("PREINT", options_.preintegrate),
                                             define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value()),
-                                            define("TWEEN", options_.tween > 0), define("SKIP", skips())};
+                                            define("TWEEN", options_.tween > 0), define("SKIP", skips()),
+                                            // The window's branch costs a third of the frame on llvmpipe even when
+                                            // never taken (hycom40 at 1280x720: 876 against 1207 ms), so it is a define.
+                                            define("WINDOW", window_.has_value())};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;
@@ -637,9 +641,13 @@ void Renderer::build_programs() {
     terrain_u_ = SurfaceUniforms(terrain_prog_);
     proxy_u_ = CameraUniforms(proxy_prog_);
   }
-  if (raycast_prog_) glDeleteProgram(raycast_prog_);
-  raycast_prog_ = build_program("fullscreen.vert", "raycast.frag", defines);
-  raycast_u_ = RaycastUniforms(raycast_prog_);
+  auto [at, added] = raycast_programs_.try_emplace(key);
+  if (added) {
+    at->second.first = build_program("fullscreen.vert", "raycast.frag", defines);
+    at->second.second = RaycastUniforms(at->second.first);
+  }
+  raycast_prog_ = at->second.first;
+  raycast_u_ = at->second.second;
   built_defines_ = key;
 }
 
@@ -699,10 +707,10 @@ std::string Renderer::method_line() const {
 
 double Renderer::draw(const Camera& camera, int width, int height) {
   if (built_exaggeration_ != options_.exaggeration || built_proxy_ != options_.proxy || !proxy_.vao) build_meshes();
-  build_programs();
   ensure_targets(width, height);
   frame_ = camera_frame(camera, scene_.earth_radius_m, width, height);
   update_window(width, height);
+  build_programs();  // after the window: WINDOW
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
   glQueryCounter(timers_[0], GL_TIMESTAMP);
   glViewport(0, 0, width, height);
@@ -831,7 +839,6 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set4f(p, u.gridAxes, grid_.lon.first, grid_.lon.step, grid_.lat.first, grid_.lat.step);
   glProgramUniform3i(p, u.gridSize, grid_.lon.size(), grid_.lat.size(), static_cast<int>(scene_.depths_m.size()));
   const VolumeGrid& w = window_ ? *window_ : grid_;
-  set1i(p, u.windowOn, window_ ? 1 : 0);
   set4f(p, u.windowAxes, w.lon.first, w.lon.step, w.lat.first, w.lat.step);
   set1f(p, u.windowPeriod, w.wrap ? 360.0 / std::fabs(w.lon.step) : 0.0);
   glProgramUniform3i(p, u.windowSize, w.lon.size(), w.lat.size(), static_cast<int>(scene_.depths_m.size()));

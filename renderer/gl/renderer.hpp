@@ -129,6 +129,9 @@ class Renderer {
   double built_exaggeration_ = -1;
   ProxyKind built_proxy_ = ProxyKind::minimal;
   std::string built_defines_;
+  // Ray-casting programs by their defines: the view's window switches WINDOW on and off as the
+  // camera moves, and each program is linked once.
+  std::map<std::string, std::pair<unsigned, RaycastUniforms>> raycast_programs_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
   VolumeGrid grid_;          // what volume_tex_ holds
   std::optional<VolumeGrid> window_;  // what window_tex_ holds: the view's cells, finer than grid_

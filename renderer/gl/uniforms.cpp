@@ -44,7 +44,6 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   tween = at("u_tween");
   volumeScale = at("u_volumeScale");
   macro = at("u_macro");
-  windowOn = at("u_windowOn");
   windowAxes = at("u_windowAxes");
   windowSize = at("u_windowSize");
   windowPeriod = at("u_windowPeriod");
