@@ -145,7 +145,7 @@ namespace {
 // columns past the last go on from the first.
 std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g, int nx, int ny) {
   const int fx = g.fx, fy = g.fy, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
-  const int end = g.wrap ? g.i0 + cx * fx : nx;
+  const int end = g.wrap ? std::min(g.i0 + cx * fx, g.i0 + nx) : nx;  // a wrapping window's last block stops a turn on
   std::vector<std::uint16_t> rg(static_cast<std::size_t>(cx) * cy * nz * 2);
   const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   for (int k = 0; k < nz; ++k)
