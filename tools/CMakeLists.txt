@@ -37,7 +37,7 @@ target_link_libraries(ocast_cli INTERFACE ocast_format CLI11::CLI11)
 
 if(OCAST_FUZZ)
   # Fuzzing builds only what the fuzz targets exercise, instrumented.
-  add_library(ocast_cf STATIC lib/src/cf.cpp lib/src/native_grid.cpp lib/src/nc3_size.cpp)
+  add_library(ocast_cf STATIC lib/src/cf.cpp lib/src/native_grid.cpp lib/src/nc3_size.cpp lib/src/nc4_probe.cpp)
   target_include_directories(ocast_cf PUBLIC lib/include)
   target_link_libraries(ocast_cf PUBLIC ocast_format netCDF::netcdf)
   # The proxy's whole path (OGR, GEOS, CGAL) for fuzz_proxy.
@@ -58,7 +58,7 @@ target_include_directories(ocast_metrics PUBLIC lib/include)
 
 # ocast_prep: the preprocessing work (netCDF, GDAL, CGAL, OpenSSL; OpenImageIO for ocast-compare).
 add_library(ocast_prep STATIC
-  lib/src/cf.cpp lib/src/native_grid.cpp lib/src/nc3_size.cpp lib/src/descriptor.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
+  lib/src/cf.cpp lib/src/native_grid.cpp lib/src/nc3_size.cpp lib/src/nc4_probe.cpp lib/src/descriptor.cpp lib/src/pack.cpp lib/src/depthid.cpp lib/src/dem.cpp
   lib/src/stats.cpp lib/src/manifest.cpp lib/src/synth.cpp lib/src/synth_roms.cpp lib/src/proxy.cpp lib/src/compare.cpp)
 target_include_directories(ocast_prep PUBLIC lib/include)
 # GEOS (GDAL's own geometry engine) directly: ocast-proxy snap-rounds the footprint with it.

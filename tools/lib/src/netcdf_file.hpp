@@ -23,6 +23,10 @@ namespace ocast {
 
 std::optional<std::uint64_t> classic_expected_size(const std::string& file, std::string* problem = nullptr);  // nc3_size.cpp
 
+// Why a NetCDF-4/HDF5 file's metadata cannot be read without crashing the HDF5 library, found by
+// reading it in a child process first; empty when it can (and for classic files). nc4_probe.cpp
+std::string probe_hdf5_metadata(const std::string& path);
+
 namespace nc {
 
 inline std::string lower(std::string s) {
@@ -37,6 +41,8 @@ class NcFile {
     if (::access(path.c_str(), R_OK) != 0) throw Error(Exit::input, path + ": cannot open file (does it exist?)");
     std::string problem;
     (void)classic_expected_size(path, &problem);  // before netCDF-C trusts the header's counts
+    if (!problem.empty()) throw Error(Exit::input, path + ": not a readable NetCDF file (" + problem + ")");
+    problem = probe_hdf5_metadata(path);  // before this process lets libhdf5 read it
     if (!problem.empty()) throw Error(Exit::input, path + ": not a readable NetCDF file (" + problem + ")");
     int rc = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (rc != NC_NOERR)
