@@ -8,6 +8,7 @@
 // variable and attribute, and the values of small one-dimensional variables, as the axes are
 // read) and the parent refuses the file when the child does not come back cleanly. Classic
 // files are not probed: nc3_size.cpp checks their headers itself.
+#include <fcntl.h>
 #include <netcdf.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -101,6 +102,12 @@ std::string probe_hdf5_metadata(const std::string& path) {
     // would write a crash artifact), default handlers for the crash signals, no atexit handlers.
     if (__sanitizer_set_death_callback) __sanitizer_set_death_callback(nullptr);
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) signal(sig, SIG_DFL);
+    // Its messages too: the parent reads the same file again and reports what it finds.
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      dup2(null, STDOUT_FILENO);
+      dup2(null, STDERR_FILENO);
+    }
     int ncid = -1;
     if (nc_open(path.c_str(), NC_NOWRITE, &ncid) != NC_NOERR) _exit(0);  // the reader reports it
     walk_group(ncid, 0);
