@@ -131,6 +131,16 @@ float water_length(float segment, float depth, float bottom, vec3 dir, vec3 posi
   return fall > 0.0 && depth + segment * fall > bottom ? max((bottom - depth) / fall, 0.0) : segment;
 }
 
+// The length a sample's point value stands for: trapezoid weights, half the step behind it
+// (`behind`, 0 at the ray's entry and after a hidden macrocell) and half the water ahead, so the
+// sum is second order in the step. A whole step ahead is first order and drew every scene
+// brighter than ocast-reference by an error that shrank only as 1/sf (Yellow/Bohai: +0.26 of an
+// 8-bit level on average at sf 4, +0.053 at sf 20). A step that ends the water (the seabed, the
+// last layer, the ray's exit: `end`) keeps the whole of it, as nothing after it stands for it.
+float trapezoid_length(float behind, float water, float segment, bool end) {
+  return behind + (end || water < segment ? water : 0.5 * water);
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 surface = texelFetch(u_surfaceColor, pixel, 0);
@@ -172,6 +182,7 @@ void main() {
   float s = max(sStart, 0.0);
   float lastDepth = 0.0, lastS = -1.0;
   float front = -1.0, frontSegment = 0.0;  // PREINT: the last sample's V and step, -1: none (a gap)
+  float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth = u_originEarth + (entryOrigin + dir * s);
     float r = length(positionEarth);
@@ -220,7 +231,7 @@ void main() {
       front = v;
       frontSegment = water;
 #else
-      composite_point(v, water / u_dsRef, color, alpha);
+      composite_point(v, trapezoid_length(behind, water, segment, s + segment >= sEnd) / u_dsRef, color, alpha);
 #endif
 #if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {
@@ -239,6 +250,7 @@ void main() {
 #endif
       front = -1.0;
     }
+    behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }
 #if PREINT

@@ -37,9 +37,10 @@ gpu, lod, cmp, full = (json.load(open(f)) for f in ("gpu.json", "lod.json", "lod
 nz = gpu["volume_texture"]["size"][2]
 assert gpu["volume_texture"] == {"size": [151, 150, nz], "lod": 1, "block": [1, 1], "bytes": 151 * 150 * nz * 4}, gpu["volume_texture"]
 assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "block": [3, 3], "bytes": 51 * 50 * nz * 4}, lod["volume_texture"]
-# Block averages prefilter what a pixel covers: no worse than every cell by more than 0.5 dB
-# (blocks misplaced by one cell lose 1.1 dB here).
-assert cmp["psnr"] >= full["psnr"] - 0.5, (cmp["psnr"], full["psnr"])
+# Block averages lose what a pixel could still show (a cell is about a pixel here): 1.3 dB from
+# every cell's 65.2 (trapezoid weights, 2026-12-17; with the first-order sum, whose error hid it,
+# 0.06). The blocks' grid placed one cell east loses 26 dB.
+assert cmp["psnr"] >= full["psnr"] - 2.5, (cmp["psnr"], full["psnr"])
 print(f"level of detail 3: PSNR {cmp['psnr']:.2f} dB against the reference (every cell: {full['psnr']:.2f})")
 PY
 # The view's window: capped at 64 the volume is 3 x 3 blocks, but a close-up straight down at
