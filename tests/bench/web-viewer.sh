@@ -6,8 +6,9 @@
 # alone (globe and seabed off), PSNR against ocast-reference at 640x360, the footprint's
 # intersection over union with ocast-render's, tile size, and frame time at 1280x720, for
 # ocast-tiles --subdivide 1, 2 and 4 and Cesium's step size factor 0.5 to 2; the default
-# transfer function and the warm pool. Not part of CI (about five minutes); its last results
-# are committed, and with --docs the page as opened (globe, seabed, legend) as docs/web-viewer.png.
+# transfer function and the warm pool. Not part of CI (5 to 23 minutes here: 22.5 on
+# 2026-12-17, cause not found); its last results are committed, and with --docs the page as
+# opened (globe, seabed, legend) as docs/web-viewer.png.
 #   tests/bench/web-viewer.sh [BUILD_DIR] [--docs]
 source "$(dirname "$0")/lib.sh" "$@"
 W=$here/tests/web
