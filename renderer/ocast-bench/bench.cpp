@@ -190,8 +190,12 @@ Sweep sweep_of(bool quick) {
                {"hycom20", "hycom", "98.8,-9,130,28", kHycomLevels[19], false, false},
                {"hycom30", "hycom", "98.8,-9,130,28", kHycomLevels[29], false, false}};
   }
-  w.sfs = quick ? std::vector<double>{1, 4, 16} : std::vector<double>{1, 2, 4, 8, 16, 20, 32};
-  w.uniform_sfs = quick ? std::vector<double>{1, 4, 16, 64} : std::vector<double>{1, 2, 4, 8, 16, 20, 32, 64, 128};
+  // Down to sf 1/16: with trapezoid weights every method passes 50 dB at sf 1 with the default
+  // transfer function, and a sweep that starts there compares the two methods' floors, not their
+  // samples at equal PSNR.
+  w.sfs = quick ? std::vector<double>{1, 4, 16} : std::vector<double>{0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 20, 32};
+  w.uniform_sfs = quick ? std::vector<double>{1, 4, 16, 64}
+                        : std::vector<double>{0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 20, 32, 64, 128};
   // One heading for every view, so that the error-against-angle chart varies the pitch only.
   w.views = {{"top", 0, 20}, {"oblique", 45, 20}, {"grazing", 80, 20}};
   w.angle_pitches = quick ? std::vector<double>{0, 45, 80} : std::vector<double>{0, 20, 45, 60, 70, 80, 85};
