@@ -4,7 +4,7 @@
 # (1 degree, ETOPO5, Natural Earth 10m: the South China Sea and Yellow/Bohai examples and the
 # Barents Sea, 10-60E 66-82N, 0-500 m), each drawn with the minimal proxy at its default coast
 # margin, with --coast-margin 0 (cut at the coast file's coast) and with the shell. For each: PSNR
-# against ocast-reference at 320x180 (default settings and sf 20, the volume alone), and at
+# against ocast-reference at 320x180 (64 sub-steps; default settings and sf 20, the volume alone), and at
 # 1280x720 the frame time (median of 5) and samples per ray, and the proxy's volume against the
 # double shell. Not part of CI (about three minutes here); its last results are committed.
 #   tests/bench/coast-proxy.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/coast-proxy.md)
@@ -23,7 +23,7 @@ for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 bar
   name=${scene%%:*} region=${scene#*:} out=$work/$name
   if [ "$name" = barents ]; then mk=(-f "$work/barents.mk"); else mk=(-C "$here/examples/$name"); fi
   make -s "${mk[@]}" OUT="$out" BIN="$T" RBIN="$R" "$out/scene.json" > /dev/null
-  "$R/ocast-reference" "$out/scene.json" --width 320 --height 180 --no-legend --out "$work/ref.png" 2> /dev/null
+  "$R/ocast-reference" "$out/scene.json" --width 320 --height 180 --no-legend --substeps 64 --out "$work/ref.png" 2> /dev/null
   for variant in minimal margin0 shell; do
     v=$work/$name-$variant
     mkdir -p "$v" && cp "$out"/*.png "$out"/*.json "$out"/proxy.ply "$v"/

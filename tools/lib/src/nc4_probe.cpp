@@ -29,14 +29,15 @@ extern "C" void __sanitizer_set_death_callback(void (*)(void)) __attribute__((we
 namespace ocast {
 namespace {
 
-constexpr std::size_t kAxisValues = std::size_t{1} << 20;  // larger 1-D variables are not read
+constexpr std::size_t kAxisValues = std::size_t{1} << 20;  // larger 1-D variables and attributes are not read
 
 void walk_attributes(int ncid, int varid, int natts) {
   for (int a = 0; a < natts; ++a) {
     char name[NC_MAX_NAME + 1] = {0};
     nc_type type;
     size_t len = 0;
-    if (nc_inq_attname(ncid, varid, a, name) != NC_NOERR || nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR)
+    if (nc_inq_attname(ncid, varid, a, name) != NC_NOERR || nc_inq_att(ncid, varid, name, &type, &len) != NC_NOERR ||
+        len > kAxisValues)  // no allocation of what a corrupt count claims
       continue;
     if (type == NC_CHAR) {
       std::string s(len, '\0');
@@ -44,7 +45,7 @@ void walk_attributes(int ncid, int varid, int natts) {
     } else if (type == NC_STRING) {
       std::vector<char*> s(len);
       if (nc_get_att_string(ncid, varid, name, s.data()) == NC_NOERR) nc_free_string(len, s.data());
-    } else if (nc::is_numeric(type) && len <= kAxisValues) {
+    } else if (nc::is_numeric(type)) {
       std::vector<double> v(len);
       (void)nc_get_att_double(ncid, varid, name, v.data());
     }
