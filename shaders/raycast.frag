@@ -136,10 +136,29 @@ float water_length(float segment, float depth, float bottom, vec3 dir, vec3 posi
 // sum is second order in the step. A whole step ahead is first order and drew every scene
 // brighter than ocast-reference by an error that shrank only as 1/sf (Yellow/Bohai: +0.26 of an
 // 8-bit level on average at sf 4, +0.053 at sf 20). A step that ends the water (the seabed, the
-// last layer, the ray's exit: `end`) keeps the whole of it, as nothing after it stands for it.
-float trapezoid_length(float behind, float water, float segment, bool end) {
-  return behind + (end || water < segment ? water : 0.5 * water);
+// last layer, the ray's exit: `whole`) keeps all of it, as nothing after it stands for it.
+float trapezoid_length(float behind, float water, bool whole) {
+  return behind + (whole ? water : 0.5 * water);
 }
+
+#if PREINT
+// One sample's pre-integrated part (v = -1: none, a gap). front: the last sample's V (-1: none),
+// its step, and 1 where that step ended the water. Between two samples the segment from the
+// table; at a gap's ends the trapezoid's half steps as the sample's point value, as without
+// pre-integration (a whole step into the gap from the sample before it, and none from the gap
+// into the sample after it, drew every coast and wall first order in the step).
+void preint_sample(float v, float water, bool whole, float behind, inout vec3 front, inout vec3 color,
+                   inout float alpha) {
+  if (v < 0.0) {
+    composite_segment(front.x, -1.0, (front.z > 0.0 ? front.y : 0.5 * front.y) / u_dsRef, color, alpha);
+    front.x = -1.0;
+    return;
+  }
+  if (front.x < 0.0) composite_segment(v, v, behind / u_dsRef, color, alpha);
+  else composite_segment(front.x, v, front.y / u_dsRef, color, alpha);
+  front = vec3(v, water, whole ? 1.0 : 0.0);
+}
+#endif
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -181,7 +200,7 @@ void main() {
   int level = 0;
   float s = max(sStart, 0.0);
   float lastDepth = 0.0, lastS = -1.0;
-  float front = -1.0, frontSegment = 0.0;  // PREINT: the last sample's V and step, -1: none (a gap)
+  vec3 front = vec3(-1.0, 0.0, 0.0);  // PREINT: the last sample (preint_sample)
   float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth = u_originEarth + (entryOrigin + dir * s);
@@ -225,13 +244,11 @@ void main() {
     if (!hidden && field_sample(ll, depth, k, value, bottom)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);
+      bool whole = water < segment || s + segment >= sEnd;  // this step ends the water
 #if PREINT
-      // The segment from the last sample to this one, when nothing lies between them unsampled.
-      composite_segment(front, v, frontSegment / u_dsRef, color, alpha);
-      front = v;
-      frontSegment = water;
+      preint_sample(v, water, whole, behind, front, color, alpha);
 #else
-      composite_point(v, trapezoid_length(behind, water, segment, s + segment >= sEnd) / u_dsRef, color, alpha);
+      composite_point(v, trapezoid_length(behind, water, whole) / u_dsRef, color, alpha);
 #endif
 #if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {
@@ -246,15 +263,14 @@ void main() {
       if (alpha > kOpaque) break;  // early ray termination
     } else {
 #if PREINT
-      composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
+      preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
 #endif
-      front = -1.0;
     }
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }
 #if PREINT
-  if (alpha <= kOpaque) composite_segment(front, -1.0, frontSegment / u_dsRef, color, alpha);
+  if (alpha <= kOpaque) preint_sample(-1.0, 0.0, false, 0.0, front, color, alpha);
 #endif
   out_color = vec4(color + (1.0 - alpha) * under, 1.0);
   // The depth computed for the last contributing sample and its s, for the precision check.
