@@ -121,7 +121,7 @@ std::string probe_hdf5_metadata(const std::string& path) {
   if (WIFSIGNALED(status))
     return std::string("the HDF5 library crashed reading its metadata: ") + strsignal(WTERMSIG(status));
   if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
-    return "the HDF5 library failed reading its metadata: exit status " + std::to_string(WEXITSTATUS(status));
+    return "the HDF5 library crashed reading its metadata: exit status " + std::to_string(WEXITSTATUS(status));  // a sanitizer's report
   return "";
 }
 
