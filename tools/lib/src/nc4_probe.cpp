@@ -5,7 +5,7 @@
 // H5HG_read on a global heap that fuzz_netcdf built; tests/fuzz/corpus/netcdf/
 // hdf5_global_heap_overlap.nc). No check of ours can see every such fault before the library
 // does, so the child does what the reader will do to the metadata (every group, dimension,
-// variable and attribute, and the values of small one-dimensional variables, as the axes are
+// variable and attribute, and the values of coordinate variables up to 2^20, as the axes are
 // read) and the parent refuses the file when the child does not come back cleanly. Classic
 // files are not probed: nc3_size.cpp checks their headers itself.
 #include <fcntl.h>
@@ -29,7 +29,7 @@ extern "C" void __sanitizer_set_death_callback(void (*)(void)) __attribute__((we
 namespace ocast {
 namespace {
 
-constexpr std::size_t kAxisValues = std::size_t{1} << 20;  // larger 1-D variables and attributes are not read
+constexpr std::size_t kAxisValues = std::size_t{1} << 20;  // longer axes and attributes are not read
 
 void walk_attributes(int ncid, int varid, int natts) {
   for (int a = 0; a < natts; ++a) {
@@ -72,7 +72,11 @@ void walk_group(int ncid, int depth) {
     if (nc_inq_var(ncid, v, name, &type, &vdims, ids.data(), &vatts) != NC_NOERR) continue;
     walk_attributes(ncid, v, vatts);
     size_t len = 0;
-    if (vdims == 1 && nc::is_numeric(type) && nc_inq_dimlen(ncid, ids[0], &len) == NC_NOERR && len <= kAxisValues) {
+    char dim[NC_MAX_NAME + 1] = {0};
+    // The values of coordinate variables (1-D, named as their dimension), as the reader reads
+    // the axes: all 1-D values made DCW's 25 MB of country borders take 1.25 s more to open.
+    if (vdims == 1 && nc::is_numeric(type) && nc_inq_dim(ncid, ids[0], dim, &len) == NC_NOERR &&
+        std::strcmp(dim, name) == 0 && len <= kAxisValues) {
       std::vector<double> values(len);
       (void)nc_get_var_double(ncid, v, values.data());
     }
