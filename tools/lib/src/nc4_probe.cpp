@@ -10,7 +10,6 @@
 // files are not probed: nc3_size.cpp checks their headers itself.
 #include <fcntl.h>
 #include <netcdf.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
