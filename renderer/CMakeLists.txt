@@ -22,7 +22,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 # ocast_render_cpu: camera geometry, colormaps, legend, render options and the CPU reference (no GL).
 add_library(ocast_render_cpu STATIC
   cpu/geo.cpp cpu/scene_geometry.cpp cpu/options.cpp cpu/colormap.cpp cpu/legend.cpp cpu/reference.cpp cpu/view.cpp cpu/camera_path.cpp
-  cpu/preintegration.cpp cpu/tileset.cpp)
+  cpu/preintegration.cpp cpu/tileset.cpp cpu/bricks.cpp)
 target_include_directories(ocast_render_cpu PUBLIC cpu)
 target_link_libraries(ocast_render_cpu PUBLIC ocast_format Threads::Threads)
 

@@ -5,12 +5,12 @@
 // neighbours, linear between layers, seabed rule; INTERP_TRILINEAR: the paper's conventional
 // baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1;
 // TWEEN 0/1 (1: the value between two time steps, u_volume's and u_volumeNext's, at u_tween);
-// WINDOW 0/1 (1: the view's window, u_window, where a sample's cells lie in it; never with TWEEN).
+// BRICKS 0/1 (1: the view's cells as bricks, u_pool through u_pages, where one is drawn; never with TWEEN).
 #ifndef OCAST_VOLUME_GLSL
 #define OCAST_VOLUME_GLSL
 #include "defines.glsl"
-#if !defined(INTERP) || !defined(HAS_DEM) || !defined(TWEEN) || !defined(WINDOW)
-#error "volume.glsl needs INTERP, HAS_DEM, TWEEN and WINDOW"
+#if !defined(INTERP) || !defined(HAS_DEM) || !defined(TWEEN) || !defined(BRICKS)
+#error "volume.glsl needs INTERP, HAS_DEM, TWEEN and BRICKS"
 #endif
 
 // RG16 (unorm), premultiplied: r = valid x (value - min) / span, g = valid, with the step's
@@ -29,12 +29,19 @@ layout(binding = 6) uniform sampler2D u_dem;      // R32F elevation (m), linear 
 uniform vec4 u_demAxes;           // lon first, lon step, lat first, lat step
 uniform vec4 u_gridAxes;          // same for the data grid
 uniform ivec3 u_gridSize;         // lon count, lat count, layers
-// The view's window (Renderer::update_window): where the volume is drawn as blocks, the cells
-// the camera sees at a finer level, as u_volume; used where a sample's cells lie inside it.
-layout(binding = 11) uniform sampler3D u_window;
-uniform vec4 u_windowAxes;        // as u_gridAxes
-uniform ivec3 u_windowSize;       // as u_gridSize
-uniform float u_windowPeriod;     // a window across the seam of a grid round the globe: its texels per 360 degrees, else 0
+// Bricks (Renderer::update_bricks, renderer/cpu/bricks.hpp): where the volume is drawn as
+// blocks, the cells the view sees at the level each place needs. u_pages has a texel per
+// kBrick x kBrick scene cells: 1 + the pool slot of the finest brick drawn over them (0: none,
+// u_volume draws there) and its level l (blocks of 2^l cells). Slot s holds, as u_volume does,
+// level l's cells from bx kBrick - 1 to bx kBrick + kBrick at texel (s % u_poolColumns,
+// s / u_poolColumns) x (kBrick + 2).
+const int kBrick = 32;            // render::kBrick
+layout(binding = 11) uniform sampler3D u_pool;
+layout(binding = 12) uniform usampler2D u_pages;
+uniform vec4 u_sceneAxes;         // as u_gridAxes, for the scene's cells
+uniform ivec2 u_sceneSize;        // its lon and lat cells
+uniform ivec3 u_poolSize;         // texels
+uniform int u_poolColumns;
 const int kMaxLayers = 256;
 uniform float u_depths[kMaxLayers];
 
@@ -120,12 +127,16 @@ bool field_sample(vec2 ll, float depth, int k, out float value, out float bottom
   if (vb && u_tween >= 0.5) { value = b; return true; }
   return false;
 #else
-#if WINDOW
-  {  // the window's finer cells, where the four around the sample are in it
-    vec2 xyw = (ll - u_windowAxes.xz) / u_windowAxes.yw;
-    if (xyw.x < 0.0) xyw.x += u_windowPeriod;  // the columns past the seam
-    if (all(greaterThanEqual(xyw, vec2(0.0))) && all(lessThanEqual(xyw, vec2(u_windowSize.xy) - 1.0)))
-      return step_value(u_window, vec3(u_windowSize), u_volumeScale.xy, xyw, k, w, value);
+#if BRICKS
+  {  // p: scene cell coordinates from the first cell's corner; a level-l cell spans 2^l of them
+    vec2 p = clamp((ll - u_sceneAxes.xz) / u_sceneAxes.yw, vec2(0.0), vec2(u_sceneSize) - 1.0) + 0.5;
+    ivec2 tile = ivec2(p) / kBrick;
+    uvec2 page = texelFetch(u_pages, tile, 0).rg;
+    if (page.r > 0u) {
+      int slot = int(page.r) - 1, level = int(page.g);
+      vec2 at = vec2(ivec2(slot % u_poolColumns, slot / u_poolColumns) * (kBrick + 2) - (tile >> level) * kBrick) + p / float(1 << level) + 0.5;
+      return step_value(u_pool, vec3(u_poolSize), u_volumeScale.xy, at, k, w, value);
+    }
   }
 #endif
   return step_value(u_volume, vec3(u_gridSize), u_volumeScale.xy, xy, k, w, value);

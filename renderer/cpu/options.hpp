@@ -43,7 +43,8 @@ struct RenderOptions {
   std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)
   int tween = 0;            // frames interpolated in time (on the GPU) between consecutive steps
   int max_texture = 0;      // largest 3D texture side the volume may take (0: the GL's own limit)
-  bool lod_window = true;   // where the volume is drawn as blocks, the view's cells at a finer level
+  bool bricks = true;       // where the volume is drawn as blocks, the view's cells as bricks at the level each needs (bricks.hpp)
+  double brick_memory_mib = 256;  // the brick pool's GPU memory
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

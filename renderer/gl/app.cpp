@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "animation.hpp"
 #include "camera_path.hpp"
@@ -69,11 +70,15 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
                           {"block", {r.volume_grid().fx, r.volume_grid().fy}},
                           {"bytes", r.volume_bytes()}}},
   });
-  if (const auto& w = r.window_grid())
-    j["volume_texture"]["window"] = {{"cells", {w->i0, w->j0, w->lon.size() * w->fx, w->lat.size() * w->fy}},
-                                     {"size", {w->lon.size(), w->lat.size(), static_cast<int>(scene.depths_m.size())}},
-                                     {"lod", w->lod()},
-                                     {"block", {w->fx, w->fy}}};
+  if (!r.bricks().empty()) {
+    std::map<int, int> per_block;
+    for (const BrickKey& b : r.bricks()) ++per_block[1 << b.level];
+    json levels = json::array();
+    for (const auto& [block, n] : per_block) levels.push_back({{"block", block}, {"bricks", n}});
+    const auto pool = r.brick_pool_size();
+    j["volume_texture"]["bricks"] = {{"side", kBrick}, {"count", r.bricks().size()}, {"levels", levels},
+                                     {"pool", {pool[0], pool[1], pool[2]}}, {"pool_bytes", 4.0 * pool[0] * pool[1] * pool[2]}};
+  }
   const Renderer::GpuBytes gpu = r.gpu_bytes();
   j["gpu_bytes"] = {{"textures", gpu.textures}, {"buffers", gpu.buffers}, {"total", gpu.textures + gpu.buffers}};
   if (st.depth_checked > 0)

@@ -4,6 +4,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -84,7 +85,7 @@ GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum 
 double texel_bytes(GLenum internal) {
   switch (internal) {
     case GL_R8: return 1;
-    case GL_RG16: case GL_RGBA8: case GL_R32F: return 4;
+    case GL_RG16: case GL_RG16UI: case GL_RGBA8: case GL_R32F: return 4;
     case GL_RG32F: return 8;
     case GL_RGBA32F: return 16;
     default: throw Error(Exit::internal, "texel_bytes: an internal format it does not know");
@@ -121,7 +122,7 @@ Renderer::~Renderer() {
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_})
     if (p) glDeleteProgram(p);
   for (const auto& [key, program] : raycast_programs_) glDeleteProgram(program.first);
-  GLuint tex[] = {window_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {pool_tex_, pages_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -141,11 +142,9 @@ namespace {
 // packed range [tex_min, tex_max], and valid (raycast: volume.glsl's step_value). With blocks
 // (fx or fy > 1) each texel is an fx x fy block of cells in one layer: the mean of its valid
 // cells, valid where any is (the DEM's seabed test still clips what the coarser mask lets
-// through). Block (I, J) starts at scene cell (g.i0 + I fx, g.j0 + J fy); a wrapping window's
-// columns past the last go on from the first.
+// through).
 std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g, int nx, int ny) {
   const int fx = g.fx, fy = g.fy, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
-  const int end = g.wrap ? std::min(g.i0 + cx * fx, g.i0 + nx) : nx;  // a wrapping window's last block stops a turn on
   std::vector<std::uint16_t> rg(static_cast<std::size_t>(cx) * cy * nz * 2);
   const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   for (int k = 0; k < nz; ++k)
@@ -153,9 +152,9 @@ std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g,
       for (int I = 0; I < cx; ++I) {
         double sum = 0;
         int n = 0;
-        for (int j = g.j0 + J * fy; j < std::min(ny, g.j0 + J * fy + fy); ++j)
-          for (int i = g.i0 + I * fx; i < std::min(end, g.i0 + I * fx + fx); ++i) {
-            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i % nx;
+        for (int j = J * fy; j < std::min(ny, J * fy + fy); ++j)
+          for (int i = I * fx; i < std::min(nx, I * fx + fx); ++i) {
+            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
             if (v.valid[at]) sum += v.values[at], ++n;
           }
         const std::size_t out = 2 * ((static_cast<std::size_t>(k) * cy + J) * cx + I);
@@ -171,7 +170,7 @@ std::array<float, 2> volume_scale(const Variable& v) {
 // Per macrocell (kMacro x kMacro texels of grid g's layer k, the cells a sample between layers k
 // and k + 1 interpolates from: texels kMacro M .. kMacro M + kMacro in x and y, layers k and
 // k + 1) the range of the normalized values it can produce, from the scene's cells under those
-// texels rather than their block means (the view's window draws the cells themselves): the valid
+// texels rather than their block means (bricks draw finer levels): the valid
 // cells' min and max, and 0 too where trilinear reads missing cells as the minimum. Empty
 // (min > max) without water.
 std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const VolumeGrid& g, int nx, int ny, bool trilinear) {
@@ -210,78 +209,17 @@ std::vector<std::array<float, 2>> macrocell_ranges(const Variable& v, const Volu
 
 // The coarsest level the volume needs: every cell unless a side exceeds the largest 3D texture
 // (GL_MAX_3D_TEXTURE_SIZE, or --max-texture below it); then f x f blocks, f the smallest factor
-// that fits both sides (the view's window refines what the camera sees closer, side by side).
-// The block's centre is the mean of its cells' centres.
-namespace {
-// Scene cells [i0, i1) x [j0, j1) as blocks of fx x fy.
-VolumeGrid block_grid(const Scene& scene, int i0, int i1, int j0, int j1, int fx, int fy) {
-  VolumeGrid g;
-  g.i0 = i0;
-  g.j0 = j0;
-  g.wrap = i1 > static_cast<int>(scene.lon.size());
-  g.fx = fx;
-  g.fy = fy;
-  auto part = [](const RegularAxis& a, int from, int to, int f) {
-    return RegularAxis{a.first + (from + 0.5 * (f - 1)) * a.step, a.step * f, static_cast<std::size_t>((to - from + f - 1) / f)};
-  };
-  g.lon = part(scene.lon, i0, i1, fx);
-  g.lat = part(scene.lat, j0, j1, fy);
-  return g;
-}
-int fit(int cells, int max_side) { return std::max(1, (cells + max_side - 1) / max_side); }
-}  // namespace
-
+// that fits both sides (bricks draw what the view sees finer). The block's centre is the mean of
+// its cells' centres.
 VolumeGrid volume_grid(const Scene& scene, int max_side) {
-  const int nx = scene.lon.size(), ny = scene.lat.size(), f = std::max(fit(nx, max_side), fit(ny, max_side));
-  return block_grid(scene, 0, nx, 0, ny, f, f);
-}
-
-VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side) {
-  return block_grid(scene, i0, i1, j0, j1, fit(i1 - i0, max_side), fit(j1 - j0, max_side));
-}
-
-std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration) {
-  const double R = scene.earth_radius_m, bottom = R - exaggeration * scene.depth_max(), west = scene.longitude_seam();
-  const int nx = scene.lon.size(), ny = scene.lat.size();
-  const bool globe = scene.round_the_globe();
-  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY}, first = NAN;
-  auto add = [&](const dvec3& p) {
-    const auto [lon, lat] = lon_lat(p, length(p), west);
-    double c[2] = {scene.lon.index(lon), scene.lat.index(lat)};
-    // Round the globe, columns within half a turn of the first hit's: a view across the seam
-    // sees one run of columns, not both ends of the grid.
-    if (globe && std::isnan(first)) first = c[0];
-    if (globe) c[0] -= nx * std::round((c[0] - first) / nx);
-    for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
-  };
-  // Each ray's path through the water's shell: from where it meets the sea surface to where it
-  // meets the deepest layer's sphere, or leaves the surface again where it passes above that.
-  constexpr int kRays = 64;
-  const double len = length(frame.eye);
-  for (int y = 0; y <= kRays; ++y)
-    for (int x = 0; x <= kRays; ++x) {
-      const dvec3 d = pixel_ray(frame, x * width / double(kRays), y * height / double(kRays), width, height);
-      const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);
-      if (disc < 0 || -b + std::sqrt(disc) <= 0) continue;
-      add(frame.eye + d * std::max(-b - std::sqrt(disc), 0.0));
-      const double disc_bottom = b * b - (len - bottom) * (len + bottom);
-      add(frame.eye + d * (disc_bottom >= 0 ? std::max(-b - std::sqrt(disc_bottom), 0.0) : -b + std::sqrt(disc)));
-    }
-  if (!(lo[0] <= hi[0])) return {0, 0, 0, 0};
-  // Cells between the sampled rays, and room to move: an eighth of the window on each side.
-  const double mx = 2 + (hi[0] - lo[0]) / 8, my = 2 + (hi[1] - lo[1]) / 8;
-  int i0 = static_cast<int>(std::floor(lo[0] - mx)), i1 = static_cast<int>(std::ceil(hi[0] + mx)) + 1;
-  if (!globe) {
-    i0 = std::clamp(i0, 0, nx), i1 = std::clamp(i1, 0, nx);
-  } else if (i1 - i0 >= nx) {  // every column (round a pole)
-    i0 = 0, i1 = nx;
-  } else {  // the run of columns from i0 in [0, nx), past the last column where it crosses the seam
-    const int turns = static_cast<int>(std::floor(static_cast<double>(i0) / nx));
-    i0 -= turns * nx, i1 -= turns * nx;
-  }
-  const int j0 = std::clamp(static_cast<int>(std::floor(lo[1] - my)), 0, ny), j1 = std::clamp(static_cast<int>(std::ceil(hi[1] + my)) + 1, 0, ny);
-  if (i0 >= i1 || j0 >= j1) return {0, 0, 0, 0};
-  return {i0, i1, j0, j1};
+  auto fit = [max_side](int cells) { return std::max(1, (cells + max_side - 1) / max_side); };
+  const int f = std::max(fit(scene.lon.size()), fit(scene.lat.size()));
+  auto blocks = [f](const RegularAxis& a) { return RegularAxis{a.first + 0.5 * (f - 1) * a.step, a.step * f, (a.count + f - 1) / f}; };
+  VolumeGrid g;
+  g.fx = g.fy = f;
+  g.lon = blocks(scene.lon);
+  g.lat = blocks(scene.lat);
+  return g;
 }
 
 void Renderer::reload_volume() {
@@ -289,54 +227,91 @@ void Renderer::reload_volume() {
   const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
-  if (window_) upload_window(*window_);
+  resident_.clear();  // update_bricks uploads the new step's bricks
+  bricks_.clear();
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
 }
 
-// The view's window (--lod-window on): where the volume is drawn as blocks (grid_.lod() > 1)
-// and the camera sees less than the whole, the cells it sees (visible_cells) at the finest level
-// that fits the largest 3D texture on each side, when that is finer than grid_'s on either side;
-// the rest stays at grid_'s. Rebuilt when the view leaves the
-// window or could take a finer level; not while tweening (the next step has no window).
-void Renderer::update_window(int width, int height) {
-  if (!options_.lod_window || grid_.lod() == 1 || options_.tween > 0) {
-    window_.reset();
+// Bricks (--bricks on): where the volume is drawn as blocks (grid_.lod() > 1), the bricks the
+// view needs (wanted_bricks) finer than grid_'s, in a pool the size of --brick-memory (or of
+// every brick there is, if fewer), streamed in as the view asks for them: bricks still in the
+// pool from earlier frames are not uploaded again, and the least recently drawn give their
+// slots to new ones. The page table maps only the bricks this view asks for, so a frame's image
+// does not depend on the frames before it. Not while tweening (the next step has no bricks).
+void Renderer::update_bricks(int width, int height) {
+  const bool on = options_.bricks && grid_.lod() > 1 && options_.tween == 0;
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  constexpr int side = kBrick + 2;
+  const double brick_bytes = 4.0 * side * side * nz;
+  if (on && !pool_tex_) {
+    long all = 0;
+    for (int l = 0; (1 << l) < grid_.lod(); ++l) all += static_cast<long>(level_bricks(nx, l)) * level_bricks(ny, l);
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);  // the pool's own limit; --max-texture caps the whole volume's texture
+    const int per_side = std::max(1, (max > 0 ? max : 1 << 14) / side);
+    const long budget = std::max(1L, static_cast<long>(options_.brick_memory_mib * 1048576.0 / brick_bytes));
+    const long slots = std::min({all, budget, static_cast<long>(per_side) * per_side});
+    pool_columns_ = static_cast<int>(std::min<long>(slots, per_side));
+    const int rows = static_cast<int>((slots + pool_columns_ - 1) / pool_columns_);
+    pool_size_ = {pool_columns_ * side, rows * side, nz};
+    pool_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, pool_size_[0], pool_size_[1], nz, GL_LINEAR);
+    check_allocation(brick_bytes * pool_columns_ * rows, "the brick pool");
+    slot_used_.assign(static_cast<std::size_t>(pool_columns_) * rows, -1);
+    pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
+  }
+  const auto started = std::chrono::steady_clock::now();
+  const std::vector<BrickKey> want =
+      on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), slot_used_.size(), !options_.globe && !options_.terrain)
+         : std::vector<BrickKey>{};
+  ++frame_count_;
+  if (want == bricks_) {
+    for (const BrickKey& b : want) slot_used_[resident_.at(b)] = frame_count_;
     return;
   }
-  const auto [i0, i1, j0, j1] = visible_cells(scene_, frame_, width, height, options_.exaggeration);
-  const VolumeGrid want = render::window_grid(scene_, i0, i1, j0, j1, max_side_);
-  const bool whole = i1 - i0 >= static_cast<int>(scene_.lon.size()) && j1 - j0 >= static_cast<int>(scene_.lat.size());
-  if (i0 == i1 || whole || (want.fx >= grid_.fx && want.fy >= grid_.fy)) {
-    window_.reset();
-    return;
+  bricks_ = want;
+  if (want.empty()) return;
+  // Resident bricks keep their slots; new ones take free slots, then the least recently drawn.
+  for (const BrickKey& b : want)
+    if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
+  std::vector<int> order(slot_used_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return slot_used_[a] < slot_used_[b]; });
+  std::size_t next = 0;
+  int uploaded = 0;
+  for (const BrickKey& b : want) {
+    if (resident_.count(b)) continue;
+    const int slot = order[next++];  // never one of this frame's: want fits the pool
+    std::erase_if(resident_, [slot](const auto& kv) { return kv.second == slot; });
+    resident_[b] = slot;
+    slot_used_[slot] = frame_count_;
+    glTextureSubImage3D(pool_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
+                        GL_UNSIGNED_SHORT, brick_texels(variable(), nx, ny, b).data());
+    ++uploaded;
   }
-  if (window_ && window_->fx <= want.fx && window_->fy <= want.fy && window_->j0 <= j0 &&
-      window_->j0 + static_cast<int>(window_->lat.size()) * window_->fy >= j1) {
-    const int nx = scene_.lon.size(), w0 = window_->i0, w1 = w0 + static_cast<int>(window_->lon.size()) * window_->fx;
-    for (int turn : {-nx, 0, nx})  // round the globe, either run may cross the seam
-      if (w0 <= i0 + turn && w1 >= i1 + turn) return;  // the window still holds the view at a level as fine
+  // The page table: per level-0 brick, the finest brick drawn over it (coarse ones written first).
+  const int px = level_bricks(nx, 0), py = level_bricks(ny, 0);
+  std::vector<std::uint16_t> pages(2 * static_cast<std::size_t>(px) * py, 0);
+  std::vector<BrickKey> coarse_first = want;
+  std::stable_sort(coarse_first.begin(), coarse_first.end(), [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
+  std::map<int, int> per_level;
+  for (const BrickKey& b : coarse_first) {
+    ++per_level[b.level];
+    for (int ty = b.by << b.level; ty < std::min(py, (b.by + 1) << b.level); ++ty)
+      for (int tx = b.bx << b.level; tx < std::min(px, (b.bx + 1) << b.level); ++tx) {
+        pages[2 * (static_cast<std::size_t>(ty) * px + tx)] = static_cast<std::uint16_t>(resident_.at(b) + 1);
+        pages[2 * (static_cast<std::size_t>(ty) * px + tx) + 1] = static_cast<std::uint16_t>(b.level);
+      }
   }
-  const int nz = static_cast<int>(scene_.depths_m.size());
-  if (window_tex_ && (!window_ || window_->lon.size() != want.lon.size() || window_->lat.size() != want.lat.size())) {
-    glDeleteTextures(1, &window_tex_);
-    texture_bytes_.erase(window_tex_);
-    window_tex_ = 0;
-  }
-  if (!window_tex_) window_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, want.lon.size(), want.lat.size(), nz, GL_LINEAR);
-  upload_window(want);
-  check_allocation(static_cast<double>(want.lon.size()) * want.lat.size() * nz * 4, "the view's window of the volume");
-  window_ = want;
-  std::fprintf(stderr, "ocast-render: the view's cells %d-%d x %d-%d%s drawn as %d x %d blocks of %d x %d\n", i0,
-               (i1 - 1) % static_cast<int>(scene_.lon.size()), j0, j1 - 1, want.wrap ? " (across the seam)" : "",
-               static_cast<int>(want.lon.size()), static_cast<int>(want.lat.size()), want.fx, want.fy);
-}
-
-// The variable's cells of window w into window_tex_ (sized for w).
-void Renderer::upload_window(const VolumeGrid& w) {
-  glTextureSubImage3D(window_tex_, 0, 0, 0, 0, w.lon.size(), w.lat.size(), static_cast<int>(scene_.depths_m.size()), GL_RG,
-                      GL_UNSIGNED_SHORT, volume_texels(variable(), w, scene_.lon.size(), scene_.lat.size()).data());
+  glTextureSubImage2D(pages_tex_, 0, 0, 0, px, py, GL_RG_INTEGER, GL_UNSIGNED_SHORT, pages.data());
+  check_gl("uploading bricks");
+  std::string levels;
+  for (const auto& [level, n] : per_level)
+    levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(1 << level) + " x " + std::to_string(1 << level);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu; %.0f ms)\n", want.size(),
+               kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), ms);
 }
 
 void Renderer::set_next_step(const Variable& next) {
@@ -627,9 +602,9 @@ void Renderer::build_programs() {
                                             define("PREINT", options_.preintegrate),
                                             define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value()),
                                             define("TWEEN", options_.tween > 0), define("SKIP", skips()),
-                                            // The window's branch costs a third of the frame on llvmpipe even when
-                                            // never taken (hycom40 at 1280x720: 876 against 1207 ms), so it is a define.
-                                            define("WINDOW", window_.has_value())};
+                                            // A branch never taken still costs on llvmpipe (the old view window's: a
+                                            // third of the frame, hycom40 at 1280x720), so bricks are a define.
+                                            define("BRICKS", !bricks_.empty())};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;
@@ -709,8 +684,8 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   if (built_exaggeration_ != options_.exaggeration || built_proxy_ != options_.proxy || !proxy_.vao) build_meshes();
   ensure_targets(width, height);
   frame_ = camera_frame(camera, scene_.earth_radius_m, width, height);
-  update_window(width, height);
-  build_programs();  // after the window: WINDOW
+  update_bricks(width, height);
+  build_programs();  // after the bricks: BRICKS
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
   glQueryCounter(timers_[0], GL_TIMESTAMP);
   glViewport(0, 0, width, height);
@@ -789,7 +764,8 @@ void Renderer::draw_volume(int width, int height) {
   glBindTextures(0, 9, units);
   update_transfer_table();
   if (options_.preintegrate) glBindTextureUnit(10, preint_tex_);
-  glBindTextureUnit(11, window_ ? window_tex_ : volume_tex_);
+  glBindTextureUnit(11, pool_tex_ ? pool_tex_ : volume_tex_);
+  if (pages_tex_) glBindTextureUnit(12, pages_tex_);
   if (skips()) {
     update_occupancy();
     glBindTextureUnit(9, occupancy_tex_);
@@ -806,7 +782,6 @@ void Renderer::set_volume_uniforms(int width, int height) {
   const double K = options_.exaggeration;
   const Variable& var = variable();
   set1f(p, u.tween, volume_next_tex_ ? tween_u_ : 0.0);
-  set1i(p, u.macro, kMacro);
   set1i(p, u.macro, kMacro);
   const std::array<float, 2> next = volume_next_tex_ ? volume_next_scale_ : volume_scale_;
   glProgramUniform4f(p, u.volumeScale, volume_scale_[0], volume_scale_[1], next[0], next[1]);
@@ -829,8 +804,8 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set1f(p, u.minStep, 1e-3 * K * scene_.min_interval());
   set1i(p, u.maxSamples, kMaxSamples);
   set1f(p, u.rateThreshold, options_.rate_threshold);
-  const VolumeGrid& finest = window_ ? *window_ : grid_;
-  set2f(p, u.cellAngle, radians(std::fabs(finest.lon.step)), radians(std::fabs(finest.lat.step)));
+  const int finest = bricks_.empty() ? grid_.lod() : 1 << std::min_element(bricks_.begin(), bricks_.end())->level;  // sorted: level first
+  set2f(p, u.cellAngle, finest * radians(std::fabs(scene_.lon.step)), finest * radians(std::fabs(scene_.lat.step)));
   set3f(p, u.background, kBackground);
   set1f(p, u.depthidResolution, scene_.depthid.resolution_m);
   const RegularAxis none{0, 1, 1};
@@ -838,10 +813,10 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set4f(p, u.demAxes, dlon.first, dlon.step, dlat.first, dlat.step);
   set4f(p, u.gridAxes, grid_.lon.first, grid_.lon.step, grid_.lat.first, grid_.lat.step);
   glProgramUniform3i(p, u.gridSize, grid_.lon.size(), grid_.lat.size(), static_cast<int>(scene_.depths_m.size()));
-  const VolumeGrid& w = window_ ? *window_ : grid_;
-  set4f(p, u.windowAxes, w.lon.first, w.lon.step, w.lat.first, w.lat.step);
-  set1f(p, u.windowPeriod, w.wrap ? 360.0 / std::fabs(w.lon.step) : 0.0);
-  glProgramUniform3i(p, u.windowSize, w.lon.size(), w.lat.size(), static_cast<int>(scene_.depths_m.size()));
+  set4f(p, u.sceneAxes, scene_.lon.first, scene_.lon.step, scene_.lat.first, scene_.lat.step);
+  glProgramUniform2i(p, u.sceneSize, scene_.lon.size(), scene_.lat.size());
+  glProgramUniform3i(p, u.poolSize, pool_size_[0], pool_size_[1], pool_size_[2]);
+  set1i(p, u.poolColumns, pool_columns_);
   std::vector<float> depths(scene_.depths_m.begin(), scene_.depths_m.end());
   glProgramUniform1fv(p, u.depths, static_cast<GLsizei>(depths.size()), depths.data());
 }

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "bricks.hpp"
 #include "geo.hpp"
 #include "options.hpp"
 #include "uniforms.hpp"
@@ -37,26 +37,14 @@ struct FrameStats {
 // Macrocell side in volume texels: the unit of transfer-function skipping (u_macro).
 inline constexpr int kMacro = 8;
 
-// The grid a volume texture holds: the scene's cells, or fx x fy blocks of them (fx lon cells,
-// fy lat cells) where the scene exceeds the largest 3D texture (the whole volume: f x f; the
-// view's window: each side on its own, as round a pole it spans every longitude but few
-// latitudes); from scene cell (i0, j0) on (0, 0 for the whole volume). A window of a grid round
-// the globe may pass its last column and go on from its first (wrap).
+// The grid the volume texture holds: the scene's cells, or f x f blocks of them where the scene
+// exceeds the largest 3D texture (then bricks draw the view's cells finer: bricks.hpp).
 struct VolumeGrid {
   RegularAxis lon, lat;
-  int fx = 1, fy = 1, i0 = 0, j0 = 0;
-  bool wrap = false;
+  int fx = 1, fy = 1;
   int lod() const { return std::max(fx, fy); }  // the larger block side
 };
 VolumeGrid volume_grid(const Scene& scene, int max_side);
-// The window of scene cells [i0, i1) x [j0, j1) at the smallest block sides that fit max_side;
-// i1 past the scene's last column wraps (a grid round the globe).
-VolumeGrid window_grid(const Scene& scene, int i0, int i1, int j0, int j1, int max_side);
-// The scene cells [i0, i1) x [j0, j1) the camera can see: rays through a grid of pixels met with
-// the sea surface and the deepest layer's sphere, widened by a margin (cells beyond the sampled
-// rays' hits, and room to move). Empty (i0 == i1) where no ray meets the water's shell. On a grid
-// round the globe the columns may cross its seam: 0 <= i0 < nx and i1 up to i0 + nx.
-std::array<int, 4> visible_cells(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration);
 
 class Renderer {
  public:
@@ -84,8 +72,9 @@ class Renderer {
 
   double nonlinear_L() const;        // the L in use
   const VolumeGrid& volume_grid() const { return grid_; }
-  // The view's window at a finer level (--lod-window), when the last frame used one.
-  const std::optional<VolumeGrid>& window_grid() const { return window_; }
+  // The bricks the last frame drew (--bricks), sorted; the pool texture's texels; its bytes.
+  const std::vector<BrickKey>& bricks() const { return bricks_; }
+  std::array<int, 3> brick_pool_size() const { return pool_size_; }
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
   // (bytes as allocated: texels x texel size, vertices and indices; not the driver's overhead).
@@ -129,16 +118,23 @@ class Renderer {
   double built_exaggeration_ = -1;
   ProxyKind built_proxy_ = ProxyKind::minimal;
   std::string built_defines_;
-  // Ray-casting programs by their defines: the view's window switches WINDOW on and off as the
+  // Ray-casting programs by their defines: bricks switch BRICKS on and off as the
   // camera moves, and each program is linked once.
   std::map<std::string, std::pair<unsigned, RaycastUniforms>> raycast_programs_;
   unsigned volume_next_tex_ = 0;  // the next step's values (tween)
   VolumeGrid grid_;          // what volume_tex_ holds
-  std::optional<VolumeGrid> window_;  // what window_tex_ holds: the view's cells, finer than grid_
-  unsigned window_tex_ = 0;
   int max_side_ = 1 << 30;  // the largest 3D texture side the volume may take
-  void update_window(int width, int height);
-  void upload_window(const VolumeGrid& w);
+  // Bricks (update_bricks): the pool (RG16, pool_size_ texels: slots of kBrick + 2 a side, every
+  // layer, pool_columns_ to a row) and the page table (RG16UI, one texel per level-0 brick: slot
+  // + 1 of the finest brick drawn over it, 0 for none, and its level).
+  void update_bricks(int width, int height);
+  std::vector<BrickKey> bricks_;            // what the page table maps now
+  std::map<BrickKey, int> resident_;       // brick -> pool slot
+  std::vector<long> slot_used_;            // per slot: the frame that last drew it (least recently used goes first)
+  long frame_count_ = 0;
+  std::array<int, 3> pool_size_{0, 0, 0};
+  int pool_columns_ = 0;
+  unsigned pool_tex_ = 0, pages_tex_ = 0;
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell

@@ -44,9 +44,10 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   tween = at("u_tween");
   volumeScale = at("u_volumeScale");
   macro = at("u_macro");
-  windowAxes = at("u_windowAxes");
-  windowSize = at("u_windowSize");
-  windowPeriod = at("u_windowPeriod");
+  sceneAxes = at("u_sceneAxes");
+  sceneSize = at("u_sceneSize");
+  poolSize = at("u_poolSize");
+  poolColumns = at("u_poolColumns");
 }
 
 }  // namespace ocast::render

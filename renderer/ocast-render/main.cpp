@@ -22,17 +22,19 @@ int main(int argc, char** argv) {
   app.add_option("--camera-path", o.camera_path, "Camera keyframes JSON (schemas/camera-path.schema.json): frame k's camera is the path's at k / fps");
   app.add_option("--max-texture", o.max_texture, "Largest 3D texture side the volume may take (default: the GL's); a larger grid is drawn as blocks of f x f cells")
       ->check(CLI::Range(16, 65536));
-  std::string lod_window;
-  app.add_option("--lod-window", lod_window,
-                 "on (default) or off: where the volume is drawn as blocks, draw the cells the view sees at the finest level that fits "
-                 "(a second texture, rebuilt when the view moves out of it)")
+  std::string bricks;
+  app.add_option("--bricks", bricks,
+                 "on (default) or off: where the volume is drawn as blocks, draw the cells the view sees as bricks of 32 x 32 cells "
+                 "at the coarsest level whose cells span at most a pixel, streamed into a pool as the view asks for them")
       ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--brick-memory", o.brick_memory_mib, "The brick pool's GPU memory in MiB (default 256); a view that needs more draws coarser")
+      ->check(CLI::Range(1.0, 1048576.0));
   app.add_option("--frames", o.frames, "Headless: draw this many frames and report the median time (default 1)")->check(CLI::Range(1, 1000));
   app.add_option("--exit-after", o.exit_after, "Window: close after this many frames, saving the last to --out (scripted runs)")
       ->check(CLI::Range(1, 100000));
   return ocast::cli_main(app, argc, argv, [&] {
     finish_view_options(app, o, text);
-    if (!lod_window.empty()) o.lod_window = lod_window == "on";
+    if (!bricks.empty()) o.bricks = bricks == "on";
     if (!o.window && o.out.empty()) throw ocast::Error(ocast::Exit::usage, "--out is required (or use --window)");
     if (o.window) run_window(o);
     else run_headless(o);

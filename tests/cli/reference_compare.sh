@@ -2,7 +2,7 @@
 # ocast-reference and ocast-compare as programs: the reference image of the HYCOM scene and the
 # renderer's volume-only image of the same view agree (default settings >= 40 dB, as the
 # benchmark measures), an image compared with itself is identical, and every JSON document the
-# three programs write validates against its schema; the level of detail and the view's window,
+# three programs write validates against its schema; the level of detail and bricks,
 # the GPU memory count, pre-integration, the transfer-function-aware step, early termination and
 # the step at the seabed against the reference.
 source "$(dirname "$0")/lib.sh"
@@ -27,7 +27,7 @@ PY
 grep -q "PSNR" cmp.txt || fail "ocast-compare's text output"
 # Level of detail: with the largest 3D texture side capped at 64 the 151 x 150-cell volume is
 # drawn as 3 x 3 blocks (51 x 50 texels of 4 bytes), says so, and stays as close to the reference.
-ocast-render "$S" "${view[@]}" --terrain off --globe off --max-texture 64 --out lod.png --stats-json lod.json 2> lod.err
+ocast-render "$S" "${view[@]}" --terrain off --globe off --max-texture 64 --bricks off --out lod.png --stats-json lod.json 2> lod.err
 grep -q "drawn as 51 x 50 blocks of 3 x 3" lod.err || fail "no level-of-detail message: $(cat lod.err)"
 ocast-compare lod.png ref.png --json-out lodcmp.json > /dev/null
 ocast-test-validate lod.json
@@ -43,26 +43,28 @@ assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "block": [3, 3]
 assert cmp["psnr"] >= full["psnr"] - 2.5, (cmp["psnr"], full["psnr"])
 print(f"level of detail 3: PSNR {cmp['psnr']:.2f} dB against the reference (every cell: {full['psnr']:.2f})")
 PY
-# The view's window: capped at 64 the volume is 3 x 3 blocks, but a close-up straight down at
-# 150 km sees 45 x 34 cells, which fit: they are drawn from a second texture at every cell, so
-# the image is the uncapped one (measured 94.5 dB), while without the window it is not (61.4).
+# Bricks: capped at 64 the volume is 3 x 3 blocks, but a close-up straight down at 150 km sees
+# 45 x 34 cells, each wider than a pixel: the view asks for bricks of single cells, and the
+# image is the uncapped one (measured: identical), while without bricks it is not (64.1 dB).
 close=(--camera 110,10,150,20,0 --width 160 --height 90 --no-legend --terrain off --globe off)
 ocast-render "$S" "${close[@]}" --out close_full.png
 ocast-render "$S" "${close[@]}" --max-texture 64 --out close_win.png --stats-json close_win.json 2> close_win.err
-ocast-render "$S" "${close[@]}" --max-texture 64 --lod-window off --out close_off.png --stats-json close_off.json 2> /dev/null
-grep -q "the view's cells .* drawn as 45 x 34 blocks of 1 x 1" close_win.err || fail "no window message: $(cat close_win.err)"
+ocast-render "$S" "${close[@]}" --max-texture 64 --bricks off --out close_off.png --stats-json close_off.json 2> /dev/null
+grep -q "the view's cells as [0-9]* bricks of 32 x 32 ([0-9]* of blocks 1 x 1; [0-9]* uploaded" close_win.err || fail "no bricks message: $(cat close_win.err)"
 ocast-compare close_win.png close_full.png --json-out close_win_cmp.json > /dev/null
 ocast-compare close_off.png close_full.png --json-out close_off_cmp.json > /dev/null
 ocast-test-validate close_win.json
 python3 - <<'PY'
 import json
 win, off, cw, co = (json.load(open(f)) for f in ("close_win.json", "close_off.json", "close_win_cmp.json", "close_off_cmp.json"))
-w = win["volume_texture"]["window"]
-assert w["lod"] == 1 and w["size"][:2] == [45, 34] and win["volume_texture"]["lod"] == 3, win["volume_texture"]
-assert "window" not in off["volume_texture"], off["volume_texture"]
+b = win["volume_texture"]["bricks"]
+nz = win["volume_texture"]["size"][2]
+assert b["levels"] == [{"block": 1, "bricks": b["count"]}] and 1 <= b["count"] <= 4 and win["volume_texture"]["lod"] == 3, b
+assert b["pool"][2] == nz and b["pool_bytes"] == 4 * b["pool"][0] * b["pool"][1] * nz, b
+assert "bricks" not in off["volume_texture"], off["volume_texture"]
 assert cw["psnr"] >= 80 and co["psnr"] <= 70, (cw["psnr"], co["psnr"])
-assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + 45 * 34 * w["size"][2] * 4, (win["gpu_bytes"], off["gpu_bytes"])
-print(f"window: {cw['psnr']:.1f} dB from the uncapped image, without it {co['psnr']:.1f} dB")
+assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_bytes"], (win["gpu_bytes"], off["gpu_bytes"])
+print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
 PY
 # Pre-integration: at sf 1 (few samples) segments coloured from the integral functions come
 # closer to the reference than point samples, with the same samples per ray (measured: +2.4 dB;

@@ -4,11 +4,16 @@
 # - The seam: both scenes must draw the same picture at 180E and at 0E. While the seam sat one
 #   degree west of the data, -180..180 lost its last column (179-180E: a dark strip; the two
 #   framings were 31.9 dB apart over 180E), and the other scene lost 359-360E.
-# - The view's window across the seam: capped at 100 texels the volume is 90 x 8 blocks of 4 x 4;
-#   a close-up over 180E sees columns on both sides of the seam, drawn from one window that goes on
-#   past the last column from the first (measured 83.0 dB from the uncapped image, 18.6 without it).
-# - Blocks per side: round the pole every column is seen and only a few rows, so at 64 texels
-#   (the volume 6 x 6 blocks) the window's are 6 x 1.
+# - Bricks across the seam: capped at 100 texels the volume is 90 x 8 blocks of 4 x 4; a
+#   close-up over 180E sees columns on both sides of the seam, drawn from bricks of single cells
+#   on both (measured: the uncapped image exactly; 18.6 dB without bricks).
+# - Round the pole every column is seen: capped at 64 texels (6 x 6 blocks) the view asks for
+#   the bricks all round it, and gives the uncapped image (measured: exactly; 24.0 dB without).
+# - Streaming: a flight east uploads only the bricks new to each frame (1 of 34 in the second).
+# - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
+#   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
+#   single cells (measured: 34 bricks, 84.5 dB from the uncapped image, 22.0 without bricks); a
+#   pool of 16 draws that view from 11 of 2 x 2 (29.7 dB): coarser, never a hole.
 source "$(dirname "$0")/lib.sh"
 LEVITUS="$OCAST_LEVITUS"
 [ -r "$LEVITUS" ] || fail "missing $LEVITUS (tools/install-deps.sh installs ferret-datasets)"
@@ -30,31 +35,67 @@ done
 close=("${common[@]}" --camera 180,75,800,0,0)
 ocast-render am.json "${close[@]}" --out close_full.png 2>/dev/null
 ocast-render am.json "${close[@]}" --max-texture 100 --out close_win.png --stats-json close_win.json 2> close_win.err
-ocast-render am.json "${close[@]}" --max-texture 100 --lod-window off --out close_off.png 2>/dev/null
-grep -q "the view's cells .* (across the seam) drawn as .* blocks of 1 x 1" close_win.err || fail "no window across the seam: $(cat close_win.err)"
+ocast-render am.json "${close[@]}" --max-texture 100 --bricks off --out close_off.png 2>/dev/null
+grep -q "the view's cells as [0-9]* bricks of 32 x 32 ([0-9]* of blocks 1 x 1;" close_win.err || fail "no bricks message: $(cat close_win.err)"
 ocast-compare close_win.png close_full.png --json-out close_win_cmp.json > /dev/null
 ocast-compare close_off.png close_full.png --json-out close_off_cmp.json > /dev/null
 pole=("${common[@]}" --camera 0,90,1500,0,0)
 ocast-render am.json "${pole[@]}" --out pole_full.png 2>/dev/null
 ocast-render am.json "${pole[@]}" --max-texture 64 --out pole.png --stats-json pole.json 2>/dev/null
-ocast-render am.json "${pole[@]}" --max-texture 64 --lod-window off --out pole_off.png 2>/dev/null
+ocast-render am.json "${pole[@]}" --max-texture 64 --bricks off --out pole_off.png 2>/dev/null
 ocast-compare pole.png pole_full.png --json-out pole_cmp.json > /dev/null
 ocast-compare pole_off.png pole_full.png --json-out pole_off_cmp.json > /dev/null
-ocast-test-validate close_win.json
+ocast-test-validate close_win.json pole.json
+# The whole globe: levels and the pool's size.
+ocast-pack "$LEVITUS" --var TEMP --region -180,-90,180,90 --depth-max 1000 --out globe.png 2>/dev/null
+ocast-manifest globe.png.json depth.png.json --out globe.json 2>/dev/null
+base=(--width 160 --height 90 --no-legend --proxy shell)
+small=("${base[@]}" --max-texture 32)
+ocast-render globe.json "${small[@]}" --camera 150,0,40000,0,0 --stats-json far.json --out far.png 2>/dev/null
+ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --stats-json grazing.json --out grazing.png 2>/dev/null
+ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --brick-memory 1 --stats-json tight.json --out tight.png 2>/dev/null
+ocast-render globe.json "${base[@]}" --camera 150,0,12000,0,0 --out grazing_full.png 2>/dev/null
+ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --bricks off --out grazing_off.png 2>/dev/null
+# Streaming: flying east, each frame uploads only the bricks it had not drawn, and the middle
+# frame is the still image of its camera byte for byte (what the pool held before does not show).
+cat > fly.json <<'JSON'
+{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": [
+  {"t": 0, "camera": {"lon": 140, "lat": 0, "range_km": 12000, "heading": 0, "pitch": 0}},
+  {"t": 1, "camera": {"lon": 160, "lat": 0, "range_km": 12000, "heading": 0, "pitch": 0}}]}
+JSON
+mkdir -p fly
+ocast-render globe.json "${small[@]}" --camera-path fly.json --fps 2 --out fly/f_%d.png 2> fly.err
+ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --out fly_still.png 2>/dev/null
+cmp -s fly/f_1.png fly_still.png || fail "frame 1 of the flight differs from the still image of its camera"
+python3 - fly.err <<'PY' || fail "streaming: $(grep bricks fly.err)"
+import re, sys
+runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploaded", open(sys.argv[1]).read())]
+assert len(runs) == 3 and runs[0][0] == runs[0][1], runs
+assert all(0 < up < n / 4 for n, up in runs[1:]), runs  # measured: 1 of 34, 1 of 31
+PY
+for f in grazing tight grazing_off; do ocast-compare $f.png grazing_full.png --json-out ${f}_cmp.json > /dev/null; done
+ocast-test-validate far.json grazing.json tight.json
 python3 - <<'PY'
 import json
 win, cw, co, pole, pw, po = (json.load(open(f)) for f in ("close_win.json", "close_win_cmp.json", "close_off_cmp.json", "pole.json",
                                                               "pole_cmp.json", "pole_off_cmp.json"))
-v, w = win["volume_texture"], win["volume_texture"]["window"]
+v, b = win["volume_texture"], win["volume_texture"]["bricks"]
 assert v["block"] == [4, 4] and v["size"][:2] == [90, 8], v
-# The window starts west of 180 and runs on past the grid's 360 columns.
-assert w["block"] == [1, 1] and w["cells"][0] < 360 < w["cells"][0] + w["cells"][2] and w["cells"][0] > 300, w
-assert cw["psnr"] >= 70 and cw["psnr"] > co["psnr"] + 10, (cw["psnr"], co["psnr"])
-pv = pole["volume_texture"]
-assert pv["block"] == [6, 6] and pv["window"]["block"] == [6, 1] and pv["window"]["cells"][:3:2] == [0, 360], pv
-assert pw["psnr"] > po["psnr"] + 5, (pw["psnr"], po["psnr"])  # measured 35.1 against 24.0
-print(f"window across the seam: columns {w['cells'][0]}..{(w['cells'][0] + w['cells'][2] - 1) % 360}, "
-      f"{cw['psnr']:.1f} dB from the uncapped image, without it {co['psnr']:.1f} dB; round the pole blocks of 6 x 1, "
-      f"{pw['psnr']:.1f} dB, without the window {po['psnr']:.1f}")
+assert b["levels"] == [{"block": 1, "bricks": b["count"]}] and b["count"] <= 4, b
+assert cw["psnr"] >= 80 and cw["psnr"] > co["psnr"] + 10, (cw["psnr"], co["psnr"])
+pb = pole["volume_texture"]["bricks"]
+assert pole["volume_texture"]["block"] == [6, 6] and pb["levels"] == [{"block": 1, "bricks": 12}], pb  # 360 / 32: all round
+assert pw["psnr"] >= 80 and pw["psnr"] > po["psnr"] + 20, (pw["psnr"], po["psnr"])
+far, graze, tight = (json.load(open(f))["volume_texture"]["bricks"] for f in ("far.json", "grazing.json", "tight.json"))
+assert [l["block"] for l in far["levels"]] == [2], far
+assert graze["levels"] == [{"block": 1, "bricks": graze["count"]}] and graze["count"] > 16, graze
+slots = (tight["pool"][0] // 34) * (tight["pool"][1] // 34)  # 1 MiB of 34 x 34 x 14 x 4 bytes: 16
+assert slots == 16 and tight["count"] <= slots and tight["levels"][0]["block"] > 1, tight
+g, t, o = (json.load(open(f + "_cmp.json"))["psnr"] for f in ("grazing", "tight", "grazing_off"))
+assert g >= 60 and g > t > o, (g, t, o)
+print(f"bricks across the seam: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB; "
+      f"round the pole {pb['count']}, {pw['psnr']:.1f} dB, without {po['psnr']:.1f}; the globe from 40,000 km: {far['count']} of 2 x 2; "
+      f"from 12,000 km: {graze['count']} of single cells, {g:.1f} dB from the uncapped image, in 1 MiB {tight['levels']} {t:.1f} dB, "
+      f"without bricks {o:.1f} dB")
 PY
-echo "ok: the globe's seam draws no gap, and the view's window crosses it"
+echo "ok: the globe's seam draws no gap, and bricks cross it, round the pole, at several levels and in a small pool"

@@ -32,12 +32,12 @@ check proxy.frag
 check surface.frag "SURFACE SURFACE_GLOBE"
 check surface.frag "SURFACE SURFACE_TERRAIN"
 raycast_combos=()
-# SKIP (transfer-function skipping) and WINDOW (the view's window) are never asked for with TWEEN,
+# SKIP (transfer-function skipping) and BRICKS (the view's bricks) are never asked for with TWEEN,
 # PREINT (pre-integration) only with OPACITY_CORRECTION 0: 3 x 2^3 x 3 x 5 combinations (TWEEN,
-# SKIP, WINDOW: 000, 001, 010, 011, 100).
+# SKIP, BRICKS: 000, 001, 010, 011, 100).
 for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do for tw in 0 1; do for sk in 0 1; do for pre in 0 1; do for win in 0 1; do
   [ "$tw$sk" = 11 ] || [ "$tw$win" = 11 ] || [ "$oc$pre" = 11 ] ||
-    raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre|WINDOW $win")
+    raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre|BRICKS $win")
 done; done; done; done; done; done; done; done; done
 [ "$n" -eq 5 ] || fail "compiled $n stage/define combinations, expected 5"
 echo "compiled $n stage/define combinations"

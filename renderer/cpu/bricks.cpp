@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+#include "bricks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <set>
+
+namespace ocast::render {
+
+namespace {
+// A point in the water's shell that a ray passes: its scene cell and the finest level it needs.
+struct Need {
+  int i, j, level;
+};
+
+std::vector<Need> needs(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration, bool far_side) {
+  const double R = scene.earth_radius_m, bottom = R - exaggeration * scene.depth_max(), west = scene.longitude_seam();
+  const int nx = scene.lon.size(), ny = scene.lat.size();
+  const double pixel = 2 * frame.tan_half_fov_y / height, len = length(frame.eye);
+  const double dlon = radians(std::fabs(scene.lon.step)) * R, dlat = radians(std::fabs(scene.lat.step)) * R;
+  constexpr int kEvery = 4;
+  std::vector<Need> out;
+  // At least 16 points, and one every 4 cells (of the lat side) on a long path (a grazing ray),
+  // up to 256: no brick the path crosses is passed over.
+  auto along = [&](const dvec3& d, double t0, double t1) {
+    const int points = static_cast<int>(std::clamp(std::ceil((t1 - t0) / (4 * dlat)), 16.0, 256.0));
+    for (int s = 0; s < points; ++s) {
+      const double t = t0 + (t1 - t0) * (s + 0.5) / points;
+      const dvec3 p = frame.eye + d * t;
+      const auto [lon, lat] = lon_lat(p, length(p), west);
+      const double fi = scene.lon.index(lon), fj = scene.lat.index(lat);
+      if (fi < -0.5 || fi > nx - 0.5 || fj < -0.5 || fj > ny - 0.5) continue;
+      const double cell = std::max(dlon * std::cos(radians(lat)), dlat), ratio = t * pixel / cell;  // cells per pixel
+      const int level = ratio <= 1 ? 0 : static_cast<int>(std::floor(std::log2(ratio)));
+      out.push_back({std::clamp(static_cast<int>(std::lround(fi)), 0, nx - 1), std::clamp(static_cast<int>(std::lround(fj)), 0, ny - 1), level});
+    }
+  };
+  // Every 8th pixel, and every pixel of the image's border (where a brick may show a sliver).
+  std::vector<std::array<int, 2>> pixels;
+  for (int y = 0; y < height; y += kEvery)
+    for (int x = 0; x < width; x += kEvery) pixels.push_back({x, y});
+  for (int x = 0; x < width; ++x) pixels.push_back({x, 0}), pixels.push_back({x, height - 1});
+  for (int y = 0; y < height; ++y) pixels.push_back({0, y}), pixels.push_back({width - 1, y});
+  for (const auto [x, y] : pixels) {
+    const dvec3 d = pixel_ray(frame, x + 0.5, y + 0.5, width, height);
+    const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);
+    if (disc < 0 || -b + std::sqrt(disc) <= 0) continue;
+    const double in = std::max(-b - std::sqrt(disc), 0.0), out_at = -b + std::sqrt(disc), disc_bottom = b * b - (len - bottom) * (len + bottom);
+    if (disc_bottom < 0 || -b - std::sqrt(disc_bottom) <= 0) {
+      along(d, in, out_at);  // through the shell above the deepest layer's sphere
+      continue;
+    }
+    along(d, in, -b - std::sqrt(disc_bottom));
+    if (far_side) along(d, -b + std::sqrt(disc_bottom), out_at);  // out through the shell again beyond
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<BrickKey> wanted_bricks(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration,
+                                    int coarse_lod, std::size_t max_bricks, bool far_side) {
+  const std::vector<Need> points = needs(scene, frame, width, height, exaggeration, far_side);
+  for (int bias = 0;; ++bias) {
+    std::set<BrickKey> keys;
+    for (const Need& n : points) {
+      const int level = n.level + bias;
+      if ((1 << std::min(level, 30)) >= coarse_lod) continue;
+      keys.insert({level, (n.i >> level) / kBrick, (n.j >> level) / kBrick});
+    }
+    if (keys.size() <= max_bricks) return {keys.begin(), keys.end()};
+  }
+}
+
+std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const BrickKey& b) {
+  constexpr int side = kBrick + 2;
+  const int f = 1 << b.level, cx = level_cells(nx, b.level), cy = level_cells(ny, b.level);
+  const int nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
+  const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
+  std::vector<std::uint16_t> rg(static_cast<std::size_t>(side) * side * nz * 2);
+  for (int k = 0; k < nz; ++k)
+    for (int t = 0; t < side; ++t) {
+      const int J = std::clamp(b.by * kBrick - 1 + t, 0, cy - 1);
+      for (int s = 0; s < side; ++s) {
+        const int I = std::clamp(b.bx * kBrick - 1 + s, 0, cx - 1);
+        double sum = 0;
+        int n = 0;
+        for (int j = J * f; j < std::min(ny, J * f + f); ++j)
+          for (int i = I * f; i < std::min(nx, I * f + f); ++i) {
+            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+            if (v.valid[at]) sum += v.values[at], ++n;
+          }
+        const std::size_t out = 2 * ((static_cast<std::size_t>(k) * side + t) * side + s);
+        const double value = n ? std::clamp((sum / n - v.tex_min) / span, 0.0, 1.0) : 0.0;
+        rg[out] = static_cast<std::uint16_t>(std::lround(value * 65535.0));
+        rg[out + 1] = n ? 65535 : 0;
+      }
+    }
+  return rg;
+}
+
+}  // namespace ocast::render

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// Bricks: where the whole volume is drawn as blocks (it exceeds the largest 3D texture), the
+// cells the view sees at the level each place needs, as bricks of kBrick x kBrick cells of one
+// level (every layer) in a pool texture, found through a page table (renderer/gl/renderer.cpp,
+// Renderer::update_bricks; shaders/volume.glsl, BRICKS). Level l draws blocks of 2^l x 2^l
+// scene cells; the view asks for the coarsest level whose cells still cover at most a pixel.
+// No GL here: what the view needs and what a brick holds are plain functions of the scene.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "geo.hpp"
+#include "ocast/scene.hpp"
+
+namespace ocast::render {
+
+inline constexpr int kBrick = 32;  // cells a side; a brick's texels have one more on each side (the filter's border)
+
+struct BrickKey {
+  int level = 0, bx = 0, by = 0;  // block side 2^level; covers that level's cells [bx kBrick, bx kBrick + kBrick) x ...
+  auto operator<=>(const BrickKey&) const = default;
+};
+
+// The cells of level `level` along an axis of n scene cells, and the bricks over them.
+inline int level_cells(int n, int level) { return (n + (1 << level) - 1) >> level; }
+inline int level_bricks(int n, int level) { return (level_cells(n, level) + kBrick - 1) / kBrick; }
+
+// The bricks the view needs, sorted: rays through every 8th pixel and the image's border, sampled at 16 points (and one
+// every 4 cells on a long path, up to 256) across the water's shell (sea surface to the deepest layer's sphere); each point asks for the brick
+// holding its cell at the coarsest level l whose cells span at most a pixel there (2^l x the
+// scene cell's larger side over the pixel's footprint at that distance), and none where that
+// level is no finer than `coarse_lod` (the whole volume's block side: it already draws there).
+// far_side: also where a ray that passed the deepest layer comes out through the shell again
+// (with neither globe nor terrain drawn nothing stops it there). More than max_bricks: every
+// point asks one level coarser, until they fit.
+std::vector<BrickKey> wanted_bricks(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration,
+                                    int coarse_lod, std::size_t max_bricks, bool far_side);
+
+// Brick b's texels, RG16 premultiplied as the volume texture's (value x valid over the packed
+// range, valid): (kBrick + 2)^2 per layer, from level cell bx kBrick - 1 on; each the mean of
+// its block's valid cells, valid where any is; past the grid's edge the edge block again.
+std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const BrickKey& b);
+
+}  // namespace ocast::render
