@@ -2,25 +2,26 @@
 #include "bricks.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
+#include <map>
 #include <set>
 
 namespace ocast::render {
 
 namespace {
-// A point in the water's shell that a ray passes: its scene cell and the finest level it needs.
-struct Need {
-  int i, j, level;
-};
+// The view's need per brick of single cells (its kBrick x kBrick scene cells, by index): the
+// smallest log2 of scene cells per pixel over the points the rays pass there (level
+// floor(need) spans at most a pixel).
+using Needs = std::map<std::array<int, 2>, double>;
 
-std::vector<Need> needs(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration, bool far_side) {
+Needs needs(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration, bool far_side) {
   const double R = scene.earth_radius_m, bottom = R - exaggeration * scene.depth_max(), west = scene.longitude_seam();
   const int nx = scene.lon.size(), ny = scene.lat.size();
   const double pixel = 2 * frame.tan_half_fov_y / height, len = length(frame.eye);
   const double dlon = radians(std::fabs(scene.lon.step)) * R, dlat = radians(std::fabs(scene.lat.step)) * R;
   constexpr int kEvery = 4;
-  std::vector<Need> out;
+  Needs out;
   // At least 16 points, and one every 4 cells (of the lat side) on a long path (a grazing ray),
   // up to 256: no brick the path crosses is passed over.
   auto along = [&](const dvec3& d, double t0, double t1) {
@@ -31,12 +32,14 @@ std::vector<Need> needs(const Scene& scene, const CameraFrame& frame, int width,
       const auto [lon, lat] = lon_lat(p, length(p), west);
       const double fi = scene.lon.index(lon), fj = scene.lat.index(lat);
       if (fi < -0.5 || fi > nx - 0.5 || fj < -0.5 || fj > ny - 0.5) continue;
-      const double cell = std::max(dlon * std::cos(radians(lat)), dlat), ratio = t * pixel / cell;  // cells per pixel
-      const int level = ratio <= 1 ? 0 : static_cast<int>(std::floor(std::log2(ratio)));
-      out.push_back({std::clamp(static_cast<int>(std::lround(fi)), 0, nx - 1), std::clamp(static_cast<int>(std::lround(fj)), 0, ny - 1), level});
+      const double cell = std::max(dlon * std::cos(radians(lat)), dlat), need = std::log2(t * pixel / cell);  // log2 cells per pixel
+      const std::array<int, 2> tile{std::clamp(static_cast<int>(std::lround(fi)), 0, nx - 1) / kBrick,
+                                    std::clamp(static_cast<int>(std::lround(fj)), 0, ny - 1) / kBrick};
+      auto [at, added] = out.try_emplace(tile, need);
+      if (!added) at->second = std::min(at->second, need);
     }
   };
-  // Every 8th pixel, and every pixel of the image's border (where a brick may show a sliver).
+  // Every 4th pixel, and every pixel of the image's border (where a brick may show a sliver).
   std::vector<std::array<int, 2>> pixels;
   for (int y = 0; y < height; y += kEvery)
     for (int x = 0; x < width; x += kEvery) pixels.push_back({x, y});
@@ -60,16 +63,29 @@ std::vector<Need> needs(const Scene& scene, const CameraFrame& frame, int width,
 
 std::vector<BrickKey> wanted_bricks(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration,
                                     int coarse_lod, std::size_t max_bricks, bool far_side) {
-  const std::vector<Need> points = needs(scene, frame, width, height, exaggeration, far_side);
-  for (int bias = 0;; ++bias) {
+  const Needs tiles = needs(scene, frame, width, height, exaggeration, far_side);
+  // At LOD bias `bias` each tile takes level floor(need + bias): the bricks for it (a coarse one
+  // covers its neighbours too).
+  auto keys_at = [&](double bias) {
     std::set<BrickKey> keys;
-    for (const Need& n : points) {
-      const int level = n.level + bias;
-      if ((1 << std::min(level, 30)) >= coarse_lod) continue;
-      keys.insert({level, (n.i >> level) / kBrick, (n.j >> level) / kBrick});
+    for (const auto& [tile, need] : tiles) {
+      const int level = static_cast<int>(std::clamp(std::floor(need + bias), 0.0, 30.0));
+      if ((1 << level) < coarse_lod) keys.insert({level, tile[0] >> level, tile[1] >> level});
     }
-    if (keys.size() <= max_bricks) return {keys.begin(), keys.end()};
+    return keys;
+  };
+  std::set<BrickKey> keys = keys_at(0);
+  if (keys.size() > max_bricks) {
+    // The smallest bias that fits (fewer bricks as it grows): it coarsens first where a level's
+    // cells were already nearly 2 to a pixel, last where they were widest (the nearest).
+    double lo = 0, hi = 32;
+    for (int step = 0; step < 40; ++step) {
+      const double mid = 0.5 * (lo + hi);
+      (keys_at(mid).size() <= max_bricks ? hi : lo) = mid;
+    }
+    keys = keys_at(hi);
   }
+  return {keys.begin(), keys.end()};
 }
 
 std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const BrickKey& b) {

@@ -25,14 +25,17 @@ struct BrickKey {
 inline int level_cells(int n, int level) { return (n + (1 << level) - 1) >> level; }
 inline int level_bricks(int n, int level) { return (level_cells(n, level) + kBrick - 1) / kBrick; }
 
-// The bricks the view needs, sorted: rays through every 8th pixel and the image's border, sampled at 16 points (and one
-// every 4 cells on a long path, up to 256) across the water's shell (sea surface to the deepest layer's sphere); each point asks for the brick
-// holding its cell at the coarsest level l whose cells span at most a pixel there (2^l x the
-// scene cell's larger side over the pixel's footprint at that distance), and none where that
-// level is no finer than `coarse_lod` (the whole volume's block side: it already draws there).
-// far_side: also where a ray that passed the deepest layer comes out through the shell again
-// (with neither globe nor terrain drawn nothing stops it there). More than max_bricks: every
-// point asks one level coarser, until they fit.
+// The bricks the view needs, sorted: rays through every 4th pixel and every pixel of the image's
+// border, sampled at 16 points (and one every 4 cells on a long path, up to 256) across the
+// water's shell (sea surface to the deepest layer's sphere; with far_side also where a ray that
+// passed the deepest layer comes out through the shell again, as it does when neither globe nor
+// terrain is drawn). Each kBrick x kBrick block of scene cells a point falls in takes the coarsest
+// level l whose cells span at most a pixel at its nearest point (2^l x the scene cell's larger
+// side over the pixel's footprint at that distance), and no brick where that level is no finer
+// than `coarse_lod` (the whole volume's block side: it already draws there). More than
+// max_bricks: a LOD bias b, the smallest that fits, makes that floor(log2(cells per pixel) + b),
+// which coarsens first where a level's cells were already nearly 2 to a pixel, never leaving a
+// place without its brick.
 std::vector<BrickKey> wanted_bricks(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration,
                                     int coarse_lod, std::size_t max_bricks, bool far_side);
 

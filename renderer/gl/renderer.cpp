@@ -229,6 +229,7 @@ void Renderer::reload_volume() {
   volume_scale_ = volume_scale(scene_.variables[var_]);
   resident_.clear();  // update_bricks uploads the new step's bricks
   bricks_.clear();
+  bricks_key_.clear();
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
@@ -262,10 +263,19 @@ void Renderer::update_bricks(int width, int height) {
     pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
   }
   const auto started = std::chrono::steady_clock::now();
-  const std::vector<BrickKey> want =
-      on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), slot_used_.size(), !options_.globe && !options_.terrain)
-         : std::vector<BrickKey>{};
   ++frame_count_;
+  // The same view asks for the same bricks: choose them again only when it changes.
+  const bool far_side = !options_.globe && !options_.terrain;
+  const CameraFrame& f = frame_;
+  std::vector<double> key{f.eye.x, f.eye.y, f.eye.z, f.right.x, f.right.y, f.right.z, f.up.x, f.up.y, f.up.z, f.tan_half_fov_y,
+                          f.aspect, double(width), double(height), options_.exaggeration, double(far_side), double(on)};
+  if (key == bricks_key_) {
+    for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;
+    return;
+  }
+  bricks_key_ = key;
+  const std::vector<BrickKey> want =
+      on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), slot_used_.size(), far_side) : std::vector<BrickKey>{};
   if (want == bricks_) {
     for (const BrickKey& b : want) slot_used_[resident_.at(b)] = frame_count_;
     return;

@@ -129,6 +129,7 @@ class Renderer {
   // + 1 of the finest brick drawn over it, 0 for none, and its level).
   void update_bricks(int width, int height);
   std::vector<BrickKey> bricks_;            // what the page table maps now
+  std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot
   std::vector<long> slot_used_;            // per slot: the frame that last drew it (least recently used goes first)
   long frame_count_ = 0;

@@ -13,7 +13,8 @@
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
 #   single cells (measured: 34 bricks, 84.5 dB from the uncapped image, 22.0 without bricks); a
-#   pool of 16 draws that view from 11 of 2 x 2 (29.7 dB): coarser, never a hole.
+#   pool of 16 draws that view from 6 of single cells (the nearest) and 10 of 2 x 2 (37.2 dB;
+#   coarsening every brick alike gave 11 of 2 x 2, 29.7 dB): coarser, never a hole.
 source "$(dirname "$0")/lib.sh"
 LEVITUS="$OCAST_LEVITUS"
 [ -r "$LEVITUS" ] || fail "missing $LEVITUS (tools/install-deps.sh installs ferret-datasets)"
@@ -90,7 +91,7 @@ far, graze, tight = (json.load(open(f))["volume_texture"]["bricks"] for f in ("f
 assert [l["block"] for l in far["levels"]] == [2], far
 assert graze["levels"] == [{"block": 1, "bricks": graze["count"]}] and graze["count"] > 16, graze
 slots = (tight["pool"][0] // 34) * (tight["pool"][1] // 34)  # 1 MiB of 34 x 34 x 14 x 4 bytes: 16
-assert slots == 16 and tight["count"] <= slots and tight["levels"][0]["block"] > 1, tight
+assert slots == 16 and tight["count"] <= slots and tight["levels"][-1]["block"] > 1, tight
 g, t, o = (json.load(open(f + "_cmp.json"))["psnr"] for f in ("grazing", "tight", "grazing_off"))
 assert g >= 60 and g > t > o, (g, t, o)
 print(f"bricks across the seam: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB; "

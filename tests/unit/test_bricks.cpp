@@ -134,6 +134,10 @@ TEST(Bricks, APoolTooSmallGetsCoarserBricksNotFewerPlaces) {
   ASSERT_FALSE(few.empty());
   EXPECT_LE(few.size(), cap);
   EXPECT_GT(few.front().level, 0);
+  // A pool a little short coarsens the far bricks first: the nearest stay single cells.
+  const std::vector<BrickKey> most = wanted_bricks(s, grazing, 64, 36, 1.0, 1 << 20, all.size() - 2, false);
+  EXPECT_LE(most.size(), all.size() - 2);
+  EXPECT_EQ(most.front().level, 0);
   // The same places: every level-0 cell a brick covered before is covered by one now.
   auto covers = [](const std::vector<BrickKey>& keys, int i, int j) {
     return std::any_of(keys.begin(), keys.end(), [&](const BrickKey& b) { return (i >> b.level) / kBrick == b.bx && (j >> b.level) / kBrick == b.by; });
