@@ -37,23 +37,28 @@ for size in $sizes; do
     --out "$d/scene.json" 2> /dev/null
   rm "$d/hycom.nc"
   timed "$d/render.t" "$R/ocast-render" "$d/scene.json" --frames 3 --stats-json "$d/render.json" --out "$d/image.png"
+  # A close-up (300 km, pitch 60, over the region's middle): where the volume is drawn as blocks,
+  # the view's cells come from bricks (renderer/cpu/bricks.hpp).
+  "$R/ocast-render" "$d/scene.json" --camera 114.4,9.5,300,0,60 --stats-json "$d/close.json" --out "$d/close.png" 2> "$d/close.err"
+  bricks=$(stat "$d/close.json" "'; '.join(f\"{l['bricks']} of {l['block']} x {l['block']}\" for l in d['volume_texture']['bricks']['levels']) if 'bricks' in d['volume_texture'] else 'none'")
   read -r pack_s pack_kb < "$d/pack.t"
   read -r render_s render_kb < "$d/render.t"
   cells=$(stat "$d/temp.png.json" "d['grid']['lon']['count'] * d['grid']['lat']['count'] * len(d['grid']['depths_m'])")
   rows+=("| ${size//x/ x } | $(python3 -c "print(f'{$cells / 1e6:.1f}')") | $pack_s | $((pack_kb / 1024)) | $(python3 -c "print(f'{$(wc -c < "$d/temp.png") / 2**20:.1f}')") \
 | $render_s | $((render_kb / 1024)) | $(stat "$d/render.json" "d['volume_texture']['lod']") \
 | $(stat "$d/render.json" "' x '.join(map(str, d['volume_texture']['size']))") \
-| $(stat "$d/render.json" "round(d['gpu_bytes']['total'] / 2**20, 1)") | $(stat "$d/render.json" "round(d['frame_ms'], 1)") |")
+| $(stat "$d/render.json" "round(d['gpu_bytes']['total'] / 2**20, 1)") | $(stat "$d/render.json" "round(d['frame_ms'], 1)") \
+| $bricks | $(stat "$d/close.json" "round(d['gpu_bytes']['total'] / 2**20, 1)") | $(stat "$d/close.json" "round(d['frame_ms'], 1)") |")
   gl=$(stat "$d/render.json" "d['gl']")
   printf '%s\n' "${rows[-1]}" >&2
   rm -rf "$d"
 done
 table=$(cat <<MD
-| volume (cells) | M cells | pack s | pack peak MiB | atlas MiB | render s (load, 3 frames) | render peak MiB | level (f x f) | texture texels | GPU MiB | ms per frame |
-|---|---|---|---|---|---|---|---|---|---|---|
+| volume (cells) | M cells | pack s | pack peak MiB | atlas MiB | render s (load, 3 frames) | render peak MiB | level (f x f) | texture texels | GPU MiB | ms per frame | close-up bricks | close-up GPU MiB | close-up ms per frame |
+|---|---|---|---|---|---|---|---|---|---|---|---|---|---|
 $(printf '%s\n' "${rows[@]}")
 MD
 )
-about="ocast-synth --kind hycom volumes over 98.8-130E, 9S-28N, 40 levels to 5000 m, the synthetic land and DEM; ocast-render at 1280x720, default view and settings, median of 3 frames. \"render s\" is the whole command (loading the atlas, building the texture, 3 frames); \"GPU MiB\" is what the renderer allocated (textures, buffers, renderbuffer), not the driver's overhead."
+about="ocast-synth --kind hycom volumes over 98.8-130E, 9S-28N, 40 levels to 5000 m, the synthetic land and DEM; ocast-render at 1280x720, default view and settings, median of 3 frames; the close-up: --camera 114.4,9.5,300,0,60, one frame (bricks: per block side, none where every cell fits one texture). \"render s\" is the whole command (loading the atlas, building the texture, 3 frames); \"GPU MiB\" is what the renderer allocated (textures, buffers, renderbuffer), not the driver's overhead."
 echo "$table"
 write_doc size-sweep "Size sweep" "$gl, $(nproc) cores" "$about" "$table"
