@@ -49,7 +49,7 @@ uniform float u_rateThreshold;    // change of V between samples that halves the
 // level (at 0.995 a ray stopped up to 1.3 levels short of what lies behind: an opaque warm pool's
 // gap to the reference, which grew as the step shrank and each sample overshot 0.995 less).
 const float kOpaque = 0.9999;
-uniform vec2 u_cellAngle;         // |lon step|, |lat step| in radians
+uniform vec2 u_cellAngle;         // the scene's |lon step|, |lat step| in radians (x block_side: what draws there)
 uniform vec3 u_background;
 
 // Transfer-function skipping: R8 per macrocell of u_macro x u_macro cells of one layer interval,
@@ -223,7 +223,7 @@ void main() {
 #if SAMPLING == SAMPLING_ADAPTIVE
     // Clamp by the horizontal cell extent along the ray's horizontal component.
     float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
-    float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y);
+    float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y) * block_side(ll);
     ds = min(ds, cell / (u_sf * max(sinA, 1e-6)));
 #if REFINE
     ds /= float(1 << level);

@@ -45,6 +45,21 @@ uniform int u_poolColumns;
 const int kMaxLayers = 256;
 uniform float u_depths[kMaxLayers];
 
+uniform float u_gridBlock;        // the volume texture's block side in scene cells (VolumeGrid::lod)
+
+// p: scene cell coordinates of (lon, lat) from the first cell's corner, clamped to the cells.
+vec2 scene_cell(vec2 ll) { return clamp((ll - u_sceneAxes.xz) / u_sceneAxes.yw, vec2(0.0), vec2(u_sceneSize) - 1.0) + 0.5; }
+
+// The side, in scene cells, of the cells that draw at (lon, lat): the brick's blocks where one
+// is drawn, else the volume texture's (the adaptive step follows it).
+float block_side(vec2 ll) {
+#if BRICKS
+  uvec2 page = texelFetch(u_pages, ivec2(scene_cell(ll)) / kBrick, 0).rg;
+  if (page.r > 0u) return float(1 << int(page.g));
+#endif
+  return u_gridBlock;
+}
+
 // Seabed depth (m, positive down) under (lon, lat).
 float seabed_depth(vec2 ll) {
 #if HAS_DEM
@@ -128,8 +143,8 @@ bool field_sample(vec2 ll, float depth, int k, out float value, out float bottom
   return false;
 #else
 #if BRICKS
-  {  // p: scene cell coordinates from the first cell's corner; a level-l cell spans 2^l of them
-    vec2 p = clamp((ll - u_sceneAxes.xz) / u_sceneAxes.yw, vec2(0.0), vec2(u_sceneSize) - 1.0) + 0.5;
+  {  // a level-l cell spans 2^l scene cells
+    vec2 p = scene_cell(ll);
     ivec2 tile = ivec2(p) / kBrick;
     uvec2 page = texelFetch(u_pages, tile, 0).rg;
     if (page.r > 0u) {

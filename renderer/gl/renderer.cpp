@@ -814,8 +814,8 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set1f(p, u.minStep, 1e-3 * K * scene_.min_interval());
   set1i(p, u.maxSamples, kMaxSamples);
   set1f(p, u.rateThreshold, options_.rate_threshold);
-  const int finest = bricks_.empty() ? grid_.lod() : 1 << std::min_element(bricks_.begin(), bricks_.end())->level;  // sorted: level first
-  set2f(p, u.cellAngle, finest * radians(std::fabs(scene_.lon.step)), finest * radians(std::fabs(scene_.lat.step)));
+  set2f(p, u.cellAngle, radians(std::fabs(scene_.lon.step)), radians(std::fabs(scene_.lat.step)));
+  set1f(p, u.gridBlock, grid_.lod());
   set3f(p, u.background, kBackground);
   set1f(p, u.depthidResolution, scene_.depthid.resolution_m);
   const RegularAxis none{0, 1, 1};

@@ -46,6 +46,7 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   macro = at("u_macro");
   sceneAxes = at("u_sceneAxes");
   sceneSize = at("u_sceneSize");
+  gridBlock = at("u_gridBlock");
   poolSize = at("u_poolSize");
   poolColumns = at("u_poolColumns");
 }

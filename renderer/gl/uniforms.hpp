@@ -29,7 +29,7 @@ struct RaycastUniforms {
       dsRef = -1, minStep = -1, maxSamples = -1, rateThreshold = -1, cellAngle = -1, background = -1;
   // volume.glsl: the grid, depth identification and DEM.
   int depthidResolution = -1, demAxes = -1, gridAxes = -1, gridSize = -1, depths = -1, tween = -1, volumeScale = -1, macro = -1,
-      sceneAxes = -1, sceneSize = -1, poolSize = -1, poolColumns = -1;
+      sceneAxes = -1, sceneSize = -1, gridBlock = -1, poolSize = -1, poolColumns = -1;
   // transfer.glsl: colour mapping and transfer function.
   RaycastUniforms() = default;
   explicit RaycastUniforms(unsigned program);
