@@ -88,28 +88,31 @@ std::vector<BrickKey> wanted_bricks(const Scene& scene, const CameraFrame& frame
   return {keys.begin(), keys.end()};
 }
 
+std::array<std::uint16_t, 2> block_texel(const Variable& v, int nx, int ny, int k, int i0, int i1, int j0, int j1) {
+  double sum = 0;
+  int n = 0;
+  for (int j = j0; j < std::min(ny, j1); ++j)
+    for (int i = i0; i < std::min(nx, i1); ++i) {
+      const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+      if (v.valid[at]) sum += v.values[at], ++n;
+    }
+  const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
+  const double value = n ? std::clamp((sum / n - v.tex_min) / span, 0.0, 1.0) : 0.0;
+  return {static_cast<std::uint16_t>(std::lround(value * 65535.0)), static_cast<std::uint16_t>(n ? 65535 : 0)};
+}
+
 std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const BrickKey& b) {
   constexpr int side = kBrick + 2;
   const int f = 1 << b.level, cx = level_cells(nx, b.level), cy = level_cells(ny, b.level);
   const int nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
-  const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   std::vector<std::uint16_t> rg(static_cast<std::size_t>(side) * side * nz * 2);
   for (int k = 0; k < nz; ++k)
     for (int t = 0; t < side; ++t) {
       const int J = std::clamp(b.by * kBrick - 1 + t, 0, cy - 1);
       for (int s = 0; s < side; ++s) {
         const int I = std::clamp(b.bx * kBrick - 1 + s, 0, cx - 1);
-        double sum = 0;
-        int n = 0;
-        for (int j = J * f; j < std::min(ny, J * f + f); ++j)
-          for (int i = I * f; i < std::min(nx, I * f + f); ++i) {
-            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
-            if (v.valid[at]) sum += v.values[at], ++n;
-          }
-        const std::size_t out = 2 * ((static_cast<std::size_t>(k) * side + t) * side + s);
-        const double value = n ? std::clamp((sum / n - v.tex_min) / span, 0.0, 1.0) : 0.0;
-        rg[out] = static_cast<std::uint16_t>(std::lround(value * 65535.0));
-        rg[out + 1] = n ? 65535 : 0;
+        const auto texel = block_texel(v, nx, ny, k, I * f, I * f + f, J * f, J * f + f);
+        std::copy(texel.begin(), texel.end(), rg.begin() + 2 * ((static_cast<std::ptrdiff_t>(k) * side + t) * side + s));
       }
     }
   return rg;

@@ -6,6 +6,7 @@
 // scene cells; the view asks for the coarsest level whose cells still cover at most a pixel.
 // No GL here: what the view needs and what a brick holds are plain functions of the scene.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +39,11 @@ inline int level_bricks(int n, int level) { return (level_cells(n, level) + kBri
 // place without its brick.
 std::vector<BrickKey> wanted_bricks(const Scene& scene, const CameraFrame& frame, int width, int height, double exaggeration,
                                     int coarse_lod, std::size_t max_bricks, bool far_side);
+
+// The RG16 texel of scene cells [i0, i1) x [j0, j1) of layer k (a grid of nx x ny cells),
+// premultiplied: the mean of the valid ones scaled over the packed range, valid where any is
+// (the volume texture's blocks and the bricks' cells).
+std::array<std::uint16_t, 2> block_texel(const Variable& v, int nx, int ny, int k, int i0, int i1, int j0, int j1);
 
 // Brick b's texels, RG16 premultiplied as the volume texture's (value x valid over the packed
 // range, valid): (kBrick + 2)^2 per layer, from level cell bx kBrick - 1 on; each the mean of

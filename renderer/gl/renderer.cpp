@@ -146,21 +146,11 @@ namespace {
 std::vector<std::uint16_t> volume_texels(const Variable& v, const VolumeGrid& g, int nx, int ny) {
   const int fx = g.fx, fy = g.fy, cx = g.lon.size(), cy = g.lat.size(), nz = static_cast<int>(v.values.size() / (static_cast<std::size_t>(nx) * ny));
   std::vector<std::uint16_t> rg(static_cast<std::size_t>(cx) * cy * nz * 2);
-  const double span = v.tex_max > v.tex_min ? v.tex_max - v.tex_min : 1.0;
   for (int k = 0; k < nz; ++k)
     for (int J = 0; J < cy; ++J)
       for (int I = 0; I < cx; ++I) {
-        double sum = 0;
-        int n = 0;
-        for (int j = J * fy; j < std::min(ny, J * fy + fy); ++j)
-          for (int i = I * fx; i < std::min(nx, I * fx + fx); ++i) {
-            const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
-            if (v.valid[at]) sum += v.values[at], ++n;
-          }
-        const std::size_t out = 2 * ((static_cast<std::size_t>(k) * cy + J) * cx + I);
-        const double value = n ? std::clamp((sum / n - v.tex_min) / span, 0.0, 1.0) : 0.0;
-        rg[out] = static_cast<std::uint16_t>(std::lround(value * 65535.0));
-        rg[out + 1] = n ? 65535 : 0;
+        const auto texel = block_texel(v, nx, ny, k, I * fx, I * fx + fx, J * fy, J * fy + fy);
+        std::copy(texel.begin(), texel.end(), rg.begin() + 2 * ((static_cast<std::ptrdiff_t>(k) * cy + J) * cx + I));
       }
   return rg;
 }
