@@ -218,6 +218,7 @@ void Renderer::reload_volume() {
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
   resident_.clear();  // update_bricks uploads the new step's bricks
+  std::fill(slot_brick_.begin(), slot_brick_.end(), std::nullopt);
   bricks_.clear();
   bricks_key_.clear();
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
@@ -250,6 +251,7 @@ void Renderer::update_bricks(int width, int height) {
     pool_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, pool_size_[0], pool_size_[1], nz, GL_LINEAR);
     check_allocation(brick_bytes * pool_columns_ * rows, "the brick pool");
     slot_used_.assign(static_cast<std::size_t>(pool_columns_) * rows, -1);
+    slot_brick_.assign(slot_used_.size(), std::nullopt);
     pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
   }
   const auto started = std::chrono::steady_clock::now();
@@ -283,8 +285,9 @@ void Renderer::update_bricks(int width, int height) {
   for (const BrickKey& b : want) {
     if (resident_.count(b)) continue;
     const int slot = order[next++];  // never one of this frame's: want fits the pool
-    std::erase_if(resident_, [slot](const auto& kv) { return kv.second == slot; });
+    if (slot_brick_[slot]) resident_.erase(*slot_brick_[slot]);
     resident_[b] = slot;
+    slot_brick_[slot] = b;
     slot_used_[slot] = frame_count_;
     glTextureSubImage3D(pool_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
                         GL_UNSIGNED_SHORT, brick_texels(variable(), nx, ny, b).data());

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,7 @@ class Renderer {
   std::vector<BrickKey> bricks_;            // what the page table maps now
   std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot
+  std::vector<std::optional<BrickKey>> slot_brick_;  // pool slot -> the brick it holds
   std::vector<long> slot_used_;            // per slot: the frame that last drew it (least recently used goes first)
   long frame_count_ = 0;
   std::array<int, 3> pool_size_{0, 0, 0};
