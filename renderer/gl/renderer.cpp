@@ -226,34 +226,61 @@ void Renderer::reload_volume() {
   check_gl("uploading a time step");
 }
 
+// The pool's shape, once: its capacity (the slots --brick-memory allows, or every brick finer
+// than grid_'s if fewer, within the GL's largest 3D texture; rounded up to whole rows of slots)
+// and its columns (about the square root of that, so that it grows by rows of a few MiB), and
+// the page table. The pool itself is allocated by grow_pool as views need slots.
+void Renderer::plan_pool() {
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  constexpr int side = kBrick + 2;
+  long all = 0;
+  for (int l = 0; (1 << l) < grid_.lod(); ++l) all += static_cast<long>(level_bricks(nx, l)) * level_bricks(ny, l);
+  GLint max = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);  // the pool's own limit; --max-texture caps the whole volume's texture
+  const int per_side = std::max(1, (max > 0 ? max : 1 << 14) / side);
+  const long budget = std::max(1L, static_cast<long>(options_.brick_memory_mib * 1048576.0 / (4.0 * side * side * nz)));
+  const long slots = std::min({all, budget, static_cast<long>(per_side) * per_side});
+  pool_columns_ = static_cast<int>(std::min<long>(per_side, std::lround(std::ceil(std::sqrt(static_cast<double>(slots))))));
+  pool_rows_max_ = static_cast<int>((slots + pool_columns_ - 1) / pool_columns_);
+  pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
+}
+
+// A pool of at least `slots` slots (at most the planned capacity): whole rows, at least half as
+// many again as it had, so a view that needs a few more slots does not reallocate every frame.
+// What the old pool held is copied into the new one, so resident bricks keep their slots.
+void Renderer::grow_pool(std::size_t slots) {
+  const int rows_now = pool_size_[1] / (kBrick + 2);
+  if (slots <= slot_used_.size()) return;
+  const int need = static_cast<int>((slots + pool_columns_ - 1) / pool_columns_);
+  const int rows = std::min(pool_rows_max_, std::max(need, rows_now + rows_now / 2));
+  const int nz = static_cast<int>(scene_.depths_m.size());
+  const std::array<int, 3> size{pool_columns_ * (kBrick + 2), rows * (kBrick + 2), nz};
+  const GLuint tex = new_texture(GL_TEXTURE_3D, GL_RG16, size[0], size[1], nz, GL_LINEAR);
+  check_allocation(4.0 * size[0] * size[1] * nz, "the brick pool");
+  if (pool_tex_) {
+    glCopyImageSubData(pool_tex_, GL_TEXTURE_3D, 0, 0, 0, 0, tex, GL_TEXTURE_3D, 0, 0, 0, 0, pool_size_[0], pool_size_[1], nz);
+    glDeleteTextures(1, &pool_tex_);
+    texture_bytes_.erase(pool_tex_);
+  }
+  pool_tex_ = tex;
+  pool_size_ = size;
+  slot_used_.resize(static_cast<std::size_t>(pool_columns_) * rows, -1);
+  slot_brick_.resize(slot_used_.size(), std::nullopt);
+  check_gl("growing the brick pool");
+}
+
 // Bricks (--bricks on): where the volume is drawn as blocks (grid_.lod() > 1), the bricks the
-// view needs (wanted_bricks) finer than grid_'s, in a pool the size of --brick-memory (or of
-// every brick there is, if fewer), streamed in as the view asks for them: bricks still in the
-// pool from earlier frames are not uploaded again, and the least recently drawn give their
-// slots to new ones. The page table maps only the bricks this view asks for, so a frame's image
-// does not depend on the frames before it. Not while tweening (the next step has no bricks).
+// view needs (wanted_bricks) finer than grid_'s, in a pool that grows to what the views ask for
+// up to --brick-memory (plan_pool, grow_pool), streamed in as the view asks for them: bricks
+// still in the pool from earlier frames are not uploaded again, and the least recently drawn
+// give their slots to new ones. The page table maps only the bricks this view asks for, so a
+// frame's image does not depend on the frames before it. Not while tweening (the next step has
+// no bricks).
 void Renderer::update_bricks(int width, int height) {
   const bool on = options_.bricks && grid_.lod() > 1 && options_.tween == 0;
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   constexpr int side = kBrick + 2;
-  const double brick_bytes = 4.0 * side * side * nz;
-  if (on && !pool_tex_) {
-    long all = 0;
-    for (int l = 0; (1 << l) < grid_.lod(); ++l) all += static_cast<long>(level_bricks(nx, l)) * level_bricks(ny, l);
-    GLint max = 0;
-    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);  // the pool's own limit; --max-texture caps the whole volume's texture
-    const int per_side = std::max(1, (max > 0 ? max : 1 << 14) / side);
-    const long budget = std::max(1L, static_cast<long>(options_.brick_memory_mib * 1048576.0 / brick_bytes));
-    const long slots = std::min({all, budget, static_cast<long>(per_side) * per_side});
-    pool_columns_ = static_cast<int>(std::min<long>(slots, per_side));
-    const int rows = static_cast<int>((slots + pool_columns_ - 1) / pool_columns_);
-    pool_size_ = {pool_columns_ * side, rows * side, nz};
-    pool_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, pool_size_[0], pool_size_[1], nz, GL_LINEAR);
-    check_allocation(brick_bytes * pool_columns_ * rows, "the brick pool");
-    slot_used_.assign(static_cast<std::size_t>(pool_columns_) * rows, -1);
-    slot_brick_.assign(slot_used_.size(), std::nullopt);
-    pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
-  }
+  if (on && !pages_tex_) plan_pool();
   const auto started = std::chrono::steady_clock::now();
   ++frame_count_;
   // The same view asks for the same bricks: choose them again only when it changes.
@@ -266,14 +293,16 @@ void Renderer::update_bricks(int width, int height) {
     return;
   }
   bricks_key_ = key;
+  const std::size_t capacity = static_cast<std::size_t>(pool_columns_) * pool_rows_max_;
   const std::vector<BrickKey> want =
-      on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), slot_used_.size(), far_side) : std::vector<BrickKey>{};
+      on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), capacity, far_side) : std::vector<BrickKey>{};
   if (want == bricks_) {
     for (const BrickKey& b : want) slot_used_[resident_.at(b)] = frame_count_;
     return;
   }
   bricks_ = want;
   if (want.empty()) return;
+  grow_pool(want.size());
   // Resident bricks keep their slots; new ones take free slots, then the least recently drawn.
   for (const BrickKey& b : want)
     if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
@@ -448,12 +477,16 @@ void Renderer::update_occupancy() {
 GLuint Renderer::new_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {
   const GLuint t = make_texture(target, internal, w, h, d, filter);
   texture_bytes_[t] = static_cast<double>(w) * h * d * texel_bytes(internal);
+  double held = 0;
+  for (const auto& [name, bytes] : texture_bytes_) held += bytes;
+  peak_texture_bytes_ = std::max(peak_texture_bytes_, held);
   return t;
 }
 
 Renderer::GpuBytes Renderer::gpu_bytes() const {
   GpuBytes g;
   for (const auto& [name, bytes] : texture_bytes_) g.textures += bytes;
+  g.textures = std::max(g.textures, peak_texture_bytes_);  // the brick pool's growth held two pools at once
   g.buffers = globe_.bytes + terrain_.bytes + proxy_.bytes + 4.0 * width_ * height_;  // + the DEPTH_COMPONENT32F renderbuffer
   return g;
 }

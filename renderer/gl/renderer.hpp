@@ -79,8 +79,7 @@ class Renderer {
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
   // (bytes as allocated: texels x texel size, vertices and indices; not the driver's overhead).
-  // Nothing is freed between frames unless the image size changes, so after a render this is
-  // its peak.
+  // textures: the most ever held at once (the brick pool grows by copying into a larger one).
   struct GpuBytes { double textures = 0, buffers = 0; };
   GpuBytes gpu_bytes() const;
   const Variable& variable() const { return scene_.variables[var_]; }
@@ -126,9 +125,11 @@ class Renderer {
   VolumeGrid grid_;          // what volume_tex_ holds
   int max_side_ = 1 << 30;  // the largest 3D texture side the volume may take
   // Bricks (update_bricks): the pool (RG16, pool_size_ texels: slots of kBrick + 2 a side, every
-  // layer, pool_columns_ to a row) and the page table (RG16UI, one texel per level-0 brick: slot
+  // layer, pool_columns_ to a row, up to pool_rows_max_ rows as views need them) and the page table (RG16UI, one texel per level-0 brick: slot
   // + 1 of the finest brick drawn over it, 0 for none, and its level).
   void update_bricks(int width, int height);
+  void plan_pool();
+  void grow_pool(std::size_t slots);
   std::vector<BrickKey> bricks_;            // what the page table maps now
   std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot
@@ -136,7 +137,7 @@ class Renderer {
   std::vector<long> slot_used_;            // per slot: the frame that last drew it (least recently used goes first)
   long frame_count_ = 0;
   std::array<int, 3> pool_size_{0, 0, 0};
-  int pool_columns_ = 0;
+  int pool_columns_ = 0, pool_rows_max_ = 0;
   unsigned pool_tex_ = 0, pages_tex_ = 0;
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
@@ -158,6 +159,7 @@ class Renderer {
   RaycastUniforms raycast_u_;
   MeshBuffers globe_, terrain_, proxy_;
   std::map<unsigned, double> texture_bytes_;  // per texture name, from new_texture
+  double peak_texture_bytes_ = 0;             // the most texture_bytes_ ever summed to
 };
 
 }  // namespace ocast::render

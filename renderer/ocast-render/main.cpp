@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
                  "on (default) or off: where the volume is drawn as blocks, draw the cells the view sees as bricks of 32 x 32 cells "
                  "at the coarsest level whose cells span at most a pixel, streamed into a pool as the view asks for them")
       ->check(CLI::IsMember({"on", "off"}));
-  app.add_option("--brick-memory", o.brick_memory_mib, "The brick pool's GPU memory in MiB (default 256); a view that needs more draws coarser")
+  app.add_option("--brick-memory", o.brick_memory_mib, "The most GPU memory in MiB the brick pool grows to (default 256); a view that needs more draws coarser")
       ->check(CLI::Range(1.0, 1048576.0));
   app.add_option("--frames", o.frames, "Headless: draw this many frames and report the median time (default 1)")->check(CLI::Range(1, 1000));
   app.add_option("--exit-after", o.exit_after, "Window: close after this many frames, saving the last to --out (scripted runs)")

@@ -9,7 +9,8 @@
 #   on both (measured: the uncapped image exactly; 18.6 dB without bricks).
 # - Round the pole every column is seen: capped at 64 texels (6 x 6 blocks) the view asks for
 #   the bricks all round it, and gives the uncapped image (measured: exactly; 24.0 dB without).
-# - Streaming: a flight east uploads only the bricks new to each frame (1 of 34 in the second).
+# - Streaming: a flight east uploads only the bricks new to each frame (1 of 34 in the second);
+#   zooming in, the pool grows (10, 20, 40 slots) and keeps what it held.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
 #   single cells (measured: 34 bricks, 84.5 dB from the uncapped image, 22.0 without bricks); a
@@ -74,6 +75,25 @@ runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploa
 assert len(runs) == 3 and runs[0][0] == runs[0][1], runs
 assert all(0 < up < n / 4 for n, up in runs[1:]), runs  # measured: 1 of 34, 1 of 31
 PY
+# Zooming in: the pool grows to what each frame needs (10, 20, then 40 slots), copying what it
+# held, and the frames that reuse copied bricks are the stills of their cameras byte for byte.
+cat > zoom.json <<'JSON'
+{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": [
+  {"t": 0, "camera": {"lon": 150, "lat": 0, "range_km": 40000, "heading": 0, "pitch": 0}},
+  {"t": 0.5, "camera": {"lon": 150, "lat": 0, "range_km": 26000, "heading": 0, "pitch": 0}},
+  {"t": 1, "camera": {"lon": 150, "lat": 0, "range_km": 12000, "heading": 0, "pitch": 0}}]}
+JSON
+mkdir -p zoom
+ocast-render globe.json "${small[@]}" --camera-path zoom.json --fps 2 --out zoom/f_%d.png 2> zoom.err
+ocast-render globe.json "${small[@]}" --camera 150,0,26000,0,0 --out zoom_still.png 2>/dev/null
+cmp -s zoom/f_1.png zoom_still.png || fail "frame 1 of the zoom (the pool grown, bricks copied) differs from its still image"
+cmp -s zoom/f_2.png fly_still.png || fail "frame 2 of the zoom differs from its still image"
+python3 - zoom.err <<'PY' || fail "the pool's growth: $(grep bricks zoom.err)"
+import re, sys
+runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploaded, pool of (\d+)", open(sys.argv[1]).read())]
+assert len(runs) == 3 and [p for _, _, p in runs] == sorted(set(p for _, _, p in runs)), runs  # it grew each frame
+assert all(n <= p for n, _, p in runs) and all(up < n for n, up, _ in runs[1:]), runs  # and kept bricks it had
+PY
 for f in grazing tight grazing_off; do ocast-compare $f.png grazing_full.png --json-out ${f}_cmp.json > /dev/null; done
 ocast-test-validate far.json grazing.json tight.json
 python3 - <<'PY'
@@ -92,6 +112,8 @@ assert [l["block"] for l in far["levels"]] == [2], far
 assert graze["levels"] == [{"block": 1, "bricks": graze["count"]}] and graze["count"] > 16, graze
 slots = (tight["pool"][0] // 34) * (tight["pool"][1] // 34)  # 1 MiB of 34 x 34 x 14 x 4 bytes: 16
 assert slots == 16 and tight["count"] <= slots and tight["levels"][-1]["block"] > 1, tight
+gs = (graze["pool"][0] // 34) * (graze["pool"][1] // 34)  # a pool of the slots it needs, in whole rows, not of 256 MiB
+assert graze["count"] <= gs < 2 * graze["count"] and graze["pool_bytes"] < 4 * 2**20, graze
 g, t, o = (json.load(open(f + "_cmp.json"))["psnr"] for f in ("grazing", "tight", "grazing_off"))
 assert g >= 60 and g > t > o, (g, t, o)
 print(f"bricks across the seam: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB; "
