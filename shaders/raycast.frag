@@ -210,6 +210,7 @@ void main() {
     float h = hEntry - (2.0 * s * bf + s * s) / (r + rEntry);
     float depth = h > 0.0 ? h / u_exaggeration : h;
     vec2 ll = lon_lat(positionEarth, u_west);
+    uvec2 page = brick_page(ll);
     ++samples;
 
     float interval;
@@ -223,7 +224,7 @@ void main() {
 #if SAMPLING == SAMPLING_ADAPTIVE
     // Clamp by the horizontal cell extent along the ray's horizontal component.
     float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
-    float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y) * block_side(ll);
+    float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y) * block_side(page);
     ds = min(ds, cell / (u_sf * max(sinA, 1e-6)));
 #if REFINE
     ds /= float(1 << level);
@@ -241,7 +242,7 @@ void main() {
     float segment = min(ds, sEnd - s);
 
     float value, bottom;
-    if (!hidden && field_sample(ll, depth, k, value, bottom)) {
+    if (!hidden && field_sample(ll, depth, k, page, value, bottom)) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);
       bool whole = water < segment || s + segment >= sEnd;  // this step ends the water

@@ -50,15 +50,19 @@ uniform float u_gridBlock;        // the volume texture's block side in scene ce
 // p: scene cell coordinates of (lon, lat) from the first cell's corner, clamped to the cells.
 vec2 scene_cell(vec2 ll) { return clamp((ll - u_sceneAxes.xz) / u_sceneAxes.yw, vec2(0.0), vec2(u_sceneSize) - 1.0) + 0.5; }
 
-// The side, in scene cells, of the cells that draw at (lon, lat): the brick's blocks where one
-// is drawn, else the volume texture's (the adaptive step follows it).
-float block_side(vec2 ll) {
+// The page table's texel over (lon, lat): slot + 1 (0: no brick) and level; (0, 0) without
+// BRICKS. The ray caster fetches it once per sample for both block_side and field_sample.
+uvec2 brick_page(vec2 ll) {
 #if BRICKS
-  uvec2 page = texelFetch(u_pages, ivec2(scene_cell(ll)) / kBrick, 0).rg;
-  if (page.r > 0u) return float(1 << int(page.g));
+  return texelFetch(u_pages, ivec2(scene_cell(ll)) / kBrick, 0).rg;
+#else
+  return uvec2(0u);
 #endif
-  return u_gridBlock;
 }
+
+// The side, in scene cells, of the cells that draw where `page` (brick_page) is: the brick's
+// blocks where one is drawn, else the volume texture's (the adaptive step follows it).
+float block_side(uvec2 page) { return page.r > 0u ? float(1 << int(page.g)) : u_gridBlock; }
 
 // Seabed depth (m, positive down) under (lon, lat).
 float seabed_depth(vec2 ll) {
@@ -113,10 +117,10 @@ bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w
 }
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
-// (layer_index's, which the caller also needs for its step); false where the sample must not
-// contribute. bottom: the depth (m) where the water under the sample ends, the seabed or the last
+// (layer_index's, which the caller also needs for its step) and page brick_page(ll); false where
+// the sample must not contribute. bottom: the depth (m) where the water under the sample ends, the seabed or the last
 // layer.
-bool field_sample(vec2 ll, float depth, int k, out float value, out float bottom) {
+bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out float bottom) {
   value = 0.0;
   bottom = u_depths[u_gridSize.z - 1];
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
@@ -144,10 +148,9 @@ bool field_sample(vec2 ll, float depth, int k, out float value, out float bottom
 #else
 #if BRICKS
   {  // a level-l cell spans 2^l scene cells
-    vec2 p = scene_cell(ll);
-    ivec2 tile = ivec2(p) / kBrick;
-    uvec2 page = texelFetch(u_pages, tile, 0).rg;
     if (page.r > 0u) {
+      vec2 p = scene_cell(ll);
+      ivec2 tile = ivec2(p) / kBrick;
       int slot = int(page.r) - 1, level = int(page.g);
       vec2 at = vec2(ivec2(slot % u_poolColumns, slot / u_poolColumns) * (kBrick + 2) - (tile >> level) * kBrick) + p / float(1 << level) + 0.5;
       return step_value(u_pool, vec3(u_poolSize), u_volumeScale.xy, at, k, w, value);
