@@ -8,6 +8,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "geo.hpp"
@@ -25,6 +26,14 @@ struct BrickKey {
 // The cells of level `level` along an axis of n scene cells, and the bricks over them.
 inline int level_cells(int n, int level) { return (n + (1 << level) - 1) >> level; }
 inline int level_bricks(int n, int level) { return (level_cells(n, level) + kBrick - 1) / kBrick; }
+
+// How many of `bricks` there are of each block side (2^level), finest first: what stderr and
+// the stats JSON report.
+inline std::map<int, int> bricks_per_block(const std::vector<BrickKey>& bricks) {
+  std::map<int, int> n;
+  for (const BrickKey& b : bricks) ++n[1 << b.level];
+  return n;
+}
 
 // The bricks the view needs, sorted: rays through every 4th pixel and every pixel of the image's
 // border, sampled at 16 points (and one every 4 cells on a long path, up to 256) across the

@@ -71,10 +71,8 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
                           {"bytes", r.volume_bytes()}}},
   });
   if (!r.bricks().empty()) {
-    std::map<int, int> per_block;
-    for (const BrickKey& b : r.bricks()) ++per_block[1 << b.level];
     json levels = json::array();
-    for (const auto& [block, n] : per_block) levels.push_back({{"block", block}, {"bricks", n}});
+    for (const auto& [block, n] : bricks_per_block(r.bricks())) levels.push_back({{"block", block}, {"bricks", n}});
     const auto pool = r.brick_pool_size();
     j["volume_texture"]["bricks"] = {{"side", kBrick}, {"count", r.bricks().size()}, {"levels", levels},
                                      {"pool", {pool[0], pool[1], pool[2]}}, {"pool_bytes", 4.0 * pool[0] * pool[1] * pool[2]}};

@@ -327,9 +327,7 @@ void Renderer::update_bricks(int width, int height) {
   std::vector<std::uint16_t> pages(2 * static_cast<std::size_t>(px) * py, 0);
   std::vector<BrickKey> coarse_first = want;
   std::stable_sort(coarse_first.begin(), coarse_first.end(), [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
-  std::map<int, int> per_level;
   for (const BrickKey& b : coarse_first) {
-    ++per_level[b.level];
     for (int ty = b.by << b.level; ty < std::min(py, (b.by + 1) << b.level); ++ty)
       for (int tx = b.bx << b.level; tx < std::min(px, (b.bx + 1) << b.level); ++tx) {
         pages[2 * (static_cast<std::size_t>(ty) * px + tx)] = static_cast<std::uint16_t>(resident_.at(b) + 1);
@@ -339,8 +337,8 @@ void Renderer::update_bricks(int width, int height) {
   glTextureSubImage2D(pages_tex_, 0, 0, 0, px, py, GL_RG_INTEGER, GL_UNSIGNED_SHORT, pages.data());
   check_gl("uploading bricks");
   std::string levels;
-  for (const auto& [level, n] : per_level)
-    levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(1 << level) + " x " + std::to_string(1 << level);
+  for (const auto& [block, n] : bricks_per_block(want))
+    levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(block) + " x " + std::to_string(block);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu; %.0f ms)\n", want.size(),
                kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), ms);
