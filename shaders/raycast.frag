@@ -55,9 +55,15 @@ uniform vec3 u_background;
 // Transfer-function skipping: R8 per macrocell of u_macro x u_macro cells of one layer interval,
 // 0 where the transfer function hides every value it can produce, else the factor (at most 1)
 // its step is scaled by where the opacity changes over those values (Renderer::update_occupancy).
+// Where a brick draws (BRICKS), the same per pool slot and layer at texel (slot % u_poolColumns,
+// slot / u_poolColumns, layer) of u_brickOccupancy, over the kBrick x kBrick scene cells of the
+// page-table texel (a coarse brick's range does not bound the finer ones drawn beside it).
 #if SKIP
 layout(binding = 9) uniform sampler3D u_occupancy;
 uniform int u_macro;
+#if BRICKS
+layout(binding = 13) uniform sampler3D u_brickOccupancy;
+#endif
 #endif
 
 layout(location = 0) out vec4 out_color;
@@ -87,20 +93,35 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
 // thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
 // samples inside it. 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
 // cells and where hidden).
-float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, float hEntry, float b,
+float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, uvec2 page, float s, float hEntry, float b,
                 float rEntry, out bool hidden, out float scale) {
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
   bool inside = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)));
-  float occupancy = inside ? texelFetch(u_occupancy, mc, 0).r : 1.0;
+  // The cell's bounds in `xy`'s units (the volume texture's texels, or with a brick the scene's
+  // cells from the first one's corner) and the units' size in degrees.
+  vec2 lo = vec2(mc.xy * u_macro), hi = vec2((mc.xy + 1) * u_macro), unit = u_gridAxes.yw;
+  float occupancy = 1.0;
+  if (inside) {
+#if BRICKS
+    if (page.r > 0u) {
+      int slot = int(page.r) - 1;
+      occupancy = texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
+      xy = (ll - u_sceneAxes.xz) / u_sceneAxes.yw + 0.5;
+      lo = vec2(ivec2(scene_cell(ll)) / kBrick * kBrick);
+      hi = lo + float(kBrick);
+      unit = u_sceneAxes.yw;
+    } else
+#endif
+      occupancy = texelFetch(u_occupancy, mc, 0).r;
+  }
   hidden = occupancy == 0.0;
   scale = hidden ? 1.0 : occupancy;
   if (!hidden) return 0.0;
   float rxy2 = dot(positionEarth.xy, positionEarth.xy);
   vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
                   (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
-  vec2 rate = dll * kDegrees / u_gridAxes.yw;  // cells per render metre
-  vec2 lo = vec2(mc.xy * u_macro), hi = vec2((mc.xy + 1) * u_macro);
+  vec2 rate = dll * kDegrees / unit;  // cells per render metre
   vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
   float R = float(u_earthRadius);
   float sz = next_s_at_depth(u_depths[k], s, hEntry, b, rEntry, R);
@@ -110,10 +131,10 @@ float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, 
 
 // The step ds where the macrocells are read: over a hidden one to where the ray leaves it (never
 // less than ds), and with adaptive sampling shortened by the factor of one whose opacity changes.
-float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, float s, float hEntry, float b,
+float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, uvec2 page, float s, float hEntry, float b,
                 float rEntry, out bool hidden) {
   float scale;
-  float jump = skip_jump(positionEarth, r, dir, ll, k, s, hEntry, b, rEntry, hidden, scale);
+  float jump = skip_jump(positionEarth, r, dir, ll, k, page, s, hEntry, b, rEntry, hidden, scale);
 #if SAMPLING == SAMPLING_ADAPTIVE
   return hidden ? max(ds, jump) : max(ds * scale, u_minStep);
 #else
@@ -237,7 +258,7 @@ void main() {
     // the ray leaves it (never less than the normal step).
     bool hidden = false;
 #if SKIP
-    if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, s, hEntry, bf, rEntry, hidden);
+    if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, page, s, hEntry, bf, rEntry, hidden);
 #endif
     float segment = min(ds, sEnd - s);
 

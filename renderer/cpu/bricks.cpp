@@ -118,4 +118,22 @@ std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const
   return rg;
 }
 
+std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>& texels, int nz, bool trilinear) {
+  const std::size_t layer = static_cast<std::size_t>(kBrick + 2) * (kBrick + 2);
+  std::vector<std::array<float, 2>> per_layer(nz, {2.0f, -1.0f});
+  for (int k = 0; k < nz; ++k)
+    for (std::size_t t = 0; t < layer; ++t) {
+      const std::size_t at = 2 * (k * layer + t);
+      if (texels[at + 1] == 0 && !trilinear) continue;
+      const float value = texels[at + 1] ? texels[at] / 65535.0f : 0.0f;
+      per_layer[k] = {std::min(per_layer[k][0], value), std::max(per_layer[k][1], value)};
+    }
+  std::vector<std::array<float, 2>> out(nz);
+  for (int k = 0; k < nz; ++k) {  // a sample between k and k + 1 reads both
+    const std::array<float, 2> below = per_layer[std::min(k + 1, nz - 1)];
+    out[k] = {std::min(per_layer[k][0], below[0]), std::max(per_layer[k][1], below[1])};
+  }
+  return out;
+}
+
 }  // namespace ocast::render

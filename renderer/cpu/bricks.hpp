@@ -59,4 +59,11 @@ std::array<std::uint16_t, 2> block_texel(const Variable& v, int nx, int ny, int 
 // its block's valid cells, valid where any is; past the grid's edge the edge block again.
 std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const BrickKey& b);
 
+// Per layer k of a brick's texels (brick_texels, nz layers), the range of the normalized values a
+// sample between layers k and k + 1 can take from it: its valid texels' min and max over both
+// layers, and 0 too where `trilinear` reads a missing texel as the minimum; min > max with
+// nothing valid. Transfer-function skipping reads it per pool slot (Renderer::update_occupancy),
+// finer than the whole volume's macrocells.
+std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>& texels, int nz, bool trilinear);
+
 }  // namespace ocast::render

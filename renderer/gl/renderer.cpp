@@ -106,6 +106,7 @@ void push_vertex(std::vector<float>& v, const dvec3& p, const dvec3& n, double v
 
 Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(scene), options_(options) {
   var_ = find_variable(scene_, options_.var);
+  ranges_trilinear_ = options_.interp == Interp::trilinear;
   if (options_.proxy == ProxyKind::minimal && !scene_.proxy)
     throw Error(Exit::usage, "--proxy minimal: " + scene_.file.string() +
                                  " has no proxy mesh (add one with ocast-proxy, or use --proxy shell)");
@@ -122,7 +123,7 @@ Renderer::~Renderer() {
   for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_})
     if (p) glDeleteProgram(p);
   for (const auto& [key, program] : raycast_programs_) glDeleteProgram(program.first);
-  GLuint tex[] = {pool_tex_, pages_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {pool_tex_, pages_tex_, brick_occupancy_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -219,6 +220,7 @@ void Renderer::reload_volume() {
   volume_scale_ = volume_scale(scene_.variables[var_]);
   resident_.clear();  // update_bricks uploads the new step's bricks
   std::fill(slot_brick_.begin(), slot_brick_.end(), std::nullopt);
+  for (auto& r : slot_ranges_) r.clear();
   bricks_.clear();
   bricks_key_.clear();
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
@@ -245,6 +247,28 @@ void Renderer::plan_pool() {
   pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
 }
 
+// Transfer-function skipping in bricks: per pool slot and layer, the occupancy byte of its brick's
+// values (slot_ranges_), at texel (slot % pool_columns_, slot / pool_columns_, layer) of an R8
+// texture as large as the pool can grow (a byte per slot and layer). Only the slots whose ranges
+// or transfer function changed since the last frame that skipped are written.
+void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all) {
+  const int nz = static_cast<int>(scene_.depths_m.size());
+  if (!brick_occupancy_tex_) {
+    brick_occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_R8, pool_columns_, pool_rows_max_, nz, GL_NEAREST);
+    all = true;
+  }
+  std::vector<std::uint8_t> column(nz);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (std::size_t slot = 0; slot < slot_ranges_.size(); ++slot) {
+    if (slot_ranges_[slot].empty() || (!all && !slot_stale_[slot])) continue;
+    for (int k = 0; k < nz; ++k) column[k] = occupancy(slot_ranges_[slot][k]);
+    glTextureSubImage3D(brick_occupancy_tex_, 0, static_cast<int>(slot) % pool_columns_, static_cast<int>(slot) / pool_columns_, 0, 1, 1,
+                        nz, GL_RED, GL_UNSIGNED_BYTE, column.data());
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  slot_stale_.assign(slot_ranges_.size(), 0);
+}
+
 // A pool of at least `slots` slots (at most the planned capacity): whole rows, at least half as
 // many again as it had, so a view that needs a few more slots does not reallocate every frame.
 // What the old pool held is copied into the new one, so resident bricks keep their slots.
@@ -266,6 +290,8 @@ void Renderer::grow_pool(std::size_t slots) {
   pool_size_ = size;
   slot_used_.resize(static_cast<std::size_t>(pool_columns_) * rows, -1);
   slot_brick_.resize(slot_used_.size(), std::nullopt);
+  slot_ranges_.resize(slot_used_.size());
+  slot_stale_.resize(slot_used_.size(), 1);
   check_gl("growing the brick pool");
 }
 
@@ -318,8 +344,11 @@ void Renderer::update_bricks(int width, int height) {
     resident_[b] = slot;
     slot_brick_[slot] = b;
     slot_used_[slot] = frame_count_;
+    const std::vector<std::uint16_t> texels = brick_texels(variable(), nx, ny, b);
     glTextureSubImage3D(pool_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
-                        GL_UNSIGNED_SHORT, brick_texels(variable(), nx, ny, b).data());
+                        GL_UNSIGNED_SHORT, texels.data());
+    slot_ranges_[slot] = brick_ranges(texels, nz, ranges_trilinear_);  // SKIP's (update_occupancy)
+    slot_stale_[slot] = 1;
     ++uploaded;
   }
   // The page table: per level-0 brick, the finest brick drawn over it (coarse ones written first).
@@ -443,29 +472,39 @@ void Renderer::update_occupancy() {
   const Variable& var = variable();
   const ColourRange range = colour_range(var, options_);
   const std::vector<Interval> tf = opacity();
-  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1], options_.tf_refine};
+  const bool trilinear = options_.interp == Interp::trilinear;
+  std::vector<double> key{range.min, range.max, volume_scale_[0], volume_scale_[1], options_.tf_refine, double(trilinear)};
   for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
-  if (key == occupancy_key_) return;
-  occupancy_key_ = key;
-  const int mx = (grid_.lon.size() + kMacro - 1) / kMacro, my = (grid_.lat.size() + kMacro - 1) / kMacro;
-  const int nz = static_cast<int>(scene_.depths_m.size());
-  if (macro_ranges_.empty())  // once per volume, and only for the SKIP program
-    macro_ranges_ = macrocell_ranges(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size(), options_.interp == Interp::trilinear);
-  std::vector<std::uint8_t> occ(macro_ranges_.size());
+  const bool changed = key != occupancy_key_;
+  if (trilinear != ranges_trilinear_) {  // the interpolation changed (the window's I key): the ranges too
+    ranges_trilinear_ = trilinear;
+    macro_ranges_.clear();
+    const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+    for (std::size_t slot = 0; slot < slot_ranges_.size(); ++slot)
+      if (!slot_ranges_[slot].empty()) slot_ranges_[slot] = brick_ranges(brick_texels(var, nx, ny, *slot_brick_[slot]), nz, trilinear);
+  }
   const double largest = opacity_bounds(tf, 0.0, 1.0)[1];
-  for (std::size_t m = 0; m < occ.size(); ++m) {
-    const auto [lo, hi] = macro_ranges_[m];
-    if (lo > hi) continue;  // no water
+  auto occupancy = [&](std::array<float, 2> r) -> std::uint8_t {
+    if (r[0] > r[1]) return 0;  // no water
     auto to_v = [&](double n) {
       return std::clamp((volume_scale_[0] + n * volume_scale_[1] - range.min) / (range.max - range.min), 0.0, 1.0);
     };
     // Widened by half a transfer-table step: a V the table rounds into a visible texel counts.
     const double half = 0.5 / (kTransferSize - 1);
-    const auto [least, most] = opacity_bounds(tf, to_v(lo) - half, to_v(hi) + half);
-    if (most <= 0) continue;  // hidden
+    const auto [least, most] = opacity_bounds(tf, to_v(r[0]) - half, to_v(r[1]) + half);
+    if (most <= 0) return 0;  // hidden
     const double scale = 1.0 / (1.0 + (options_.tf_refine - 1) * (most - least) / largest);
-    occ[m] = static_cast<std::uint8_t>(std::clamp<long>(std::lround(255.0 * scale), 1, 255));
-  }
+    return static_cast<std::uint8_t>(std::clamp<long>(std::lround(255.0 * scale), 1, 255));
+  };
+  if (!slot_ranges_.empty()) update_brick_occupancy(occupancy, changed);
+  if (!changed) return;
+  occupancy_key_ = key;
+  const int mx = (grid_.lon.size() + kMacro - 1) / kMacro, my = (grid_.lat.size() + kMacro - 1) / kMacro;
+  const int nz = static_cast<int>(scene_.depths_m.size());
+  if (macro_ranges_.empty())  // once per volume, and only for the SKIP program
+    macro_ranges_ = macrocell_ranges(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size(), trilinear);
+  std::vector<std::uint8_t> occ(macro_ranges_.size());
+  for (std::size_t m = 0; m < occ.size(); ++m) occ[m] = occupancy(macro_ranges_[m]);
   if (!occupancy_tex_) occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_R8, mx, my, nz, GL_NEAREST);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of mx bytes
   glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RED, GL_UNSIGNED_BYTE, occ.data());
@@ -803,6 +842,7 @@ void Renderer::draw_volume(int width, int height) {
   if (skips()) {
     update_occupancy();
     glBindTextureUnit(9, occupancy_tex_);
+    if (brick_occupancy_tex_) glBindTextureUnit(13, brick_occupancy_tex_);
   }
   set_volume_uniforms(width, height);
   glUseProgram(raycast_prog_);

@@ -6,6 +6,7 @@
 #pragma once
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -125,11 +126,13 @@ class Renderer {
   VolumeGrid grid_;          // what volume_tex_ holds
   int max_side_ = 1 << 30;  // the largest 3D texture side the volume may take
   // Bricks (update_bricks): the pool (RG16, pool_size_ texels: slots of kBrick + 2 a side, every
-  // layer, pool_columns_ to a row, up to pool_rows_max_ rows as views need them) and the page table (RG16UI, one texel per level-0 brick: slot
-  // + 1 of the finest brick drawn over it, 0 for none, and its level).
+  // layer, pool_columns_ to a row, up to pool_rows_max_ rows as views need them) and the page
+  // table (RG16UI, one texel per level-0 brick: slot + 1 of the finest brick drawn over it, 0 for
+  // none, and its level).
   void update_bricks(int width, int height);
   void plan_pool();
   void grow_pool(std::size_t slots);
+  void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
   std::vector<BrickKey> bricks_;            // what the page table maps now
   std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot
@@ -139,6 +142,10 @@ class Renderer {
   std::array<int, 3> pool_size_{0, 0, 0};
   int pool_columns_ = 0, pool_rows_max_ = 0;
   unsigned pool_tex_ = 0, pages_tex_ = 0;
+  std::vector<std::vector<std::array<float, 2>>> slot_ranges_;  // per slot: its brick's brick_ranges (SKIP)
+  std::vector<char> slot_stale_;                                 // per slot: 1 where brick_occupancy_tex_ lags slot_ranges_
+  unsigned brick_occupancy_tex_ = 0;                             // R8 per slot and layer, as occupancy_tex_
+  bool ranges_trilinear_ = false;  // the interpolation macro_ranges_ and slot_ranges_ are for (set in the constructor)
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell

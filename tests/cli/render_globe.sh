@@ -11,6 +11,7 @@
 #   the bricks all round it, and gives the uncapped image (measured: exactly; 24.0 dB without).
 # - Streaming: a flight east uploads only the bricks new to each frame (1 of 34 in the second);
 #   zooming in, the pool grows (10, 20, 40 slots) and keeps what it held.
+# - Transfer-function skipping per brick: the warm pool takes fewer samples, the same picture.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
 #   single cells (measured: 34 bricks, 84.5 dB from the uncapped image, 22.0 without bricks); a
@@ -94,6 +95,27 @@ runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploa
 assert len(runs) == 3 and [p for _, _, p in runs] == sorted(set(p for _, _, p in runs)), runs  # it grew each frame
 assert all(n <= p for n, _, p in runs) and all(up < n for n, up, _ in runs[1:]), runs  # and kept bricks it had
 PY
+# Transfer-function skipping in bricks: per pool slot and layer (32 x 32 cells), not the whole
+# volume's macrocells (8 x 8 of its 12 x 12 blocks), so the warm pool's hidden water is stepped
+# over; the same pictures as a transfer function without zeros (no skipping; measured: at most 1
+# of 255 apart, RMSE 0.005). Measured: 31.3 and
+# 13.2 samples per ray against 43.6 and 20.3 without skipping (the macrocells alone took 50.2 and
+# 22.6: their ranges straddle the band's edge nearly everywhere, which shortens the step).
+for cam in 150,0,12000,0,0 140,20,3000,0,60; do
+  ocast-render globe.json "${small[@]}" --camera $cam --opacity 0.85-1:1 --stats-json skip_$cam.json --out skip_$cam.png 2>/dev/null
+  ocast-render globe.json "${small[@]}" --camera $cam --opacity 0-0.85:0.000000001,0.85-1:1 --stats-json noskip_$cam.json \
+    --out noskip_$cam.png 2>/dev/null
+  d=$(ocast-test-imgdiff skip_$cam.png noskip_$cam.png 1)
+  [ "$(echo "$d" | json_get /dev/stdin 'int(d["max"] <= 2 and d["rmse"] < 0.1)')" = 1 ] || fail "skipping in bricks changes the picture at $cam: $d"
+  python3 - skip_$cam.json noskip_$cam.json <<'PY' || fail "skipping in bricks at $cam"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert "bricks" in a["volume_texture"], a["volume_texture"]
+sa, sb = a["samples_per_ray"]["mean"], b["samples_per_ray"]["mean"]
+print(f"{sys.argv[1]}: {sa:.1f} samples per ray skipping in bricks, {sb:.1f} without skipping")
+assert sa < 0.8 * sb, (sa, sb)
+PY
+done
 for f in grazing tight grazing_off; do ocast-compare $f.png grazing_full.png --json-out ${f}_cmp.json > /dev/null; done
 ocast-test-validate far.json grazing.json tight.json
 python3 - <<'PY'

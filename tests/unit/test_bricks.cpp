@@ -147,3 +147,30 @@ TEST(Bricks, APoolTooSmallGetsCoarserBricksNotFewerPlaces) {
     EXPECT_TRUE(covers(few, i, j)) << b.level << " " << b.bx << " " << b.by;
   }
 }
+
+// Skipping's ranges: brick (0, 1, 0) holds cells 31..64 x 0..32 (row -1 clamped), layer 0 values
+// i + 1000 j and layer 1 those + 1e6, with gaps. A sample between layers 0 and 1 reads both, so
+// layer 0's range spans both layers; the last layer's is its own. Trilinear reads a gap as the
+// minimum, 0.
+TEST(Bricks, RangesSpanBothLayersAndTheGapsOnlyWhereTrilinearReadsThem) {
+  const Scene s = grid_scene(70, 40);
+  const Variable& v = s.variables[0];
+  const std::vector<std::uint16_t> rg = brick_texels(v, 70, 40, {0, 1, 0});
+  auto norm = [&](double value) { return (value - v.tex_min) / (v.tex_max - v.tex_min); };
+  const double q = 1.0 / 65535;  // one 16-bit step
+  // The least valid cell is (31, 0) ((31 + 0) % 7 = 3): 31; the most (64, 32) (96 % 7 = 5): 32064.
+  const auto seabed = brick_ranges(rg, 2, false);
+  ASSERT_EQ(seabed.size(), 2u);
+  EXPECT_NEAR(seabed[0][0], norm(31), q);
+  EXPECT_NEAR(seabed[0][1], norm(1e6 + 32064), q);
+  EXPECT_NEAR(seabed[1][0], norm(1e6 + 31), q);
+  EXPECT_NEAR(seabed[1][1], norm(1e6 + 32064), q);
+  const auto trilinear = brick_ranges(rg, 2, true);
+  EXPECT_EQ(trilinear[0][0], 0.0f);
+  EXPECT_EQ(trilinear[1][0], 0.0f);
+  EXPECT_NEAR(trilinear[1][1], seabed[1][1], q);
+  // No water at all: an empty range (min > max), which the occupancy reads as hidden.
+  std::vector<std::uint16_t> dry(rg.size(), 0);
+  const auto none = brick_ranges(dry, 2, false);
+  EXPECT_GT(none[0][0], none[0][1]);
+}
