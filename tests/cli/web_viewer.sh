@@ -52,9 +52,10 @@ assert fp["a_pixels"] > 20000, fp  # the volume fills a good part of the 640 x 3
 PY
 done
 
-# The page as opened by hand: globe, seabed tile and legend, on the South China Sea.
+# The page as opened by hand: globe, seabed tile and legend, on the South China Sea (at 320 x 180:
+# it is checked for loading without errors, and SwiftShader took 44 s for it at 640 x 360).
 serve www/scs
-node "$W/shot.js" "${url}?tiles=tiles/" page.png 640 360 > page.json || fail "the viewer's default page: $(cat page.json)"
+node "$W/shot.js" "${url}?tiles=tiles/" page.png 320 180 > page.json || fail "the viewer's default page: $(cat page.json)"
 json_get page.json "d['status'] == 'ok' and d['errors'] == []" | grep -q True || fail "the default page: $(cat page.json)"
 # A missing tileset is reported on the page, not hung on.
 node "$W/shot.js" "${url}?tiles=nothing/" missing.png 320 180 > missing.json && fail "a missing tileset loaded: $(cat missing.json)"
