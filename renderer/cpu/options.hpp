@@ -44,7 +44,8 @@ struct RenderOptions {
   int tween = 0;            // frames interpolated in time (on the GPU) between consecutive steps
   int max_texture = 0;      // largest 3D texture side the volume may take (0: the GL's own limit)
   bool bricks = true;       // where the volume is drawn as blocks, the view's cells as bricks at the level each needs (bricks.hpp)
-  double brick_memory_mib = 256;  // the brick pool's GPU memory
+  double brick_memory_mib = 256;  // the most GPU memory the brick pool grows to
+  int brick_uploads = 64;         // the window only: the most bricks uploaded per frame (the rest follow)
 };
 
 // The transfer function in effect: the options' intervals, else the default one.

@@ -367,7 +367,7 @@ void run_window(const RenderOptions& o) {
         }
         ++frames;
       }
-      state.dirty = false;
+      state.dirty = r.bricks_pending();  // the view's remaining bricks come in the next frames
     }
     if (o.exit_after > 0) {
       if (frames >= o.exit_after) break;
@@ -384,7 +384,8 @@ void run_window(const RenderOptions& o) {
       glfwWaitEventsTimeout(std::clamp(state.next_frame_s - glfwGetTime(), 0.001, 0.1));
       continue;
     }
-    glfwWaitEventsTimeout(0.1);
+    if (state.dirty) glfwPollEvents();
+    else glfwWaitEventsTimeout(0.1);
   }
 }
 

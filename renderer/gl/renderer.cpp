@@ -300,12 +300,12 @@ void Renderer::grow_pool(std::size_t slots) {
 // up to --brick-memory (plan_pool, grow_pool), streamed in as the view asks for them: bricks
 // still in the pool from earlier frames are not uploaded again, and the least recently drawn
 // give their slots to new ones. The page table maps only the bricks this view asks for, so a
-// frame's image does not depend on the frames before it. Not while tweening (the next step has
+// frame's image does not depend on the frames before it. In the window at most
+// --brick-uploads are uploaded per frame, finest first; until the rest follow (bricks_pending),
+// the whole volume's blocks draw where they are missing. Not while tweening (the next step has
 // no bricks).
 void Renderer::update_bricks(int width, int height) {
   const bool on = options_.bricks && grid_.lod() > 1 && options_.tween == 0;
-  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  constexpr int side = kBrick + 2;
   if (on && !pages_tex_) plan_pool();
   const auto started = std::chrono::steady_clock::now();
   ++frame_count_;
@@ -314,22 +314,43 @@ void Renderer::update_bricks(int width, int height) {
   const CameraFrame& f = frame_;
   std::vector<double> key{f.eye.x, f.eye.y, f.eye.z, f.right.x, f.right.y, f.right.z, f.up.x, f.up.y, f.up.z, f.tan_half_fov_y,
                           f.aspect, double(width), double(height), options_.exaggeration, double(far_side), double(on)};
-  if (key == bricks_key_) {
+  const bool same_view = key == bricks_key_;
+  if (!same_view) {
+    bricks_key_ = key;
+    const std::size_t capacity = static_cast<std::size_t>(pool_columns_) * pool_rows_max_;
+    bricks_want_ = on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), capacity, far_side)
+                      : std::vector<BrickKey>{};
+  }
+  const std::vector<BrickKey>& want = bricks_want_;
+  if ((same_view || want == bricks_) && !bricks_pending_) {
     for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;
+    bricks_ = want;
     return;
   }
-  bricks_key_ = key;
-  const std::size_t capacity = static_cast<std::size_t>(pool_columns_) * pool_rows_max_;
-  const std::vector<BrickKey> want =
-      on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), capacity, far_side) : std::vector<BrickKey>{};
-  if (want == bricks_) {
-    for (const BrickKey& b : want) slot_used_[resident_.at(b)] = frame_count_;
-    return;
-  }
-  bricks_ = want;
+  bricks_pending_ = false;
+  bricks_.clear();
   if (want.empty()) return;
   grow_pool(want.size());
-  // Resident bricks keep their slots; new ones take free slots, then the least recently drawn.
+  const int uploaded = upload_bricks(want, options_.window ? options_.brick_uploads : 0);
+  for (const BrickKey& b : want)
+    if (resident_.count(b)) bricks_.push_back(b);
+  bricks_pending_ = bricks_.size() < want.size();
+  write_pages();
+  std::string levels;
+  for (const auto& [block, n] : bricks_per_block(want))
+    levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(block) + " x " + std::to_string(block);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  const std::string later = bricks_pending_ ? ", " + std::to_string(want.size() - bricks_.size()) + " in the next frames" : "";
+  std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu%s; %.0f ms)\n", want.size(),
+               kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), later.c_str(), ms);
+}
+
+// Uploads the bricks of `want` not in the pool, finest first (want's order), at most `budget`
+// (0: all): resident bricks keep their slots; new ones take free slots, then the least
+// recently drawn, never one of this frame's (want fits the pool). Returns how many it uploaded.
+int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
+  const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  constexpr int side = kBrick + 2;
   for (const BrickKey& b : want)
     if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
   std::vector<int> order(slot_used_.size());
@@ -339,7 +360,8 @@ void Renderer::update_bricks(int width, int height) {
   int uploaded = 0;
   for (const BrickKey& b : want) {
     if (resident_.count(b)) continue;
-    const int slot = order[next++];  // never one of this frame's: want fits the pool
+    if (budget > 0 && uploaded >= budget) break;
+    const int slot = order[next++];
     if (slot_brick_[slot]) resident_.erase(*slot_brick_[slot]);
     resident_[b] = slot;
     slot_brick_[slot] = b;
@@ -351,10 +373,16 @@ void Renderer::update_bricks(int width, int height) {
     slot_stale_[slot] = 1;
     ++uploaded;
   }
-  // The page table: per level-0 brick, the finest brick drawn over it (coarse ones written first).
-  const int px = level_bricks(nx, 0), py = level_bricks(ny, 0);
+  check_gl("uploading bricks");
+  return uploaded;
+}
+
+// The page table: per level-0 brick, the finest of bricks_ drawn over it (coarse ones written
+// first); 0 where none is.
+void Renderer::write_pages() {
+  const int px = level_bricks(scene_.lon.size(), 0), py = level_bricks(scene_.lat.size(), 0);
   std::vector<std::uint16_t> pages(2 * static_cast<std::size_t>(px) * py, 0);
-  std::vector<BrickKey> coarse_first = want;
+  std::vector<BrickKey> coarse_first = bricks_;
   std::stable_sort(coarse_first.begin(), coarse_first.end(), [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
   for (const BrickKey& b : coarse_first) {
     for (int ty = b.by << b.level; ty < std::min(py, (b.by + 1) << b.level); ++ty)
@@ -364,13 +392,7 @@ void Renderer::update_bricks(int width, int height) {
       }
   }
   glTextureSubImage2D(pages_tex_, 0, 0, 0, px, py, GL_RG_INTEGER, GL_UNSIGNED_SHORT, pages.data());
-  check_gl("uploading bricks");
-  std::string levels;
-  for (const auto& [block, n] : bricks_per_block(want))
-    levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(block) + " x " + std::to_string(block);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu; %.0f ms)\n", want.size(),
-               kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), ms);
+  check_gl("writing the page table");
 }
 
 void Renderer::set_next_step(const Variable& next) {

@@ -76,6 +76,8 @@ class Renderer {
   const VolumeGrid& volume_grid() const { return grid_; }
   // The bricks the last frame drew (--bricks), sorted; the pool texture's texels; its bytes.
   const std::vector<BrickKey>& bricks() const { return bricks_; }
+  // In the window (--brick-uploads): the view still lacks bricks that the next frames upload.
+  bool bricks_pending() const { return bricks_pending_; }
   std::array<int, 3> brick_pool_size() const { return pool_size_; }
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
@@ -130,10 +132,14 @@ class Renderer {
   // table (RG16UI, one texel per level-0 brick: slot + 1 of the finest brick drawn over it, 0 for
   // none, and its level).
   void update_bricks(int width, int height);
+  int upload_bricks(const std::vector<BrickKey>& want, int budget);
+  void write_pages();
   void plan_pool();
   void grow_pool(std::size_t slots);
   void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
   std::vector<BrickKey> bricks_;            // what the page table maps now
+  std::vector<BrickKey> bricks_want_;       // what the view asks for (bricks_ lacks some while bricks_pending_)
+  bool bricks_pending_ = false;
   std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot
   std::vector<std::optional<BrickKey>> slot_brick_;  // pool slot -> the brick it holds

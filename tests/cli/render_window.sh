@@ -19,6 +19,28 @@ ocast-render "$S" --view window.view.json --out view_fig.png
 d=$(ocast-test-imgdiff window_fig.png view_fig.png 0)
 echo "window figure vs its saved view headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the saved view does not reproduce the window's figure"
+# Bricks in the window: at most --brick-uploads a frame, the whole volume's blocks where the rest
+# are still missing, and once they have all come, the headless image (which waits for them all).
+LEVITUS="$OCAST_LEVITUS"
+[ -r "$LEVITUS" ] || fail "missing $LEVITUS (tools/install-deps.sh installs ferret-datasets)"
+ocast-pack "$LEVITUS" --var TEMP --region -180,-90,180,90 --depth-max 1000 --out globe.png 2>/dev/null
+ocast-depthid "$LEVITUS" --var TEMP --depth-max 1000 --out depth.png 2>/dev/null
+ocast-manifest globe.png.json depth.png.json --out globe.json 2>/dev/null
+g=(globe.json --width 160 --height 90 --no-legend --proxy shell --max-texture 32 --camera 150,0,12000,0,0)
+xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --exit-after 6 --brick-uploads 8 --out win_bricks.png 2> win_bricks.err
+xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --exit-after 2 --brick-uploads 8 --out win_bricks2.png 2>/dev/null
+ocast-render "${g[@]}" --out still_bricks.png 2>/dev/null
+python3 - win_bricks.err <<'PY' || fail "the window's brick uploads: $(grep bricks win_bricks.err)"
+import re, sys
+runs = [int(m) for m in re.findall(r"; (\d+) uploaded", open(sys.argv[1]).read())]
+assert runs == [8, 8, 8, 8, 2], runs  # 34 bricks, 8 a frame
+PY
+d=$(ocast-test-imgdiff win_bricks.png still_bricks.png 0)
+echo "the window after its bricks came, against headless: $d"
+[ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window with all its bricks draws another image"
+d=$(ocast-test-imgdiff win_bricks2.png still_bricks.png 16)
+echo "its second frame (16 of 34 bricks), against headless: $d"
+[ "$(echo "$d" | json_get /dev/stdin 'd["pixels_over"]')" -gt 0 ] || fail "the second frame already had every brick"
 # No display: a clear error, not a crash.
 expect_fail 10 "no OpenGL 4.5 context: glfwInit failed" w.png -- env -u DISPLAY -u WAYLAND_DISPLAY ocast-render "$S" --window --out w.png
 
