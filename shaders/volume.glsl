@@ -118,8 +118,8 @@ bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
 // (layer_index's, which the caller also needs for its step) and page brick_page(ll); false where
-// the sample must not contribute. bottom: the depth (m) where the water under the sample ends, the seabed or the last
-// layer.
+// the sample must not contribute. bottom: the depth (m) where the water under the sample ends,
+// the seabed or the last layer.
 bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out float bottom) {
   value = 0.0;
   bottom = u_depths[u_gridSize.z - 1];

@@ -323,8 +323,7 @@ void Renderer::update_bricks(int width, int height) {
   }
   const std::vector<BrickKey>& want = bricks_want_;
   if ((same_view || want == bricks_) && !bricks_pending_) {
-    for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;
-    bricks_ = want;
+    for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;  // bricks_ == want here
     return;
   }
   bricks_pending_ = false;
@@ -544,8 +543,7 @@ GLuint Renderer::new_texture(GLenum target, GLenum internal, int w, int h, int d
 
 Renderer::GpuBytes Renderer::gpu_bytes() const {
   GpuBytes g;
-  for (const auto& [name, bytes] : texture_bytes_) g.textures += bytes;
-  g.textures = std::max(g.textures, peak_texture_bytes_);  // the brick pool's growth held two pools at once
+  g.textures = peak_texture_bytes_;  // never below what is held now; the brick pool's growth held two pools at once
   g.buffers = globe_.bytes + terrain_.bytes + proxy_.bytes + 4.0 * width_ * height_;  // + the DEPTH_COMPONENT32F renderbuffer
   return g;
 }
