@@ -9,7 +9,7 @@ target_link_libraries(ocast_unit_tests PRIVATE ocast_prep netCDF::netcdf ocast_m
 target_compile_definitions(ocast_unit_tests PRIVATE OCAST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(ocast_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(ocast_render_unit_tests unit/test_reference.cpp unit/test_figure.cpp unit/test_camera_path.cpp unit/test_preintegration.cpp unit/test_tileset.cpp
-                                       unit/test_bricks.cpp)
+                                       unit/test_bricks.cpp unit/test_scene_geometry.cpp)
 target_link_libraries(ocast_render_unit_tests PRIVATE ocast_render_cpu GTest::gtest_main)
 gtest_discover_tests(ocast_render_unit_tests DISCOVERY_TIMEOUT 60)
 

@@ -21,8 +21,10 @@ Camera default_camera(const Scene& scene) {
 Mesh shell_mesh(const Scene& s, int n) {
   Mesh m;
   const double w = s.data.west, e = s.data.east, so = s.data.south, no = s.data.north;
-  // Lift the top so that the flat triangles stay above the sphere: the sagitta of a cell diagonal.
-  const double diag = std::hypot((e - w) / n * std::cos(radians(std::min(std::fabs(so), std::fabs(no)))), (no - so) / n);
+  // Lift the top so that the flat triangles stay above the sphere: the sagitta of the widest cell's
+  // diagonal, at the latitude nearest the equator (the equator itself where the region spans it).
+  const double nearest = so <= 0 && no >= 0 ? 0.0 : std::min(std::fabs(so), std::fabs(no));
+  const double diag = std::hypot((e - w) / n * std::cos(radians(nearest)), (no - so) / n);
   m.lift_m = s.earth_radius_m * (1 - std::cos(radians(diag) / 2)) * 1.05;
   auto vertex = [&](double lon, double lat, double depth) {
     m.lon.push_back(lon);

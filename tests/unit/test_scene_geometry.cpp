@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// The double-shell proxy must enclose the water: a ray starts where the proxy's top is drawn,
+// so a flat triangle that dips below the sea surface loses the top layers under it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "scene_geometry.hpp"
+
+using namespace ocast;
+using namespace ocast::render;
+
+namespace {
+
+// The smallest distance from the Earth's centre over the shell's top triangles, sampled on a
+// barycentric grid of each, minus the radius of the sea surface (negative: it dips below).
+double top_clearance_m(double west, double south, double east, double north) {
+  Scene s;
+  s.region = s.data = {west, south, east, north};
+  s.depths_m = {0, 10, 100, 1000};
+  const Mesh m = shell_mesh(s, 64);
+  auto at = [&](std::uint32_t v) { return ecef(m.lon[v], m.lat[v], s.earth_radius_m - m.depth[v]); };
+  double lowest = std::numeric_limits<double>::max();
+  for (std::size_t t = 0; t < m.part.size(); ++t) {
+    if (m.part[t] != kTop) continue;
+    const dvec3 a = at(m.indices[3 * t]), b = at(m.indices[3 * t + 1]), c = at(m.indices[3 * t + 2]);
+    const int n = 16;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) lowest = std::min(lowest, length(a * (1.0 - double(i + j) / n) + b * (double(i) / n) + c * (double(j) / n)));
+  }
+  return lowest - s.earth_radius_m;
+}
+
+}  // namespace
+
+// Measured before the lift took the equator's cells: the whole globe's top sat 7.5 km below the
+// surface at the equator (75 m of water under the default exaggeration of 100).
+TEST(ShellMesh, TopStaysAboveTheSeaSurface) {
+  EXPECT_GE(top_clearance_m(-180, -90, 180, 90), 0.0);   // the whole globe (Levitus)
+  EXPECT_GE(top_clearance_m(100, -40, 200, 40), 0.0);    // across the equator and the antimeridian
+  EXPECT_GE(top_clearance_m(-180, 60, 180, 90), 0.0);    // round the pole
+  EXPECT_GE(top_clearance_m(105, 0, 125, 25), 0.0);      // the South China Sea, from the equator
+  EXPECT_GE(top_clearance_m(117, 32, 127, 41), 0.0);     // Yellow and Bohai Seas
+}
+
+// And the lift is no larger than the widest cell needs: the whole globe's 64 x 64 cells of
+// 5.6 x 2.8 degrees have a sagitta of 9.6 km; the top stays within 1 km of that above the sea.
+TEST(ShellMesh, LiftIsTheWidestCellsSagitta) {
+  EXPECT_LT(top_clearance_m(-180, -90, 180, 90), 1000.0);
+}
