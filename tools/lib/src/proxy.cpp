@@ -1106,6 +1106,7 @@ json run_proxy(const ProxyOptions& o) {
   double coast_margin = 0;
   if (o.coast_margin_deg) coast_margin = *o.coast_margin_deg;
   else if (dem) coast_margin = std::max(std::fabs(dem->lon.step), std::fabs(dem->lat.step)) + simplify_deg;  // simplifying moves the coast too
+  else if (pack) coast_margin = std::max(std::fabs(pack->lon.step), std::fabs(pack->lat.step)) + simplify_deg;  // no DEM: the data's cells decide
   erode_land(land, frame, coast_margin);
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
