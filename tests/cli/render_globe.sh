@@ -12,6 +12,9 @@
 # - Streaming: a flight east uploads only the bricks new to each frame (1 of 34 in the second);
 #   zooming in, the pool grows (10, 20, 40 slots) and keeps what it held.
 # - Transfer-function skipping per brick: the warm pool takes fewer samples, the same picture.
+# - The whole globe against ocast-reference, through the double shell and through the minimal
+#   proxy (Natural Earth 110m, no DEM): the shell's top above the sea at the equator, and the
+#   water the data has beyond the coast file's coast kept by a margin of one data cell.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
 #   single cells (measured: 34 bricks, the uncapped image exactly, 21.8 dB without bricks); a
@@ -64,6 +67,24 @@ for tf in default,0-1:0.02 warm,0.85-1:1; do
   d=$(ocast-compare "vsref_$name.png" "ref_$name.png" --json-out "vsref_$name.json" | head -1)
   echo "the whole globe against the reference, $name transfer function: $d"
   [ "$(json_get "vsref_$name.json" 'int(d["psnr"] >= 45)')" = 1 ] || fail "the whole globe is far from the reference ($name): $d"
+done
+# The minimal proxy on the same globe, cut at Natural Earth 110m's coast with no DEM: the coast
+# margin is one data cell plus the simplification (1.25 degrees), so the water the 1 degree data
+# has beyond the file's coast stays in (cut at the coast: 30.0 and 24.2 dB; measured since 55.4
+# and 49.8). The reference does not read the proxy: its pictures above are this scene's too.
+NE=/usr/local/share/oceancast/world-atlas/land-110m.json
+[ -r "$NE" ] || fail "missing $NE (tools/install-deps.sh installs world-atlas)"
+ocast-proxy --land "$NE" --region -180,-90,180,90 --depth-max 1000 --pack globe.png.json --out globe_proxy.ply 2>/dev/null
+ocast-manifest globe.png.json depth.png.json globe_proxy.ply.json --out globe_minimal.json 2>/dev/null
+[ "$(json_get globe_proxy.ply.json 'int(abs(d["land"]["coast_margin_deg"] - 1.25) < 1e-9)')" = 1 ] ||
+  fail "coast margin without a DEM: $(json_get globe_proxy.ply.json 'd["land"]["coast_margin_deg"]')"
+for tf in default,0-1:0.02 warm,0.85-1:1; do
+  IFS=, read -r name op <<< "$tf"
+  ocast-render globe_minimal.json --width 160 --height 90 --no-legend --camera 150,0,12000,0,0 --opacity "$op" --terrain off --globe off \
+    --out "minimal_$name.png" 2>/dev/null
+  d=$(ocast-compare "minimal_$name.png" "ref_$name.png" --json-out "minimal_$name.json" | head -1)
+  echo "the whole globe, minimal proxy, against the reference, $name transfer function: $d"
+  [ "$(json_get "minimal_$name.json" 'int(d["psnr"] >= 45)')" = 1 ] || fail "the minimal proxy's globe is far from the reference ($name): $d"
 done
 small=("${base[@]}" --max-texture 32)
 ocast-render globe.json "${small[@]}" --camera 150,0,40000,0,0 --stats-json far.json --out far.png 2>/dev/null
