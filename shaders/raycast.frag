@@ -175,6 +175,13 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
     front.x = -1.0;
     return;
   }
+  // The front's step ended its water at its seabed, yet this sample (a deeper column) has water:
+  // the front keeps all its water and this sample starts afresh, as the trapezoid weighs them
+  // (joined as one segment, the front had half its water and this sample half the front's).
+  if (front.x >= 0.0 && front.z > 0.0) {
+    composite_segment(front.x, -1.0, front.y / u_dsRef, color, alpha);
+    front.x = -1.0;
+  }
   if (front.x < 0.0) composite_segment(v, v, behind / u_dsRef, color, alpha);
   else composite_segment(front.x, v, front.y / u_dsRef, color, alpha);
   front = vec3(v, water, whole ? 1.0 : 0.0);

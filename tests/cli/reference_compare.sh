@@ -67,11 +67,20 @@ assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_by
 print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
 PY
 # Pre-integration: at sf 1 (few samples) segments coloured from the integral functions come
-# closer to the reference than point samples, with the same samples per ray (measured: +2.4 dB;
-# 0 dB would mean the table is not used, a wrong table loses).
+# closer to the reference than point samples, with the same samples per ray (measured: +0.75 dB;
+# 0 dB would mean the table is not used, a wrong table loses). And where long steps meet the
+# seabed (sf 0.5, looking down the slopes from 2,500 km), no further from it than point samples
+# (measured: -0.13 dB; -1.48 while a step that ended its water at a seabed was joined to the next
+# sample's segment, which gave the front half its water).
 for pre in off on; do
   ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 1 --preintegrate $pre --out pre_$pre.png --stats-json pre_$pre.json
   ocast-compare pre_$pre.png ref.png --json-out precmp_$pre.json > /dev/null
+done
+slope=(--camera 112,14,2500,0,45 --width 160 --height 90 --no-legend)
+ocast-reference "$S" "${slope[@]}" --out slope_ref.png
+for pre in off on; do
+  ocast-render "$S" "${slope[@]}" --terrain off --globe off --sf 0.5 --preintegrate $pre --out slope_$pre.png
+  ocast-compare slope_$pre.png slope_ref.png --json-out slopecmp_$pre.json > /dev/null
 done
 ocast-test-validate pre_on.json
 python3 - <<'PY'
@@ -79,8 +88,11 @@ import json
 off, on, c_off, c_on = (json.load(open(f)) for f in ("pre_off.json", "pre_on.json", "precmp_off.json", "precmp_on.json"))
 assert on["preintegrate"] is True and off["preintegrate"] is False
 assert on["samples_per_ray"]["mean"] == off["samples_per_ray"]["mean"], (on["samples_per_ray"], off["samples_per_ray"])
-assert c_on["psnr"] >= c_off["psnr"] + 1.5, (c_on["psnr"], c_off["psnr"])
+assert c_on["psnr"] >= c_off["psnr"] + 0.5, (c_on["psnr"], c_off["psnr"])
 print(f"sf 1: pre-integrated {c_on['psnr']:.2f} dB against point samples {c_off['psnr']:.2f} dB, {on['samples_per_ray']['mean']:.1f} samples per ray")
+s_off, s_on = (json.load(open(f"slopecmp_{p}.json"))["psnr"] for p in ("off", "on"))
+print(f"sf 0.5 down the slopes: pre-integrated {s_on:.2f} dB against point samples {s_off:.2f} dB")
+assert s_on >= s_off - 0.5, (s_on, s_off)
 PY
 # GPU memory: the renderer counts every texture it holds; the level-of-detail render differs
 # from the full one by the volume texture alone, and the total holds the 160 x 90 targets.
