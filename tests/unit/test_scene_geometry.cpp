@@ -25,16 +25,16 @@ double top_clearance_m(double west, double south, double east, double north) {
   for (std::size_t t = 0; t < m.part.size(); ++t) {
     if (m.part[t] != kTop) continue;
     const dvec3 a = at(m.indices[3 * t]), b = at(m.indices[3 * t + 1]), c = at(m.indices[3 * t + 2]);
-    const int n = 16;
-    for (int i = 0; i <= n; ++i)
-      for (int j = 0; i + j <= n; ++j) lowest = std::min(lowest, length(a * (1.0 - double(i + j) / n) + b * (double(i) / n) + c * (double(j) / n)));
+    const double n = 16;
+    for (double i = 0; i <= n; ++i)
+      for (double j = 0; i + j <= n; ++j) lowest = std::min(lowest, length(a * (1 - (i + j) / n) + b * (i / n) + c * (j / n)));
   }
   return lowest - s.earth_radius_m;
 }
 
 }  // namespace
 
-// Measured before the lift took the equator's cells: the whole globe's top sat 7.5 km below the
+// Measured before the lift took the equator's cells: the whole globe's top sat 7.6 km below the
 // surface at the equator (75 m of water under the default exaggeration of 100).
 TEST(ShellMesh, TopStaysAboveTheSeaSurface) {
   EXPECT_GE(top_clearance_m(-180, -90, 180, 90), 0.0);   // the whole globe (Levitus)
