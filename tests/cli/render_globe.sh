@@ -56,22 +56,14 @@ ocast-test-validate close_win.json pole.json
 ocast-pack "$LEVITUS" --var TEMP --region -180,-90,180,90 --depth-max 1000 --out globe.png 2>/dev/null
 ocast-manifest globe.png.json depth.png.json --out globe.json 2>/dev/null
 base=(--width 160 --height 90 --no-legend --proxy shell)
-# Against ocast-reference, the far side seen through the Earth and the limb included: the shell's
-# top must stay above the sea at the equator (it dipped 7.6 km under it, 75 m of water at x100:
-# 32.3 and 19.4 dB; measured since 59.4 and 50.1).
-for tf in default,0-1:0.02 warm,0.85-1:1; do
-  IFS=, read -r name op <<< "$tf"
-  view=(globe.json --width 160 --height 90 --no-legend --camera 150,0,12000,0,0 --opacity "$op")
-  ocast-render "${view[@]}" --proxy shell --terrain off --globe off --out "vsref_$name.png" 2>/dev/null
-  ocast-reference "${view[@]}" --out "ref_$name.png" 2>/dev/null
-  d=$(ocast-compare "vsref_$name.png" "ref_$name.png" --json-out "vsref_$name.json" | head -1)
-  echo "the whole globe against the reference, $name transfer function: $d"
-  [ "$(json_get "vsref_$name.json" 'int(d["psnr"] >= 45)')" = 1 ] || fail "the whole globe is far from the reference ($name): $d"
-done
-# The minimal proxy on the same globe, cut at Natural Earth 110m's coast with no DEM: the coast
-# margin is one data cell plus the simplification (1.25 degrees), so the water the 1 degree data
-# has beyond the file's coast stays in (cut at the coast: 30.0 and 24.2 dB; measured since 55.4
-# and 49.8). The reference does not read the proxy: its pictures above are this scene's too.
+# Against ocast-reference (PSNR >= 45 dB), the far side seen through the Earth and the limb
+# included, through two proxies:
+# - the double shell: its top must stay above the sea at the equator (it dipped 7.6 km under it,
+#   75 m of water at x100: 32.3 and 19.4 dB; measured since 59.4 and 50.1);
+# - the minimal proxy, cut at Natural Earth 110m's coast with no DEM: the coast margin is one data
+#   cell plus the simplification (1.25 degrees), so the water the 1 degree data has beyond the
+#   file's coast stays in (cut at the coast: 30.0 and 24.2 dB; measured since 55.4 and 49.8).
+# The reference does not read the proxy: one reference picture serves both.
 NE=/usr/local/share/oceancast/world-atlas/land-110m.json
 [ -r "$NE" ] || fail "missing $NE (tools/install-deps.sh installs world-atlas)"
 ocast-proxy --land "$NE" --region -180,-90,180,90 --depth-max 1000 --pack globe.png.json --out globe_proxy.ply 2>/dev/null
@@ -80,11 +72,17 @@ ocast-manifest globe.png.json depth.png.json globe_proxy.ply.json --out globe_mi
   fail "coast margin without a DEM: $(json_get globe_proxy.ply.json 'd["land"]["coast_margin_deg"]')"
 for tf in default,0-1:0.02 warm,0.85-1:1; do
   IFS=, read -r name op <<< "$tf"
-  ocast-render globe_minimal.json --width 160 --height 90 --no-legend --camera 150,0,12000,0,0 --opacity "$op" --terrain off --globe off \
-    --out "minimal_$name.png" 2>/dev/null
-  d=$(ocast-compare "minimal_$name.png" "ref_$name.png" --json-out "minimal_$name.json" | head -1)
-  echo "the whole globe, minimal proxy, against the reference, $name transfer function: $d"
-  [ "$(json_get "minimal_$name.json" 'int(d["psnr"] >= 45)')" = 1 ] || fail "the minimal proxy's globe is far from the reference ($name): $d"
+  view=(--width 160 --height 90 --no-legend --camera 150,0,12000,0,0 --opacity "$op")
+  ocast-reference globe.json "${view[@]}" --out "ref_$name.png" 2>/dev/null
+  for proxy in shell minimal; do
+    scene=globe.json
+    [ "$proxy" = minimal ] && scene=globe_minimal.json
+    ocast-render "$scene" "${view[@]}" --proxy "$proxy" --terrain off --globe off --out "vsref_${proxy}_$name.png" 2>/dev/null
+    d=$(ocast-compare "vsref_${proxy}_$name.png" "ref_$name.png" --json-out "vsref_${proxy}_$name.json" | head -1)
+    echo "the whole globe, $proxy proxy, against the reference, $name transfer function: $d"
+    [ "$(json_get "vsref_${proxy}_$name.json" 'int(d["psnr"] >= 45)')" = 1 ] ||
+      fail "the whole globe through the $proxy proxy is far from the reference ($name): $d"
+  done
 done
 small=("${base[@]}" --max-texture 32)
 ocast-render globe.json "${small[@]}" --camera 150,0,40000,0,0 --stats-json far.json --out far.png 2>/dev/null
