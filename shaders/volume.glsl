@@ -15,8 +15,8 @@
 
 // RG16 (unorm), premultiplied: r = valid x (value - min) / span, g = valid, with the step's
 // (min, span) in u_volumeScale. A linear-filtered fetch at (x, y, layer k + w) gives the
-// valid-weighted sums over the eight cells around the sample, at (x, y, k) those over the four
-// of layer k: r / g is the valid-renormalized value.
+// valid-weighted sums over the eight cells around the sample: r / g is the valid-renormalized
+// trilinear value.
 layout(binding = 4) uniform sampler3D u_volume;
 #if TWEEN
 layout(binding = 8) uniform sampler3D u_volumeNext;  // the next time step, as u_volume
@@ -89,26 +89,14 @@ int layer_index(float depth, out float interval) {
 }
 
 // One step's value at cell coordinates xy of a texture of `size` cells between layers k and
-// k + 1 (weight w of k + 1); false where neither layer has a valid neighbour (seabed
-// interpolation). scale: the step's min, span.
-// Where all eight cells are valid (g = 1: the open water, nearly every sample) the one trilinear
-// fetch is the answer. Elsewhere each layer is renormalized on its own, as the reference does:
-// one fetch per layer, and a layer without valid neighbours gives way to the other.
+// k + 1 (weight w of k + 1): one linear-filtered fetch, r / g, the trilinear value over the valid
+// ones of the eight cells around the sample (ocast-reference's Reference::sample); false where
+// none is valid (seabed interpolation). scale: the step's min, span.
 bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w, out float value) {
-  vec3 at = (vec3(xy, float(k) + w) + 0.5) / size;
-  vec2 rg = texture(volume, at).rg;
+  vec2 rg = texture(volume, (vec3(xy, float(k) + w) + 0.5) / size).rg;
   value = scale.x;
 #if INTERP == INTERP_SEABED
-  if (rg.g < 0.9999) {
-    if (rg.g <= 1e-6) return false;
-    at.z = (float(k) + 0.5) / size.z;
-    vec2 upper = texture(volume, at).rg;
-    at.z += 1.0 / size.z;
-    vec2 lower = w > 0.0 ? texture(volume, at).rg : upper;
-    float a = upper.g > 1e-6 ? upper.r / upper.g : lower.r / lower.g;
-    float b = lower.g > 1e-6 ? lower.r / lower.g : a;
-    rg = vec2(mix(a, b, w), 1.0);
-  }
+  if (rg.g <= 1e-6) return false;
   value += scale.y * min(rg.r / rg.g, 1.0);
 #else
   value += scale.y * rg.r;  // plain weights: a missing cell counts as the minimum

@@ -38,32 +38,24 @@ int Reference::default_substeps(const std::vector<Interval>& opacity) {
   return least == most ? 16 : 64;
 }
 
-// Bilinear in layer k over the valid cells around fractional cell coordinates (x, y).
-double Reference::layer_value(double x, double y, int k, double& weight) const {
+// Layer k's bilinear weights over the cells around fractional cell coordinates (x, y): the sum
+// of weight x value and of the weights, over the valid cells only with the seabed rule (plain
+// weights otherwise, which sum to 1).
+void Reference::layer_sums(double x, double y, int k, double& sum, double& weight) const {
   const int nx = scene_.lon.size(), ny = scene_.lat.size();
   const int i0 = static_cast<int>(std::floor(x)), j0 = static_cast<int>(std::floor(y));
   const double fx = x - i0, fy = y - j0;
-  double sum = 0;
+  sum = 0;
   weight = 0;
   for (int dj = 0; dj < 2; ++dj)
     for (int di = 0; di < 2; ++di) {
       const int i = std::clamp(i0 + di, 0, nx - 1), j = std::clamp(j0 + dj, 0, ny - 1);
       const std::size_t at = (static_cast<std::size_t>(k) * ny + j) * nx + i;
+      if (options_.interp == Interp::seabed && !var_.valid[at]) continue;
       const double w = (di ? fx : 1 - fx) * (dj ? fy : 1 - fy);
-      if (options_.interp == Interp::seabed) {
-        if (!var_.valid[at]) continue;
-      }
       sum += w * var_.values[at];
       weight += w;
     }
-  if (options_.interp == Interp::seabed) {
-    if (weight <= 1e-9) {
-      weight = 0;
-      return 0;
-    }
-    return sum / weight;
-  }
-  return sum;
 }
 
 double Reference::seabed(double lon, double lat) const {
@@ -91,18 +83,19 @@ bool Reference::sample(double lon, double lat, double depth, double& value, long
   int k = static_cast<int>(std::upper_bound(z.begin(), z.end(), depth) - z.begin()) - 1;
   k = std::clamp(k, 0, nz - 1);
   const double w = k + 1 < nz ? std::clamp((depth - z[k]) / (z[k + 1] - z[k]), 0.0, 1.0) : 0.0;
-  double wu = 0, wl = 0;
-  const double upper = layer_value(cx, cy, k, wu);
-  const double lower = w > 0 ? layer_value(cx, cy, k + 1, wl) : upper;
-  if (w == 0) wl = wu;
+  double su = 0, wu = 0, sl = 0, wl = 0;
+  layer_sums(cx, cy, k, su, wu);
+  if (w > 0) layer_sums(cx, cy, k + 1, sl, wl);
+  // Trilinear over the eight cells around the sample; with the seabed rule over the valid ones
+  // only, the weights renormalized (ocast-render's one fetch of the premultiplied texture: r / g).
+  // Where one layer has no valid cell the other's value stands alone.
+  const double sum = (1 - w) * su + w * sl, weight = (1 - w) * wu + w * wl;
   if (options_.interp == Interp::seabed) {
     if (depth >= seabed(lon, lat)) return false;
-    if (wu == 0 && wl == 0) return false;
-    if (wu == 0) value = lower;
-    else if (wl == 0) value = upper;
-    else value = upper + (lower - upper) * w;
+    if (weight <= 1e-9) return false;
+    value = sum / weight;
   } else {
-    value = upper + (lower - upper) * w;
+    value = sum;
   }
   voxel = (static_cast<long>(k) * ny + std::lround(cy)) * nx + std::lround(cx);
   return true;

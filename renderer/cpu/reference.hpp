@@ -42,8 +42,9 @@ class Reference {
   const Variable& variable() const { return var_; }
   double ds_ref() const { return ds_ref_; }
   const ColourRange& range() const { return range_; }
-  // The value the integrator samples at (lon, lat, depth in true metres): renormalized bilinear
-  // in the layers, linear between them, with the seabed rule; false where it draws nothing.
+  // The value the integrator samples at (lon, lat, depth in true metres): trilinear over the
+  // valid cells of the two layers around it, the weights renormalized, with the seabed rule;
+  // false where it draws nothing.
   bool sample_at(double lon, double lat, double depth, double& value) const {
     long voxel = 0;
     return sample(lon, lat, depth, value, voxel);
@@ -60,7 +61,7 @@ class Reference {
 
  private:
   bool sample(double lon, double lat, double depth, double& value, long& voxel) const;
-  double layer_value(double x, double y, int k, double& weight) const;
+  void layer_sums(double x, double y, int k, double& sum, double& weight) const;
   double seabed(double lon, double lat) const;
   // The ray's parameter intervals inside the shell between the sea surface and the deepest layer.
   int shell_segments(const dvec3& eye, const dvec3& dir, double segments[2][2]) const;

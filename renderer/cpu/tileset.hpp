@@ -3,8 +3,8 @@
 // glTF EXT_primitive_voxels content, implicit octree tiling with binary subtrees, a region
 // bounding volume on WGS84) and the proxy mesh and seabed as glTF binary tiles in the same frame.
 //
-// The voxels are the scene's values as ocast-reference samples them (renormalized bilinear in
-// the layers, linear between them, the seabed rule) at each cell centre (or K x K points per
+// The voxels are the scene's values as ocast-reference samples them (trilinear over the valid
+// cells, the weights renormalized, the seabed rule) at each cell centre (or K x K points per
 // cell with --subdivide K, so that the seabed rule draws the DEM's coast) and at uniform heights,
 // because Cesium's ellipsoid voxels are uniform in longitude, latitude and height: the layers'
 // uneven depths are resampled at the thinnest layer's interval.

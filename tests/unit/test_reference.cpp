@@ -121,3 +121,37 @@ TEST(Reference, GlobalGridHasNoGapAtItsSeam) {
   r.data = {-179.75, 12.6, 179.75, 13.4};
   EXPECT_DOUBLE_EQ(r.longitude_seam(), -180.0);
 }
+
+// Near the seabed the sample is trilinear over the valid ones of its eight cells, the weights
+// renormalized: what ocast-render's one fetch of the premultiplied texture gives as r / g. Here
+// the upper layer (10 m) is valid in all four cells around the point (value 10), the lower one
+// (12 m) in the nearest of them (value 30), a quarter of the way down and a quarter of a cell
+// from that one in each axis: weights 0.75 x 1 for the upper cells, 0.25 x 0.5625 for the lower.
+TEST(Reference, ReconstructionIsTrilinearOverTheValidCells) {
+  Scene s = column_scene(false);
+  Variable& v = s.variables[0];
+  const std::size_t plane = 64, k = 6;  // 12 m
+  for (std::size_t i = 0; i < plane; ++i) {
+    v.valid[k * plane + i] = 0;
+    v.values[k * plane + i] = 0;
+  }
+  // The point is at cell coordinates x = y = 3.25 (lon 112.65 + 3.25 x 0.1 = 112.975, lat
+  // 12.975), between cells 3 and 4; the valid lower cell is (3, 3).
+  v.valid[k * plane + 3 * 8 + 3] = 1;
+  v.values[k * plane + 3 * 8 + 3] = 30;
+  v.range_max = 30;
+  RenderOptions o;
+  const Reference ref(s, o);
+  double value = 0;
+  ASSERT_TRUE(ref.sample_at(112.975, 12.975, 10.5, value));
+  const double wu = 0.75 * 1.0, wl = 0.25 * (0.75 * 0.75);
+  EXPECT_NEAR(value, (wu * 10 + wl * 30) / (wu + wl), 1e-9);  // 13.158; each layer renormalized on its own: 15
+  // Where the lower layer has no valid cell at all the upper one stands alone.
+  ASSERT_TRUE(ref.sample_at(113.275, 13.275, 10.5, value));
+  EXPECT_NEAR(value, 10.0, 1e-9);
+  // Below the last valid cells of both layers nothing is drawn: layer 12 m is invalid there and
+  // 15 m (layer 7) is valid, so make it invalid too and sample between them.
+  for (std::size_t i = 0; i < plane; ++i) v.valid[7 * plane + i] = 0;
+  const Reference dry(s, o);
+  EXPECT_FALSE(dry.sample_at(113.275, 13.275, 13.0, value));
+}
