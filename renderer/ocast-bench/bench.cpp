@@ -190,12 +190,14 @@ Sweep sweep_of(bool quick) {
                {"hycom20", "hycom", "98.8,-9,130,28", kHycomLevels[19], false, false},
                {"hycom30", "hycom", "98.8,-9,130,28", kHycomLevels[29], false, false}};
   }
-  // Down to sf 1/16: with trapezoid weights every method passes 50 dB at sf 1 with the default
-  // transfer function, and a sweep that starts there compares the two methods' floors, not their
-  // samples at equal PSNR.
-  w.sfs = quick ? std::vector<double>{1, 4, 16} : std::vector<double>{0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 20, 32};
+  // Down to sf 1/64: with trapezoid weights every method passes 50 dB at sf 1 with the default
+  // transfer function, and at 1/16 adaptive still passed 50 dB on every view, so a sweep that
+  // starts there compares the methods' floors, not their samples at equal PSNR. 0.35 and 0.7
+  // between the warm pool's crossings of 45 dB.
+  w.sfs = quick ? std::vector<double>{1, 4, 16}
+                : std::vector<double>{0.015625, 0.03125, 0.0625, 0.125, 0.25, 0.35, 0.5, 0.7, 1, 2, 4, 8, 16, 20, 32};
   w.uniform_sfs = quick ? std::vector<double>{1, 4, 16, 64}
-                        : std::vector<double>{0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 20, 32, 64, 128};
+                        : std::vector<double>{0.015625, 0.03125, 0.0625, 0.125, 0.25, 0.5, 1, 2, 4, 8, 16, 20, 32, 64, 128};
   // One heading for every view, so that the error-against-angle chart varies the pitch only.
   w.views = {{"top", 0, 20}, {"oblique", 45, 20}, {"grazing", 80, 20}};
   w.angle_pitches = quick ? std::vector<double>{0, 45, 80} : std::vector<double>{0, 20, 45, 60, 70, 80, 85};
@@ -397,12 +399,34 @@ void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::
         "set logscale x 2\nset logscale y\n");
 }
 
+// Samples per ray where a method's sweep crosses a PSNR target, interpolated in log samples
+// between the last point below the target and the first from which every point reaches it (the
+// grid's cheapest passing point overstates a method whose grid lands far above the target).
+// bound: 0 interpolated, -1 the sweep's coarsest point already reaches it (samples is an upper
+// bound), nullopt never reached.
+struct Crossing { double samples; int bound; };
+std::optional<Crossing> crossing(const std::vector<Row>& rows, const std::function<bool(const Row&)>& keep, double target) {
+  std::vector<std::pair<double, double>> p;  // samples, PSNR
+  for (const Row& r : rows)
+    if (keep(r)) p.emplace_back(r.samples_mean, r.psnr);
+  std::sort(p.begin(), p.end());
+  if (p.empty() || p.back().second < target) return std::nullopt;
+  std::size_t i = p.size() - 1;
+  while (i > 0 && p[i - 1].second >= target) --i;
+  if (i == 0) return Crossing{p[0].first, -1};
+  const auto [s0, q0] = p[i - 1];
+  const auto [s1, q1] = p[i];
+  const double t = (target - q0) / (q1 - q0);
+  return Crossing{std::exp(std::log(s0) + t * (std::log(s1) - std::log(s0))), 0};
+}
+
 // The cheapest adaptive and uniform rows of a view reaching a PSNR target, in markdown and JSON.
 void equal_psnr_rows(const std::vector<Row>& rows, const std::string& main, const Sweep& w, const Tf& tf, double target,
                      std::ostringstream& md, json& summary) {
   md << "\n## At equal accuracy (PSNR >= " << fmt(target) << " dB), " << main << ", " << tf.name << " transfer function\n\n"
-     << "| view | adaptive: sf, ms, samples/ray, x Nyquist | uniform: step m, ms, samples/ray | samples ratio | time ratio |\n"
-     << "|---|---|---|---|---|\n";
+     << "| view | adaptive: sf, ms, samples/ray, x Nyquist | uniform: step m, ms, samples/ray | samples ratio | time ratio |"
+        " samples/ray at the target, adaptive / uniform (interpolated) | ratio |\n"
+     << "|---|---|---|---|---|---|---|\n";
   for (const View& v : w.views) {
     const Row *a = nullptr, *u = nullptr;
     for (const Row& r : rows) {
@@ -416,8 +440,21 @@ void equal_psnr_rows(const std::vector<Row>& rows, const std::string& main, cons
     md << " | ";
     if (u) md << fmt(u->step) << " m, " << fmt(u->frame_ms) << " ms, " << fmt(u->samples_mean);
     else md << "not reached in the sweep";
-    md << " | " << (a && u ? fmt(a->samples_mean / u->samples_mean) : "-") << " | " << (a && u ? fmt(a->frame_ms / u->frame_ms) : "-") << " |\n";
+    md << " | " << (a && u ? fmt(a->samples_mean / u->samples_mean) : "-") << " | " << (a && u ? fmt(a->frame_ms / u->frame_ms) : "-") << " | ";
+    const auto ca = crossing(rows, [&](const Row& r) { return r.scene == main && r.view == v.name && r.tf == tf.name && r.method == "adaptive"; }, target);
+    const auto cu = crossing(rows, [&](const Row& r) {
+      return r.scene == main && r.view == v.name && r.tf == tf.name && (r.method == "uniform" || r.method == "uniform-fine");
+    }, target);
+    auto show = [](const std::optional<Crossing>& c) { return c ? (c->bound < 0 ? "<= " : "") + fmt(c->samples) : std::string("-"); };
+    md << show(ca) << " / " << show(cu) << " | ";
+    // An adaptive upper bound over an interpolated uniform value is an upper bound on the ratio;
+    // over a uniform upper bound, nothing.
+    const bool ratio_known = ca && cu && cu->bound == 0;
+    md << (ratio_known ? (ca->bound < 0 ? "<= " : "") + fmt(ca->samples / cu->samples) : std::string("-")) << " |\n";
     json e = {{"view", v.name}, {"tf", tf.name}, {"psnr_target", target}};
+    if (ca) e["adaptive_samples_at_target"] = {{"samples", ca->samples}, {"upper_bound", ca->bound < 0}};
+    if (cu) e["uniform_samples_at_target"] = {{"samples", cu->samples}, {"upper_bound", cu->bound < 0}};
+    if (ratio_known) e["samples_ratio_at_target"] = {{"ratio", ca->samples / cu->samples}, {"upper_bound", ca->bound < 0}};
     if (a) e["adaptive"] = {{"sf", a->sf}, {"frame_ms", a->frame_ms}, {"samples", a->samples_mean}, {"psnr", a->psnr}, {"over_nyquist", a->samples_mean / a->nyquist}};
     if (u) e["uniform"] = {{"step_m", u->step}, {"frame_ms", u->frame_ms}, {"samples", u->samples_mean}, {"psnr", u->psnr}};
     if (a && u) e["samples_ratio"] = a->samples_mean / u->samples_mean, e["time_ratio"] = a->frame_ms / u->frame_ms;

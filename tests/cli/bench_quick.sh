@@ -25,6 +25,32 @@ for r in get(method="adaptive", sf="4", tf="default"):
     assert float(r["psnr_db"]) >= 40, r
     assert float(r["nyquist_samples_per_ray"]) > 0, r
 print("bench.csv:", len(rows), "rows")
+# Samples at the PSNR target: recomputed from the CSV, the last point below the target and the
+# first from which every point passes it, interpolated in log samples.
+import json, math
+checked = 0
+for e in json.load(open("summary.json"))["equal_psnr"]:
+    for key, methods in (("adaptive_samples_at_target", ("adaptive",)), ("uniform_samples_at_target", ("uniform", "uniform-fine"))):
+        pts = sorted((float(r["samples_per_ray_mean"]), float(r["psnr_db"])) for r in rows
+                     if r["scene"] == "hycom25" and r["view"] == e["view"] and r["tf"] == e["tf"] and r["method"] in methods)
+        T = e["psnr_target"]
+        if pts[-1][1] < T:
+            assert key not in e, (e, pts)
+            continue
+        i = len(pts) - 1
+        while i > 0 and pts[i - 1][1] >= T:
+            i -= 1
+        c = e[key]
+        assert c["upper_bound"] == (i == 0), (e, pts)
+        if i == 0:
+            want = pts[0][0]
+        else:
+            (s0, q0), (s1, q1) = pts[i - 1], pts[i]
+            want = math.exp(math.log(s0) + (T - q0) / (q1 - q0) * (math.log(s1) - math.log(s0)))
+            assert s0 < c["samples"] <= s1, (c, pts)
+        assert abs(c["samples"] - want) <= 1e-3 * want, (c, want)
+        checked += 1
+assert checked >= 6, checked
 PY
 # --view: its range applies to every scene (new reference keys), its transfer function and
 # camera angles are swept besides the built-in ones.
