@@ -252,7 +252,7 @@ void main() {
 #if SAMPLING == SAMPLING_ADAPTIVE
     // Clamp by the horizontal cell extent along the ray's horizontal component.
     float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
-    float cell = r * min(u_cellAngle.x * cos(ll.y / kDegrees), u_cellAngle.y) * block_side(page);
+    float cell = min(u_cellAngle.x * length(positionEarth.xy), u_cellAngle.y * r) * block_side(page);  // r cos(lat) = |xy|
     ds = min(ds, cell / (u_sf * max(sinA, 1e-6)));
 #if REFINE
     ds /= float(1 << level);

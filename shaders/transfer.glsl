@@ -8,7 +8,8 @@
 #ifndef OCAST_TRANSFER_GLSL
 #define OCAST_TRANSFER_GLSL
 
-layout(binding = 7) uniform sampler1D u_transfer;  // RGBA32F: colour, opacity per ds_ref
+// RGBA32F: colour, and opacity per ds_ref a, or with OPACITY_CORRECTION log2(1 - min(a, 0.9999)).
+layout(binding = 7) uniform sampler1D u_transfer;
 
 vec4 transfer(float v) {
   int n = textureSize(u_transfer, 0);
@@ -16,12 +17,13 @@ vec4 transfer(float v) {
 }
 
 // Composites the point value v over a step `len` reference lengths long (its opacity corrected
-// to the length with OPACITY_CORRECTION, the defining program's define).
+// to the length with OPACITY_CORRECTION, the defining program's define: 1 - (1 - a)^len).
 void composite_point(float v, float len, inout vec3 color, inout float alpha) {
   vec4 tf = transfer(v);
-  float a = tf.a;
 #if OPACITY_CORRECTION
-  a = 1.0 - pow(1.0 - min(a, 0.9999), len);
+  float a = 1.0 - exp2(len * tf.a);
+#else
+  float a = tf.a;
 #endif
   color += (1.0 - alpha) * a * tf.rgb;
   alpha += (1.0 - alpha) * a;

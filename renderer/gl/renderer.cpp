@@ -459,7 +459,11 @@ void Renderer::upload_lookup_tables() {
 void Renderer::update_transfer_table() {
   const double L = nonlinear_L();
   const std::vector<Interval> tf = opacity();
-  std::vector<double> key{L, static_cast<double>(options_.preintegrate)};
+  // With opacity correction the ray caster reads log2 of the transmittance per reference length
+  // (composite_point: 1 - exp2(len x it) is 1 - (1 - a)^len, one exp2 a sample instead of pow's
+  // log2 and exp2); otherwise the opacity itself.
+  const bool log_transmittance = options_.opacity_correction && !options_.preintegrate;
+  std::vector<double> key{L, static_cast<double>(options_.preintegrate), static_cast<double>(log_transmittance)};
   for (const Interval& i : tf) key.insert(key.end(), {i.from, i.to, i.alpha});
   if (key == transfer_key_) return;
   transfer_key_ = key;
@@ -473,7 +477,11 @@ void Renderer::update_transfer_table() {
     for (int ch = 0; ch < 3; ++ch) table[4 * i + ch] = static_cast<float>(((1 - f) * cm[c0][ch] + f * cm[c0 + 1][ch]) / 255.0);
     table[4 * i + 3] = static_cast<float>(opacity_at(tf, v));
   }
-  glTextureSubImage1D(transfer_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, table.data());
+  std::vector<float> shader_table = table;
+  if (log_transmittance)
+    for (int i = 0; i < kTransferSize; ++i)
+      shader_table[4 * i + 3] = static_cast<float>(std::log2(1.0 - std::min<double>(table[4 * i + 3], 0.9999)));
+  glTextureSubImage1D(transfer_tex_, 0, 0, kTransferSize, GL_RGBA, GL_FLOAT, shader_table.data());
   if (options_.preintegrate) {  // the integral functions of the point table (preintegration.hpp)
     const std::vector<float> integrals = integral_table(table);
     if (!preint_tex_) preint_tex_ = new_texture(GL_TEXTURE_1D, GL_RGBA32F, kTransferSize, 1, 1, GL_LINEAR);
