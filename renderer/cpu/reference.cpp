@@ -154,9 +154,21 @@ RayResult Reference::trace(const dvec3& eye, const dvec3& dir) const {
   const double dlon = radians(std::fabs(scene_.lon.step)), dlat = radians(std::fabs(scene_.lat.step));
   double transmittance = 1;
   long last_voxel = -1;
+  // Height of the water above the seabed (m) at ray parameter t: where a sub-step crosses the
+  // seabed only its water part counts, the crossing found linearly between the sub-step's ends
+  // (the midpoint alone counted a whole sub-step or none, and in a shallow sea, where every ray
+  // ends on the seabed, 16 sub-steps stayed 60 dB from 64 on Yellow/Bohai).
+  const bool cut = options_.interp == Interp::seabed && scene_.dem.has_value();
+  auto above_seabed = [&](double t) {
+    const dvec3 p = eye + dir * t;
+    const double r = length(p);
+    const auto [lon, lat] = lon_lat(p, r, west);
+    return seabed(lon, lat) - (R - r) / K;
+  };
   for (int s = 0; s < nseg && transmittance > 1e-5; ++s) {
     double t = segments[s][0];
     const double end = segments[s][1];
+    double f0 = cut ? above_seabed(t) : 1.0;
     while (t < end && transmittance > 1e-5) {
       const dvec3 p = eye + dir * t;
       const double r = length(p);
@@ -171,21 +183,32 @@ RayResult Reference::trace(const dvec3& eye, const dvec3& dir) const {
       const double n = substeps_;
       double h = std::min(K * interval / (n * std::max(cos_a, 1e-9)), cell / (n * std::max(sin_a, 1e-9)));
       h = std::min(std::max(h, 1e-3), end - t);
-      const dvec3 m = eye + dir * (t + h / 2);  // midpoint rule
-      const double rm = length(m);
-      const double dm = (R - rm) / K;
-      const auto [lon, lat] = lon_lat(m, rm, west);
-      double value = 0;
-      long voxel = -1;
+      // The water part [a, b] of the sub-step: all of it, or up to or from the seabed.
+      double a = t, b = t + h;
+      const double f1 = cut ? above_seabed(t + h) : 1.0;
+      if (cut && (f0 > 0) != (f1 > 0)) {
+        const double x = t + h * f0 / (f0 - f1);
+        if (f0 > 0) b = x;
+        else a = x;
+      }
       ++out.substeps;
-      if (sample(lon, lat, std::max(dm, 0.0), value, voxel)) {
-        if (voxel != last_voxel) {
-          ++out.voxels;
-          last_voxel = voxel;
+      if (b > a && (!cut || f0 > 0 || f1 > 0)) {
+        const dvec3 m = eye + dir * (0.5 * (a + b));  // midpoint rule
+        const double rm = length(m);
+        const double dm = (R - rm) / K;
+        const auto [lon, lat] = lon_lat(m, rm, west);
+        double value = 0;
+        long voxel = -1;
+        if (sample(lon, lat, std::max(dm, 0.0), value, voxel)) {
+          if (voxel != last_voxel) {
+            ++out.voxels;
+            last_voxel = voxel;
+          }
+          composite(value, b - a, out, transmittance);
         }
-        composite(value, h, out, transmittance);
       }
       t += h;
+      f0 = f1;
     }
   }
   out.alpha = 1 - transmittance;

@@ -37,10 +37,11 @@ gpu, lod, cmp, full = (json.load(open(f)) for f in ("gpu.json", "lod.json", "lod
 nz = gpu["volume_texture"]["size"][2]
 assert gpu["volume_texture"] == {"size": [151, 150, nz], "lod": 1, "block": [1, 1], "bytes": 151 * 150 * nz * 4}, gpu["volume_texture"]
 assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "block": [3, 3], "bytes": 51 * 50 * nz * 4}, lod["volume_texture"]
-# Block averages lose what a pixel could still show (a cell is about a pixel here): 1.3 dB from
-# every cell's 65.2 (trapezoid weights, 2026-12-17; with the first-order sum, whose error hid it,
-# 0.06). The blocks' grid placed one cell east loses 26 dB.
-assert cmp["psnr"] >= full["psnr"] - 2.5, (cmp["psnr"], full["psnr"])
+# Block averages lose what a pixel could still show (a cell is about a pixel here): 3.4 dB from
+# every cell's 68.6 (the reference's exact seabed cut, 2026-12-18; 1.3 from 65.2 before it, and
+# 0.06 with the first-order sum, whose errors hid the loss). The blocks' grid placed one cell
+# east loses 26 dB.
+assert cmp["psnr"] >= full["psnr"] - 4.5, (cmp["psnr"], full["psnr"])
 print(f"level of detail 3: PSNR {cmp['psnr']:.2f} dB against the reference (every cell: {full['psnr']:.2f})")
 PY
 # Bricks: capped at 64 the volume is 3 x 3 blocks, but a close-up straight down at 150 km sees
@@ -67,10 +68,10 @@ assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_by
 print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
 PY
 # Pre-integration: at sf 1 (few samples) segments coloured from the integral functions come
-# closer to the reference than point samples, with the same samples per ray (measured: +0.75 dB;
+# closer to the reference than point samples, with the same samples per ray (measured: +0.96 dB;
 # 0 dB would mean the table is not used, a wrong table loses). And where long steps meet the
 # seabed (sf 0.5, looking down the slopes from 2,500 km), no further from it than point samples
-# (measured: -0.13 dB; -1.48 while a step that ended its water at a seabed was joined to the next
+# (measured: -0.14 dB; -1.48 while a step that ended its water at a seabed was joined to the next
 # sample's segment, which gave the front half its water).
 for pre in off on; do
   ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 1 --preintegrate $pre --out pre_$pre.png --stats-json pre_$pre.json
@@ -107,8 +108,8 @@ PY
 # The step follows the transfer function: with the warm pool (an edge at V = 0.9) the
 # macrocells whose values cross the edge take up to 4 times the samples, and the image comes
 # closer to a reference converged for a step in opacity (64 sub-steps); --tf-refine 1 is the
-# step of the layers alone. On the ROMS scene's thin warm sheets at 160x90 (measured: +1.03 dB
-# for 7.5% more samples); a step factor that was not applied gives equal samples.
+# step of the layers alone. On the ROMS scene's thin warm sheets at 160x90 (measured: +3.46 dB
+# for 7.4% more samples; +1.03 before the reference cut its sub-steps at the seabed); a step factor that was not applied gives equal samples.
 W="$OCAST_WORK/render_scenes/roms/scene.json"
 ocast-reference "$W" --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out warm_ref.png
 for f in 1 4; do
@@ -126,7 +127,7 @@ assert c4["psnr"] >= c1["psnr"] + 0.5, (c4["psnr"], c1["psnr"])
 print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
 PY
 # Early ray termination leaves less than the output can show: an opaque warm pool converges to the
-# reference as the step shrinks (measured 60.9 dB at sf 4, 67.9 at sf 16). Terminating at 0.995
+# reference as the step shrinks (measured 61.6 dB at sf 4, 71.6 at sf 16). Terminating at 0.995
 # stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
 # 55.5 dB at sf 4, 53.4 at sf 16.
 ocast-reference "$S" "${view[@]}" --opacity 0.9-1:1 --out pool_ref.png
@@ -142,13 +143,15 @@ print(f"opaque warm pool: {c4:.2f} dB at sf 4, {c16:.2f} dB at sf 16")
 PY
 # The last sample above the seabed weighs only the water down to it: on the ROMS scene's shallow
 # shelf a full step counted rock as water and the image lay above the reference nearly everywhere
-# (measured: default settings 47.9 dB before, 56.3 after; sf 20 57.7, 60.7).
+# (measured: default settings 47.9 dB before, 56.3 after; sf 20 57.7, 60.7). And the reference
+# counts only the water part of the sub-step that crosses the seabed (measured 65.8 dB; 56.3
+# while the sub-step's midpoint decided it all).
 ocast-reference "$W" --width 160 --height 90 --no-legend --out shelf_ref.png
 ocast-render "$W" --width 160 --height 90 --no-legend --terrain off --globe off --out shelf.png
 ocast-compare shelf.png shelf_ref.png --json-out shelfcmp.json > /dev/null
 python3 - <<'PY'
 import json
 c = json.load(open("shelfcmp.json"))["psnr"]
-assert c >= 53, c
+assert c >= 60, c
 print(f"shallow shelf, default settings: {c:.2f} dB")
 PY

@@ -100,6 +100,25 @@ TEST(Reference, LinearFieldGivesTheAnalyticIntegral) {
   EXPECT_GT(r.g, 0.1);
 }
 
+// A flat seabed between two sub-step bounds: the sub-step that crosses it counts its water part
+// only, so the transmittance is the analytic one for the water column. At 7.3 m (16 sub-steps of
+// the 2 m layers: bounds at 7.25 and 7.375) the midpoint alone dropped the last 5 cm, and the
+// opacity came out 7.5e-4 low.
+TEST(Reference, SeabedCutsTheSubStepItCrosses) {
+  Scene s = column_scene(false);
+  Dem d;
+  d.lon = {112.6, 0.8, 2};
+  d.lat = {12.6, 0.8, 2};
+  d.min = d.max = -7.3;
+  d.elevation_m.assign(4, -7.3);
+  d.valid.assign(4, 1);
+  s.dem = d;
+  double ds_ref = 0;
+  const RayResult r = vertical_ray(s, &ds_ref);
+  EXPECT_NEAR(ds_ref, 300.0, 1e-9);  // 1/100 of the exaggerated 300 m
+  EXPECT_NEAR(r.alpha, 1 - std::pow(0.95, 100.0 * 7.3 / ds_ref), 1e-9);
+}
+
 // Round the globe every longitude is the data's: the last column's cells (179-180E) were lost
 // when the longitude seam sat one degree west of the data (at -181, so 179.7E read as -180.3).
 TEST(Reference, GlobalGridHasNoGapAtItsSeam) {
