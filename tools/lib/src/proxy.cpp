@@ -866,8 +866,30 @@ std::vector<Ring> snap_round(const EPolygonSet& footprint, double grid) {
 }
 
 // Constrained Delaunay refinement of the footprint until every triangle's sagitta is within tolerance.
+// An edge along a parallel is a small circle, but the mesh joins its ends by a straight chord,
+// which bows toward the pole by R sin(lat) cos(lat) dlon^2 / 8 at its middle: a wall on an
+// equatorward edge of the footprint (the region's or the data's) then lies inside the data, and
+// rays that pass just inside the data miss the volume (on the ROMS bench scene a 0.47-degree
+// edge at 31.9N ran 21 m inside the parallel, and a pixel 5 m outside the wall came out as
+// background where ocast-reference draws the warm pool). Edges along a parallel are split until
+// that bow is at most 1/50 of the tolerance (2 m at the default 100). Land edges need nothing:
+// the coast margin keeps the coast file's coast a DEM pixel or a data cell inside the proxy.
+void add_parallel_points(Ring& out, double x0, double y0, double x1, double tolerance) {
+  const double phi = y0 * kDeg, bow_per_rad2 = kEarthRadius * std::fabs(std::sin(phi) * std::cos(phi)) / 8;
+  const double pieces = std::ceil(std::fabs(x1 - x0) * kDeg * std::sqrt(bow_per_rad2 / (tolerance / 50)));
+  const int n = static_cast<int>(std::min(pieces, 1e5));
+  for (int i = 1; i < n; ++i) out.emplace_back(x0 + (x1 - x0) * i / n, y0);
+}
+
 void triangulate(CDT& cdt, const EPolygonSet& footprint, double tolerance) {
-  for (const Ring& ring : snap_round(footprint, 1e-6)) {
+  for (const Ring& snapped : snap_round(footprint, 1e-6)) {
+    Ring ring;
+    for (std::size_t k = 0; k < snapped.size(); ++k) {
+      const auto [x0, y0] = snapped[k];
+      const auto [x1, y1] = snapped[(k + 1) % snapped.size()];
+      ring.emplace_back(x0, y0);
+      if (y0 == y1) add_parallel_points(ring, x0, y0, x1, tolerance);
+    }
     std::vector<CDT::Vertex_handle> vs;
     for (auto [x, y] : ring) vs.push_back(cdt.insert(MPoint(x, y)));
     for (std::size_t k = 0; k < vs.size(); ++k)
