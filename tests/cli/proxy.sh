@@ -37,6 +37,35 @@ echo "ok: 600 x 600 pack over Indonesia: $(json_get indo.ply.json 'd["mesh"]["tr
 # Without a pack: the footprint area within 1% of GEOS' region - land on the sphere.
 ocast-proxy --land "$L" --region 117.6,31.9,127.1,41 --depth-max 120 --out yb.ply
 ocast-test-proxy yb.ply.json "$L"
+# The region's south edge faces the equator, where a chord between two vertices on the parallel
+# bows inside the region: every edge of the top along it is short enough to bow at most 2 m
+# (1/50 of the tolerance). Unsplit, 16 edges there bowed up to 23.9 m.
+python3 - yb.ply <<'PY'
+import math, struct, sys
+data = open(sys.argv[1], "rb").read()
+head = data[:data.index(b"end_header\n") + 11]
+nv = int(head.split(b"element vertex ")[1].split()[0]); nf = int(head.split(b"element face ")[1].split()[0])
+v = [struct.unpack_from("<3d", data, len(head) + 24 * i) for i in range(nv)]
+at, edges = len(head) + 24 * nv, {}
+for _ in range(nf):
+    n = data[at]; idx = struct.unpack_from(f"<{n}I", data, at + 1); at += 2 + 4 * n
+    if all(v[i][2] < 0 for i in idx):  # a top face (lifted above the sea)
+        for a, b in zip(idx, idx[1:] + idx[:1]):
+            edges[frozenset((a, b))] = edges.get(frozenset((a, b)), 0) + 1
+R, worst, count = 6371008.8, 0.0, 0
+for e, uses in edges.items():
+    a, b = (v[i] for i in e)
+    if uses != 1 or abs(a[1] - 31.9) > 1e-6 or abs(b[1] - 31.9) > 1e-6:
+        continue
+    def ecef(lon, lat):
+        lon, lat = math.radians(lon), math.radians(lat)
+        return (math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat))
+    m = [(x + y) / 2 for x, y in zip(ecef(a[0], a[1]), ecef(b[0], b[1]))]
+    lat = math.degrees(math.atan2(m[2], math.hypot(m[0], m[1])))
+    worst, count = max(worst, (lat - 31.9) * math.pi / 180 * R), count + 1
+assert count >= 20 and worst <= 2.05, (count, worst)
+print(f"ok: {count} top edges along 31.9N, the largest bowing {worst:.2f} m inside the region")
+PY
 # Any OGR source: the same polygons as Shapefile, GeoPackage and GMT give the same mesh.
 for f in "ESRI Shapefile:land.shp" "GPKG:land.gpkg" "OGR_GMT:land.gmt"; do
   ogr2ogr -f "${f%%:*}" "${f##*:}" "$L"
