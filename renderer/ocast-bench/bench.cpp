@@ -402,9 +402,9 @@ void write_charts(const fs::path& out, const std::vector<Row>& rows, const std::
 // Samples per ray where a method's sweep crosses a PSNR target, interpolated in log samples
 // between the last point below the target and the first from which every point reaches it (the
 // grid's cheapest passing point overstates a method whose grid lands far above the target).
-// bound: 0 interpolated, -1 the sweep's coarsest point already reaches it (samples is an upper
-// bound), nullopt never reached.
-struct Crossing { double samples; int bound; };
+// upper_bound: the sweep's coarsest point already reaches it (samples is an upper bound);
+// nullopt: never reached.
+struct Crossing { double samples; bool upper_bound; };
 std::optional<Crossing> crossing(const std::vector<Row>& rows, const std::function<bool(const Row&)>& keep, double target) {
   std::vector<std::pair<double, double>> p;  // samples, PSNR
   for (const Row& r : rows)
@@ -413,11 +413,11 @@ std::optional<Crossing> crossing(const std::vector<Row>& rows, const std::functi
   if (p.empty() || p.back().second < target) return std::nullopt;
   std::size_t i = p.size() - 1;
   while (i > 0 && p[i - 1].second >= target) --i;
-  if (i == 0) return Crossing{p[0].first, -1};
+  if (i == 0) return Crossing{p[0].first, true};
   const auto [s0, q0] = p[i - 1];
   const auto [s1, q1] = p[i];
   const double t = (target - q0) / (q1 - q0);
-  return Crossing{std::exp(std::log(s0) + t * (std::log(s1) - std::log(s0))), 0};
+  return Crossing{std::exp(std::log(s0) + t * (std::log(s1) - std::log(s0))), false};
 }
 
 // The cheapest adaptive and uniform rows of a view reaching a PSNR target, in markdown and JSON.
@@ -445,16 +445,16 @@ void equal_psnr_rows(const std::vector<Row>& rows, const std::string& main, cons
     const auto cu = crossing(rows, [&](const Row& r) {
       return r.scene == main && r.view == v.name && r.tf == tf.name && (r.method == "uniform" || r.method == "uniform-fine");
     }, target);
-    auto show = [](const std::optional<Crossing>& c) { return c ? (c->bound < 0 ? "<= " : "") + fmt(c->samples) : std::string("-"); };
+    auto show = [](const std::optional<Crossing>& c) { return c ? (c->upper_bound ? "<= " : "") + fmt(c->samples) : std::string("-"); };
     md << show(ca) << " / " << show(cu) << " | ";
     // An adaptive upper bound over an interpolated uniform value is an upper bound on the ratio;
     // over a uniform upper bound, nothing.
-    const bool ratio_known = ca && cu && cu->bound == 0;
-    md << (ratio_known ? (ca->bound < 0 ? "<= " : "") + fmt(ca->samples / cu->samples) : std::string("-")) << " |\n";
+    const bool ratio_known = ca && cu && !cu->upper_bound;
+    md << (ratio_known ? (ca->upper_bound ? "<= " : "") + fmt(ca->samples / cu->samples) : std::string("-")) << " |\n";
     json e = {{"view", v.name}, {"tf", tf.name}, {"psnr_target", target}};
-    if (ca) e["adaptive_samples_at_target"] = {{"samples", ca->samples}, {"upper_bound", ca->bound < 0}};
-    if (cu) e["uniform_samples_at_target"] = {{"samples", cu->samples}, {"upper_bound", cu->bound < 0}};
-    if (ratio_known) e["samples_ratio_at_target"] = {{"ratio", ca->samples / cu->samples}, {"upper_bound", ca->bound < 0}};
+    if (ca) e["adaptive_samples_at_target"] = {{"samples", ca->samples}, {"upper_bound", ca->upper_bound}};
+    if (cu) e["uniform_samples_at_target"] = {{"samples", cu->samples}, {"upper_bound", cu->upper_bound}};
+    if (ratio_known) e["samples_ratio_at_target"] = {{"ratio", ca->samples / cu->samples}, {"upper_bound", ca->upper_bound}};
     if (a) e["adaptive"] = {{"sf", a->sf}, {"frame_ms", a->frame_ms}, {"samples", a->samples_mean}, {"psnr", a->psnr}, {"over_nyquist", a->samples_mean / a->nyquist}};
     if (u) e["uniform"] = {{"step_m", u->step}, {"frame_ms", u->frame_ms}, {"samples", u->samples_mean}, {"psnr", u->psnr}};
     if (a && u) e["samples_ratio"] = a->samples_mean / u->samples_mean, e["time_ratio"] = a->frame_ms / u->frame_ms;

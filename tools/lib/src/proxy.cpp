@@ -865,7 +865,6 @@ std::vector<Ring> snap_round(const EPolygonSet& footprint, double grid) {
   return rings;
 }
 
-// Constrained Delaunay refinement of the footprint until every triangle's sagitta is within tolerance.
 // An edge along a parallel is a small circle, but the mesh joins its ends by a straight chord,
 // which bows toward the pole by R sin(lat) cos(lat) dlon^2 / 8 at its middle: a wall on an
 // equatorward edge of the footprint (the region's or the data's) then lies inside the data, and
@@ -881,6 +880,7 @@ void add_parallel_points(Ring& out, double x0, double y0, double x1, double tole
   for (int i = 1; i < n; ++i) out.emplace_back(x0 + (x1 - x0) * i / n, y0);
 }
 
+// Constrained Delaunay refinement of the footprint until every triangle's sagitta is within tolerance.
 void triangulate(CDT& cdt, const EPolygonSet& footprint, double tolerance) {
   for (const Ring& snapped : snap_round(footprint, 1e-6)) {
     Ring ring;
