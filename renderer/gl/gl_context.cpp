@@ -136,4 +136,9 @@ std::string GlContext::description() const {
   return s(GL_VENDOR) + " | " + s(GL_RENDERER) + " | " + s(GL_VERSION);
 }
 
+std::string GlContext::renderer_name() const {
+  const GLubyte* p = glGetString(GL_RENDERER);
+  return p ? std::string(reinterpret_cast<const char*>(p)) : "?";
+}
+
 }  // namespace ocast::render

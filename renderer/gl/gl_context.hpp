@@ -20,6 +20,8 @@ class GlContext {
   GLFWwindow* glfw_window() const { return window_; }
   // "vendor | renderer | version" of the current context.
   std::string description() const;
+  // The renderer string alone ("llvmpipe (LLVM 15.0.6, 256 bits)", "NVIDIA H100 ..."), for chart titles.
+  std::string renderer_name() const;
   const std::string& platform() const { return platform_; }
 
  private:

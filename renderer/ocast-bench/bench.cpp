@@ -486,11 +486,28 @@ void write_summary(const fs::path& out, const std::vector<Row>& rows, const std:
     summary["peer"] = peer_json(*peer);
   }
   md << "\nCharts: 1_speed_accuracy.png and 1_speed_accuracy_warm-pool.png (1b_*: samples per ray), 2_fps_layers.png, "
-        "3_error_angle.png, 4_psnr_sf_correction.png, 5_fps_sf.png; data: bench.csv.\n";
+        "3_error_angle.png, 4_psnr_sf_correction.png, 5_fps_sf.png, 6_peer_accuracy.png (against VTK); data: bench.csv.\n";
   validate_document(summary, (out / "summary.json").string(), "ocast-bench-summary");
   write_file(out / "summary.md", md.str());
   write_file(out / "summary.json", dump_json(summary));
   std::cout << md.str();
+}
+
+// Chart 6: cost per covered pixel against accuracy for ocast-render (its sf) and VTK (its sample
+// distance), each against its own converged image (peer.hpp).
+void peer_chart(const fs::path& out, const PeerResult& p, const std::string& gl) {
+  if (p.vtk_sweep.empty()) return;
+  auto curve = [](const std::vector<AccuracyPoint>& v, long covered) {
+    std::string d;
+    for (const AccuracyPoint& a : v) d += fmt(1e3 * a.frame_ms / covered) + " " + fmt(a.psnr) + "\n";
+    return d;
+  };
+  chart(out, "6_peer_accuracy",
+        "The volume alone at " + std::to_string(p.width) + "x" + std::to_string(p.height) + " on " + gl + ": cost against accuracy",
+        "microseconds per covered pixel", "PSNR against its own converged image (dB)",
+        {{"ocast-render, sf 1/16 to 4", curve(p.ours_sweep, p.ours.covered_pixels)},
+         {"VTK vtkGPUVolumeRayCastMapper, 4 to 1/4 x its sample distance", curve(p.vtk_sweep, p.vtk->covered_pixels)}},
+        "set logscale x\nset key inside bottom right\n");
 }
 
 }  // namespace
@@ -504,6 +521,7 @@ void run_bench(const BenchOptions& o) {
     const std::string md = "# ocast-bench --peer-only " + o.peer_scene + "\n\n" + ctx->description() + "\n" + peer_markdown(peer);
     write_file(fs::path(o.out) / "peer.md", md);
     write_file(fs::path(o.out) / "peer.json", dump_json(peer_json(peer)));
+    peer_chart(o.out, peer, ctx->renderer_name());
     std::cout << md;
     return;
   }
@@ -519,9 +537,7 @@ void run_bench(const BenchOptions& o) {
   std::vector<Row> rows;
   for (const SceneSpec& spec : w.specs) measure_scene(w, spec, scenes_dir, src, refs, o, threads, rows);
   write_csv(out, rows);
-  // The GL renderer's name ("llvmpipe (LLVM 15.0.6, 256 bits)", "NVIDIA H100 ...") for chart titles.
-  std::string gl = ctx->description().substr(ctx->description().find('|') + 2);
-  gl = gl.substr(0, gl.find(" |"));
+  const std::string gl = ctx->renderer_name();
   const std::string main = w.specs.front().name;
   write_charts(out, rows, main, w, gl, o);
   std::optional<PeerResult> peer;
@@ -529,6 +545,7 @@ void run_bench(const BenchOptions& o) {
     std::cerr << "ocast-bench: against VTK at " << o.peer_width << "x" << o.peer_height << "\n";
     peer = measure_peer((scenes_dir / main / "scene.json").string(), o.vtk_peer, (out / "peer").string(), o.peer_width, o.peer_height,
                         std::max(3, o.frames));
+    peer_chart(out, *peer, gl);
   }
   write_summary(out, rows, main, w, ctx->description(), o, peer);
 }

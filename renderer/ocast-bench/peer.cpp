@@ -12,6 +12,7 @@
 #include "legend.hpp"
 #include "ocast/colour_mapping.hpp"
 #include "ocast/error.hpp"
+#include "ocast/png.hpp"
 #include "renderer.hpp"
 #include "scene_geometry.hpp"
 
@@ -21,13 +22,49 @@ namespace fs = std::filesystem;
 
 constexpr double kKmPerDegree = 6371.0088 * M_PI / 180.0;
 
+// PSNR (dB, capped at 999) of a against the converged image over the pixels that image covers
+// (any channel off the background): the box and the proxy leave different shares of the frame
+// empty, and empty pixels would raise the PSNR of whichever leaves more.
+double covered_psnr(const Image& a, const Image& converged) {
+  if (a.width != converged.width || a.height != converged.height)
+    throw Error(Exit::internal, "peer: images of different sizes compared");
+  const int bg[3] = {static_cast<int>(std::lround(kBackground.x * 255)), static_cast<int>(std::lround(kBackground.y * 255)),
+                     static_cast<int>(std::lround(kBackground.z * 255))};
+  double sum = 0;
+  long n = 0;
+  for (std::size_t p = 0; p + 3 < converged.rgba.size(); p += 4) {
+    const std::uint8_t* c = &converged.rgba[p];
+    if (c[0] == bg[0] && c[1] == bg[1] && c[2] == bg[2]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const double d = (a.rgba[p + k] - c[k]) / 255.0;
+      sum += d * d;
+    }
+    ++n;
+  }
+  if (n == 0) return 0;
+  const double mse = sum / (3.0 * n);
+  return mse > 0 ? std::min(999.0, 10 * std::log10(1 / mse)) : 999.0;
+}
+
+// ocast-render's frame at the PSNR `target` from its sweep (sf ascending).
+std::optional<EqualAccuracy> equal_accuracy(const std::vector<AccuracyPoint>& sweep, double target) {
+  for (std::size_t i = 0; i < sweep.size(); ++i) {
+    if (sweep[i].psnr < target) continue;
+    if (i == 0) return EqualAccuracy{target, sweep[0].frame_ms, sweep[0].step, true};
+    const AccuracyPoint &a = sweep[i - 1], &b = sweep[i];
+    const double t = (target - a.psnr) / (b.psnr - a.psnr);
+    return EqualAccuracy{target, a.frame_ms + t * (b.frame_ms - a.frame_ms), std::exp(std::log(a.step) + t * std::log(b.step / a.step)), false};
+  }
+  return std::nullopt;
+}
+
 bool found(const std::string& test) { return std::system((test + " > /dev/null 2>&1").c_str()) == 0; }
 
 // The job vtk_peer.py reads: the variable's cells as a box (x east, y north, z up: layer 0 on
 // top), its spacing in km (the depth exaggerated as the renderer draws it), the colormap as
 // mapped by L, the transfer function and the camera's range, pitch, heading and field of view.
 void write_job(const Scene& scene, const RenderOptions& o, const Camera& cam, const fs::path& dir, int width, int height,
-               int frames) {
+               int frames, const std::vector<double>& factors, double converged) {
   const Variable& v = scene.variables.front();
   const int nx = scene.lon.size(), ny = scene.lat.size(), nz = static_cast<int>(scene.depths_m.size());
   std::vector<float> box(v.values.size());
@@ -69,11 +106,25 @@ void write_job(const Scene& scene, const RenderOptions& o, const Camera& cam, co
                     {"height", height},
                     {"frames", frames},
                     {"background", {kBackground.x, kBackground.y, kBackground.z}},
-                    {"png", (dir / "vtk.png").string()}};
+                    {"png", (dir / "vtk.png").string()},
+                    {"accuracy", {{"factors", factors}, {"converged", converged}, {"frames", frames}}}};
   write_text_atomic(dir / "vtk-job.json", job.dump(1));
 }
 
+// The steps of the sweeps at equal accuracy: ocast-render's sf (4 is its default, measured as
+// `ours`) and multiples of VTK's sample distance (1 is the comparison's), each ascending in
+// samples, and the converged images' steps.
+const std::vector<double> kOursSfs = {0.0625, 0.125, 0.25, 0.5, 1, 2};
+constexpr double kOursConvergedSf = 64;
+const std::vector<double> kVtkFactors = {4, 2, 0.5, 0.25};
+constexpr double kVtkConverged = 0.0625;
+
 }  // namespace
+
+double PeerResult::equal_pixel_ratio() const {
+  if (!equal || !vtk || ours.covered_pixels == 0 || vtk->frame_ms <= 0) return 0;
+  return (equal->frame_ms / ours.covered_pixels) / (vtk->frame_ms / vtk->covered_pixels);
+}
 
 PeerResult measure_peer(const std::string& manifest, const std::string& script, const std::string& dir_name, int width, int height,
                         int frames) {
@@ -86,20 +137,22 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
   o.height = height;
   PeerResult p{width, height, frames};
   const Camera cam = default_camera(scene);
-  auto measure = [&](const RenderOptions& ro) {
+  auto measure = [&](const RenderOptions& ro, Image* image = nullptr, int timed = -1) {
     Renderer gpu(scene, ro);
     gpu.draw(cam, width, height);
     std::vector<double> t;
-    for (int f = 0; f < frames; ++f) t.push_back(gpu.draw(cam, width, height));
+    for (int f = 0; f < (timed < 0 ? frames : timed); ++f) t.push_back(gpu.draw(cam, width, height));
     std::sort(t.begin(), t.end());
     FrameStats st;
-    gpu.read_image(st);
-    return PeerSide{"", t[t.size() / 2], st.samples_mean, st.covered_pixels};
+    Image im = gpu.read_image(st);
+    if (image) *image = std::move(im);
+    return PeerSide{"", t.empty() ? 0 : t[t.size() / 2], st.samples_mean, st.covered_pixels};
   };
   p.ours_defaults = measure(o);
   o.terrain = false;
   o.globe = false;
-  p.ours = measure(o);
+  Image ours_image;
+  p.ours = measure(o, &ours_image);
   const std::string python = "/usr/bin/python3";
   if (!found(python + " -c 'import vtk, numpy'")) {
     p.vtk_note = "not measured: " + python + " cannot import vtk and numpy (Debian python3-vtk9; tools/install-deps.sh installs it)";
@@ -109,7 +162,7 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
     p.vtk_note = "not measured: no xvfb-run (Debian xvfb) for VTK's X window";
     return p;
   }
-  write_job(scene, o, cam, dir, width, height, frames);
+  write_job(scene, o, cam, dir, width, height, frames, kVtkFactors, kVtkConverged);
   const fs::path answer = dir / "vtk-answer.json";
   const std::string cmd = "xvfb-run -a -s '-screen 0 " + std::to_string(width) + "x" + std::to_string(height) + "x24' " + python + " '" +
                           script + "' '" + (dir / "vtk-job.json").string() + "' > '" + answer.string() + "'";
@@ -121,6 +174,27 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
                std::to_string(scene.depths_m.size()) +
                " cells as a uniform box (layers evenly spaced, the depth exaggerated as drawn), sample distance half the smallest "
                "spacing, no early termination counted in its samples per ray (the ray-box chord over the sample distance: an upper bound)";
+  // Each at its own steps against its own converged image.
+  const Image vtk_converged = read_png_rgba(a.at("converged_png").get<std::string>());
+  p.vtk_psnr = covered_psnr(read_png_rgba(dir / "vtk.png"), vtk_converged);
+  p.vtk_sweep.push_back({1, p.vtk->frame_ms, p.vtk->samples_per_ray, p.vtk_psnr});
+  for (const json& s : a.at("accuracy"))
+    p.vtk_sweep.push_back({s.at("factor").get<double>(), s.at("frame_ms").get<double>(), s.at("samples_per_ray").get<double>(),
+                           covered_psnr(read_png_rgba(s.at("png").get<std::string>()), vtk_converged)});
+  std::sort(p.vtk_sweep.begin(), p.vtk_sweep.end(), [](const AccuracyPoint& x, const AccuracyPoint& y) { return x.step > y.step; });
+  Image ours_converged;
+  RenderOptions fine = o;
+  fine.sf = kOursConvergedSf;
+  measure(fine, &ours_converged, 0);
+  for (double sf : kOursSfs) {
+    RenderOptions r = o;
+    r.sf = sf;
+    Image im;
+    const PeerSide side = measure(r, &im);
+    p.ours_sweep.push_back({sf, side.frame_ms, side.samples_per_ray, covered_psnr(im, ours_converged)});
+  }
+  p.ours_sweep.push_back({o.sf, p.ours.frame_ms, p.ours.samples_per_ray, covered_psnr(ours_image, ours_converged)});
+  p.equal = equal_accuracy(p.ours_sweep, p.vtk_psnr);
   return p;
 }
 
@@ -143,6 +217,33 @@ std::string peer_markdown(const PeerResult& p) {
     md << line << "VTK: " << p.vtk->gl << ". ";
   }
   md << p.vtk_note << ".\n";
+  if (!p.vtk_sweep.empty()) {
+    md << "\n### At equal accuracy (the volume alone, each against its own converged image)\n\n"
+       << "PSNR over the pixels the converged image covers; ocast-render converged at sf " << kOursConvergedSf << ", VTK at "
+       << kVtkConverged << " of its sample distance.\n\n"
+       << "| renderer | step | samples per ray | ms per frame | us per pixel | PSNR dB |\n|---|---|---|---|---|---|\n";
+    for (const AccuracyPoint& a : p.ours_sweep) {
+      std::snprintf(line, sizeof line, "| ocast-render | sf %g | %.1f | %.1f | %.2f | %.2f |\n", a.step, a.samples_per_ray, a.frame_ms,
+                    1e3 * a.frame_ms / p.ours.covered_pixels, a.psnr);
+      md << line;
+    }
+    for (const AccuracyPoint& a : p.vtk_sweep) {
+      std::snprintf(line, sizeof line, "| VTK | %g x its distance | %.1f | %.1f | %.2f | %.2f |\n", a.step, a.samples_per_ray, a.frame_ms,
+                    1e3 * a.frame_ms / p.vtk->covered_pixels, a.psnr);
+      md << line;
+    }
+    if (p.equal) {
+      std::snprintf(line, sizeof line,
+                    "\nVTK at its sample distance: %.2f dB. ocast-render reaches it %s sf %.3g in %s%.1f ms: per covered pixel at equal "
+                    "accuracy, ocast-render / VTK = %s%.2f.\n",
+                    p.vtk_psnr, p.equal->at_most ? "already at its coarsest" : "at about", p.equal->sf, p.equal->at_most ? "at most " : "",
+                    p.equal->frame_ms, p.equal->at_most ? "at most " : "", p.equal_pixel_ratio());
+      md << line;
+    } else {
+      std::snprintf(line, sizeof line, "\nVTK at its sample distance: %.2f dB; no sf of ocast-render's sweep reaches it.\n", p.vtk_psnr);
+      md << line;
+    }
+  }
   return md.str();
 }
 
@@ -157,6 +258,17 @@ json peer_json(const PeerResult& p) {
     j["vtk"] = side(*p.vtk);
     j["vtk"]["gl"] = p.vtk->gl;
     j["pixel_ratio"] = p.ours.us_per_pixel() / p.vtk->us_per_pixel();
+    auto points = [](const std::vector<AccuracyPoint>& v, const char* step) {
+      json a = json::array();
+      for (const AccuracyPoint& x : v) a.push_back({{step, x.step}, {"frame_ms", x.frame_ms}, {"samples_per_ray", x.samples_per_ray}, {"psnr", x.psnr}});
+      return a;
+    };
+    json acc = {{"ours", points(p.ours_sweep, "sf")}, {"vtk", points(p.vtk_sweep, "distance_factor")}, {"vtk_psnr", p.vtk_psnr},
+                {"ours_converged_sf", kOursConvergedSf}, {"vtk_converged_factor", kVtkConverged}};
+    if (p.equal)
+      acc["equal"] = {{"psnr", p.equal->psnr}, {"frame_ms", p.equal->frame_ms}, {"sf", p.equal->sf}, {"at_most", p.equal->at_most},
+                      {"pixel_ratio", p.equal_pixel_ratio()}};
+    j["accuracy"] = acc;
   }
   return j;
 }

@@ -4,10 +4,14 @@
 // globe; and with the default terrain and globe besides) and by
 // vtkGPUVolumeRayCastMapper (vtk_peer.py, Debian python3-vtk9, run under xvfb-run on the same
 // GL driver) in one run, as ms per frame, microseconds per covered pixel and nanoseconds per
-// sample.
+// sample; and both at equal accuracy: each swept over its step (ocast-render's sf, VTK's sample
+// distance) and measured against its own converged image (sf 64; a sixteenth of VTK's distance)
+// by PSNR over the pixels that image covers, so that ocast-render's frame time at the PSNR of
+// VTK's own sample distance is read off its sweep.
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ocast/document.hpp"
 #include "ocast/scene.hpp"
@@ -22,12 +26,31 @@ struct PeerSide {
   double ns_per_sample() const { return covered_pixels && samples_per_ray > 0 ? 1e6 * frame_ms / (covered_pixels * samples_per_ray) : 0; }
 };
 
+// One point of a sweep: the step (sf, or the multiple of VTK's sample distance), the frame and
+// the PSNR (dB) against the converged image over the pixels that image covers.
+struct AccuracyPoint {
+  double step = 0, frame_ms = 0, samples_per_ray = 0, psnr = 0;
+};
+
+// ocast-render's frame at the PSNR VTK reaches at its own sample distance, interpolated
+// linearly in PSNR between the sweep's points around it; at_most: even the coarsest sf reaches
+// it (its frame is an upper bound); absent where no sf of the sweep reaches it.
+struct EqualAccuracy {
+  double psnr = 0, frame_ms = 0, sf = 0;
+  bool at_most = false;
+};
+
 struct PeerResult {
   int width = 0, height = 0, frames = 0;
   PeerSide ours;           // the volume alone (terrain and globe off): the comparison
   PeerSide ours_defaults;  // ocast-render's defaults (terrain and globe drawn too)
   std::optional<PeerSide> vtk;  // absent when python3-vtk9 or xvfb-run is missing
   std::string vtk_note;         // why it is absent, or how the box was set up
+  std::vector<AccuracyPoint> ours_sweep, vtk_sweep;  // sf / distance multiple ascending; with vtk only
+  std::optional<EqualAccuracy> equal;
+  double vtk_psnr = 0;          // VTK's PSNR at its sample distance (the vtk side)
+  // At equal accuracy, per covered pixel: ocast-render's frame at `equal` over VTK's (0 without).
+  double equal_pixel_ratio() const;
 };
 
 // Draws `manifest`'s first variable both ways at width x height, `frames` timed frames each

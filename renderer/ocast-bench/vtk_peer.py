@@ -7,7 +7,11 @@
 # one-line JSON answer from stdout:
 #   {"gl": ..., "frame_ms": median, "frame_ms_all": [...], "covered_pixels": n,
 #    "samples_per_ray": mean ray-box chord / sample distance over covered pixels (an upper
-#    bound: VTK may stop a ray early), "chord_pixels": pixels whose ray meets the box}
+#    bound: VTK may stop a ray early), "chord_pixels": pixels whose ray meets the box,
+#    "accuracy": [{"factor", "frame_ms", "samples_per_ray", "png"}, ...], "converged_png"}
+# The job's optional "accuracy" ({"factors": [...], "converged": f, "frames": n}) draws the same
+# view again at those multiples of the sample distance (median of n frames each) and once at
+# the converged multiple: ocast-bench measures each image against the converged one.
 # Usage: vtk_peer.py JOB.json  (needs an X display: ocast-bench runs it under xvfb-run)
 import json
 import statistics
@@ -117,35 +121,53 @@ def main():
     cam.SetViewUp(np.sin(heading), np.cos(heading), 0.0)
     cam.SetViewAngle(c["view_angle_deg"])
     renderer.ResetCameraClippingRange()
-    window.Render()  # upload and shader compilation
-    times = []
-    for _ in range(job["frames"]):
-        cam.Modified()
-        t = time.perf_counter()
-        window.Render()
-        window.WaitForCompletion()
-        times.append(1e3 * (time.perf_counter() - t))
-    grab = vtk.vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    pixels = numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, 3)
     background = np.round(np.array(job["background"]) * 255).astype(int)
-    covered = int(np.any(np.abs(pixels.astype(int) - background) > 0, axis=-1).sum())
+
+    def render(distance, frames, png):
+        """Median frame time (ms) at this sample distance after one untimed frame; writes png."""
+        mapper.SetSampleDistance(distance)
+        window.Render()  # upload and shader compilation, or the new distance's first frame
+        times = []
+        for _ in range(frames):
+            cam.Modified()
+            t = time.perf_counter()
+            window.Render()
+            window.WaitForCompletion()
+            times.append(1e3 * (time.perf_counter() - t))
+        grab = vtk.vtkWindowToImageFilter()
+        grab.SetInput(window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.Update()
+        if png:
+            writer = vtk.vtkPNGWriter()
+            writer.SetFileName(png)
+            writer.SetInputConnection(grab.GetOutputPort())
+            writer.Write()
+        pixels = numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, 3)
+        return times, int(np.any(np.abs(pixels.astype(int) - background) > 0, axis=-1).sum())
+
+    distance = job["sample_distance_km"]
+    times, covered = render(distance, job["frames"], job.get("png"))
     chord = chords(cam, box, width, height)
     hit = chord > 0
-    samples = float(chord[hit].mean() / job["sample_distance_km"]) if hit.any() else 0.0
-    if job.get("png"):
-        writer = vtk.vtkPNGWriter()
-        writer.SetFileName(job["png"])
-        writer.SetInputConnection(grab.GetOutputPort())
-        writer.Write()
+    mean_chord = float(chord[hit].mean()) if hit.any() else 0.0
+    answer = {"frame_ms": statistics.median(times), "frame_ms_all": times, "covered_pixels": covered,
+              "chord_pixels": int(hit.sum()), "samples_per_ray": mean_chord / distance}
+    sweep = job.get("accuracy")
+    if sweep:
+        answer["accuracy"] = []
+        for f in sweep["factors"]:
+            png = f"{job['png'][:-4]}-x{f:g}.png"
+            t, _ = render(distance * f, sweep["frames"], png)
+            answer["accuracy"].append({"factor": f, "frame_ms": statistics.median(t), "samples_per_ray": mean_chord / (distance * f),
+                                       "png": png})
+        answer["converged_png"] = f"{job['png'][:-4]}-converged.png"
+        render(distance * sweep["converged"], 0, answer["converged_png"])
     gl = window.ReportCapabilities()
     renderer_line = next((l.split(":", 1)[1].strip() for l in gl.splitlines() if l.startswith("OpenGL renderer string")), "unknown")
-    print(json.dumps({"gl": renderer_line, "vtk": vtk.vtkVersion.GetVTKVersion(), "frame_ms": statistics.median(times),
-                      "frame_ms_all": times, "covered_pixels": covered, "chord_pixels": int(hit.sum()),
-                      "samples_per_ray": samples}))
+    answer.update({"gl": renderer_line, "vtk": vtk.vtkVersion.GetVTKVersion()})
+    print(json.dumps(answer))
 
 
 if __name__ == "__main__":

@@ -8,8 +8,9 @@
 #  2. The same scene with the warm-pool transfer function (0.9-1:1): samples and frame time.
 #  3. A 2400 x 2400 x 20 volume (ocast-synth --kind hycom --size, 0-100 m) at 1280x720: the
 #     level of detail it is drawn at, its texture bytes and frame time.
-# Not part of CI (about four minutes here); its last results are committed.
-#   tests/bench/renderer-peer.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/renderer-peer.md)
+# Not part of CI (about five minutes here); its last results are committed.
+#   tests/bench/renderer-peer.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/renderer-peer.md
+#   and docs/bench/6_peer_accuracy.png)
 source "$(dirname "$0")/lib.sh" "$@"
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$build/tools" RBIN="$build/renderer" "$work/hycom/scene.json" > /dev/null
 "$build/renderer/ocast-bench" --peer-only "$work/hycom/scene.json" --out "$work/peer" --frames 5 > /dev/null
@@ -31,6 +32,8 @@ report=$(cat <<MD
 
 $(sed -n '/^## Against/,$p' "$work/peer/peer.md")
 
+Chart: 6_peer_accuracy.png (microseconds per covered pixel against PSNR, both sweeps).
+
 ## Transfer-function skipping (the same scene, volume alone, 1280x720, median of 5)
 
 | transfer function | ms per frame | samples per ray |
@@ -45,5 +48,8 @@ $big
 MD
 )
 echo "$report"
-[[ $docs == --docs ]] && printf '%s\n' "$report" > "$here/docs/bench/renderer-peer.md"
+if [[ $docs == --docs ]]; then
+  printf '%s\n' "$report" > "$here/docs/bench/renderer-peer.md"
+  cp "$work/peer/6_peer_accuracy.png" "$here/docs/bench/6_peer_accuracy.png"
+fi
 exit 0

@@ -82,8 +82,31 @@ for side in ("ours", "ours_defaults", "vtk"):
 # The box fills a share of the image comparable to the proxy's (the same camera range and field of view).
 assert 0.5 < p["vtk"]["covered_pixels"] / p["ours"]["covered_pixels"] < 2, p
 assert abs(p["pixel_ratio"] - p["ours"]["us_per_pixel"] / p["vtk"]["us_per_pixel"]) < 1e-9 * p["pixel_ratio"], p
-print("peer:", {k: round(v["us_per_pixel"], 2) for k, v in p.items() if isinstance(v, dict)}, "us per pixel")
+print("peer:", {k: round(v["us_per_pixel"], 2) for k, v in p.items() if isinstance(v, dict) and "us_per_pixel" in v}, "us per pixel")
+# At equal accuracy: each renderer's sweep against its own converged image. VTK's error falls
+# as its sample distance shrinks (first order in the step); its own distance is the sweep's 1;
+# ocast-render's default sf 4 is nearer its converged image than sf 1/16; and the equal-accuracy
+# frame lies within ocast-render's sweep at the PSNR VTK reaches.
+a = p["accuracy"]
+vtk = a["vtk"]
+assert [x["distance_factor"] for x in vtk] == [4, 2, 1, 0.5, 0.25], vtk
+assert all(x["psnr"] < y["psnr"] for x, y in zip(vtk, vtk[1:])), vtk
+assert vtk[2]["psnr"] == a["vtk_psnr"] and 30 < a["vtk_psnr"] < 80, a
+assert abs(vtk[-1]["samples_per_ray"] / vtk[0]["samples_per_ray"] - 16) < 1e-9, vtk
+ours = a["ours"]
+assert [x["sf"] for x in ours] == [0.0625, 0.125, 0.25, 0.5, 1, 2, 4], ours
+assert ours[-1]["psnr"] > ours[0]["psnr"] + 6 and ours[-1]["samples_per_ray"] > 4 * ours[0]["samples_per_ray"], ours
+assert ours[-1]["frame_ms"] == p["ours"]["frame_ms"], (ours[-1], p["ours"])
+if "equal" in a:
+    e = a["equal"]
+    times = [x["frame_ms"] for x in ours]
+    assert e["psnr"] == a["vtk_psnr"] and min(times) <= e["frame_ms"] <= max(times), (e, times)
+    assert abs(e["pixel_ratio"] - (e["frame_ms"] / p["ours"]["covered_pixels"]) / (p["vtk"]["frame_ms"] / p["vtk"]["covered_pixels"])) < 1e-9, e
+    print("equal accuracy:", round(a["vtk_psnr"], 2), "dB, ocast-render / VTK per covered pixel", round(e["pixel_ratio"], 2))
+else:
+    assert all(x["psnr"] < a["vtk_psnr"] for x in ours), a
 PY
+[ "$(head -c 4 6_peer_accuracy.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "no cost-against-accuracy chart"
 grep -q "## Against VTK's GPU ray caster (320x180" summary.md || fail "no VTK section in summary.md"
 [ "$(head -c 4 peer/vtk.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "no VTK image"
 python3 -c "import json; assert 'peer' not in json.load(open('viewed/summary.json'))" || fail "--peer off still measured the peer"
