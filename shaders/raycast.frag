@@ -143,6 +143,17 @@ float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k,
 }
 #endif
 
+// The ray's point at s (from the entry) in the Earth-centred frame, its distance r from the
+// centre and its true depth below the surface (m; negative above it). |P(s)|^2 = |P_e|^2 +
+// 2 s (P_e . d) + s^2, so h(s) = h_e - (2 s b + s^2) / (|P(s)| + |P_e|): no difference of two
+// Earth-sized numbers.
+float ray_depth(float s, vec3 entryOrigin, vec3 dir, float hEntry, float b, float rEntry, out vec3 positionEarth, out float r) {
+  positionEarth = u_originEarth + (entryOrigin + dir * s);
+  r = length(positionEarth);
+  float h = hEntry - (2.0 * s * b + s * s) / (r + rEntry);
+  return h > 0.0 ? h / u_exaggeration : h;
+}
+
 // The part of a step `segment` long from `depth` (m) that lies above `bottom` (field_sample's:
 // the seabed or the last layer): the last sample above the seabed weighs only the water down to
 // it, as the reference's sub-steps stop there (a full step counted rock as water, and brightened
@@ -160,6 +171,53 @@ float water_length(float segment, float depth, float bottom, vec3 dir, vec3 posi
 // last layer, the ray's exit: `whole`) keeps all of it, as nothing after it stands for it.
 float trapezoid_length(float behind, float water, bool whole) {
   return behind + (whole ? water : 0.5 * water);
+}
+
+// The last sample, for settle: in the water (wet) or in the rock, its s and its depth below the
+// bottom of the water there (g: negative in the water); in the water its V, the share behind it,
+// its step, the water ahead by its own seabed (reach), whether that ends the water (whole, or
+// ended where the seabed does it rather than the ray's exit).
+struct Edge {
+  bool wet, rock, ended, whole;
+  float s, g, v, behind, segment, reach;
+};
+
+// Composites the last sample (point values; with PREINT, preint_sample does, and this sets its
+// front's water) once this sample says how far its water reaches: wet, this sample is in the
+// water; rock, below the seabed or the last layer; g, its depth below that bottom. The ray
+// crosses the bottom where g, linear between the two samples, is 0, from each sample's own
+// seabed, as the reference's sub-steps cut theirs. Into the rock, the last sample's water ends
+// at the crossing (at its own seabed, taken for the whole step, it was off by up to the step
+// over a sloping seabed, first order in it; a search for the crossing along the ray took six
+// DEM reads, which llvmpipe's SIMD lanes made at every sample: four times the frame); out of the
+// rock, the water behind this sample starts there; water again after a step that ended at the
+// last sample's seabed (the seabed fell away under the step) is the trapezoid's again. Else the
+// trapezoid's weights. False where the ray has turned opaque.
+bool settle(bool wet, bool rock, float s, float g, inout Edge last, inout float behind, inout vec3 front, inout vec3 color,
+            inout float alpha) {
+#if INTERP == INTERP_SEABED
+  float crossing = last.s + (s - last.s) * clamp(last.g / (last.g - g), 0.0, 1.0);
+  if (wet && last.rock) behind = s - crossing;
+#endif
+  if (last.wet) {
+    float ahead = trapezoid_length(0.0, last.reach, last.whole);
+#if INTERP == INTERP_SEABED
+    if (wet && last.ended) ahead = 0.5 * last.segment;
+    if (rock) ahead = crossing - last.s;
+#if PREINT
+    if (wet && last.ended) front.yz = vec2(last.segment, 0.0);  // joined to this sample's segment
+    if (rock) front.yz = vec2(ahead, 1.0);                      // all of it, to the crossing
+#endif
+#endif
+#if !PREINT
+    composite_point(last.v, (last.behind + ahead) / u_dsRef, color, alpha);
+#endif
+  }
+  last.wet = false;
+  last.rock = rock;
+  if (rock) last.s = s;
+  if (rock) last.g = g;
+  return alpha <= kOpaque;
 }
 
 #if PREINT
@@ -230,13 +288,11 @@ void main() {
   float lastDepth = 0.0, lastS = -1.0;
   vec3 front = vec3(-1.0, 0.0, 0.0);  // PREINT: the last sample (preint_sample)
   float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
+  Edge last = Edge(false, false, false, false, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   while (s < sEnd && samples < u_maxSamples) {
-    vec3 positionEarth = u_originEarth + (entryOrigin + dir * s);
-    float r = length(positionEarth);
-    // |P(s)|^2 = |P_e|^2 + 2 s (P_e . d) + s^2, so h(s) = h_e - (2 s b + s^2) / (|P(s)| + |P_e|):
-    // no difference of two Earth-sized numbers.
-    float h = hEntry - (2.0 * s * bf + s * s) / (r + rEntry);
-    float depth = h > 0.0 ? h / u_exaggeration : h;
+    vec3 positionEarth;
+    float r;
+    float depth = ray_depth(s, entryOrigin, dir, hEntry, bf, rEntry, positionEarth, r);
     vec2 ll = lon_lat(positionEarth, u_west);
     uvec2 page = brick_page(ll);
     ++samples;
@@ -270,14 +326,17 @@ void main() {
     float segment = min(ds, sEnd - s);
 
     float value, bottom;
-    if (!hidden && field_sample(ll, depth, k, page, value, bottom)) {
+    bool wet = !hidden && field_sample(ll, depth, k, page, value, bottom);
+    bool rock = !wet && !hidden && bottom >= 0.0 && depth >= bottom;
+    if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
+    if (wet) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);
       bool whole = water < segment || s + segment >= sEnd;  // this step ends the water
+      last = Edge(true, false, water < segment, whole, s, depth - bottom, v, behind, segment, water);
 #if PREINT
       preint_sample(v, water, whole, behind, front, color, alpha);
-#else
-      composite_point(v, trapezoid_length(behind, water, whole) / u_dsRef, color, alpha);
+      if (alpha > kOpaque) break;  // early ray termination
 #endif
 #if SAMPLING == SAMPLING_ADAPTIVE && REFINE
       if (previous >= 0.0) {
@@ -289,7 +348,6 @@ void main() {
 #endif
       lastDepth = depth;
       lastS = s;
-      if (alpha > kOpaque) break;  // early ray termination
     } else {
 #if PREINT
       preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
@@ -300,6 +358,8 @@ void main() {
   }
 #if PREINT
   if (alpha <= kOpaque) preint_sample(-1.0, 0.0, false, 0.0, front, color, alpha);
+#else
+  if (last.wet) composite_point(last.v, trapezoid_length(last.behind, last.reach, last.whole) / u_dsRef, color, alpha);
 #endif
   out_color = vec4(color + (1.0 - alpha) * under, 1.0);
   // The depth computed for the last contributing sample and its s, for the precision check.

@@ -104,26 +104,33 @@ bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w
   return true;
 }
 
+// The depth (m) where the water under (lon, lat) ends: the seabed (with INTERP_SEABED) or the
+// last layer, whichever is shallower.
+float water_bottom(vec2 ll) {
+  float bottom = u_depths[u_gridSize.z - 1];
+#if INTERP == INTERP_SEABED
+  bottom = min(bottom, seabed_depth(ll));
+#endif
+  return bottom;
+}
+
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
 // (layer_index's, which the caller also needs for its step) and page brick_page(ll); false where
-// the sample must not contribute. bottom: the depth (m) where the water under the sample ends,
-// the seabed or the last layer.
+// the sample must not contribute. bottom: water_bottom(ll) inside the grid, -1 outside it; a
+// false return with depth >= bottom >= 0 is a sample in the rock (or below the last layer).
 bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out float bottom) {
   value = 0.0;
-  bottom = u_depths[u_gridSize.z - 1];
+  bottom = -1.0;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
   // Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
   if (any(lessThan(xy, vec2(-0.501))) || any(greaterThan(xy, size - 0.499))) return false;
-  if (depth < -0.05 || depth > u_depths[u_gridSize.z - 1]) return false;
+  bottom = water_bottom(ll);
+  if (depth < -0.05 || depth >= bottom) return false;  // no sample below the seabed ever contributes
   depth = max(depth, 0.0);
   xy = clamp(xy, vec2(0.0), size - 1.0);
   float w = 0.0;
   if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
-#if INTERP == INTERP_SEABED
-  bottom = min(bottom, seabed_depth(ll));
-  if (depth >= bottom) return false;  // no sample below the seabed ever contributes
-#endif
 #if TWEEN
   // Each step with its own validity; a cell valid in one step only takes the nearer step's rule.
   float a, b;

@@ -507,7 +507,7 @@ void peer_chart(const fs::path& out, const PeerResult& p, const std::string& gl)
         "microseconds per covered pixel", "PSNR against its own converged image (dB)",
         {{"ocast-render, sf 1/16 to 4", curve(p.ours_sweep, p.ours.covered_pixels)},
          {"VTK vtkGPUVolumeRayCastMapper, 4 to 1/4 x its sample distance", curve(p.vtk_sweep, p.vtk->covered_pixels)}},
-        "set logscale x\nset key inside bottom right\n");
+        "set logscale x\nset key inside top left\n");
 }
 
 }  // namespace

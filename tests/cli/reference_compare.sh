@@ -37,16 +37,16 @@ gpu, lod, cmp, full = (json.load(open(f)) for f in ("gpu.json", "lod.json", "lod
 nz = gpu["volume_texture"]["size"][2]
 assert gpu["volume_texture"] == {"size": [151, 150, nz], "lod": 1, "block": [1, 1], "bytes": 151 * 150 * nz * 4}, gpu["volume_texture"]
 assert lod["volume_texture"] == {"size": [51, 50, nz], "lod": 3, "block": [3, 3], "bytes": 51 * 50 * nz * 4}, lod["volume_texture"]
-# Block averages lose what a pixel could still show (a cell is about a pixel here): 3.4 dB from
-# every cell's 68.6 (the reference's exact seabed cut, 2026-12-18; 1.3 from 65.2 before it, and
-# 0.06 with the first-order sum, whose errors hid the loss). The blocks' grid placed one cell
-# east loses 26 dB.
-assert cmp["psnr"] >= full["psnr"] - 4.5, (cmp["psnr"], full["psnr"])
+# Block averages lose what a pixel could still show (a cell is about a pixel here): 5.4 dB from
+# every cell's 71.3 (with the step's water cut at the seabed's crossing, 2026-12-18; 3.4 from 68.6
+# before it, 1.3 from 65.2 before the reference's exact seabed cut, and 0.06 with the
+# first-order sum, whose errors hid the loss). The blocks' grid placed one cell east loses 26 dB.
+assert cmp["psnr"] >= full["psnr"] - 6.5, (cmp["psnr"], full["psnr"])
 print(f"level of detail 3: PSNR {cmp['psnr']:.2f} dB against the reference (every cell: {full['psnr']:.2f})")
 PY
 # Bricks: capped at 64 the volume is 3 x 3 blocks, but a close-up straight down at 150 km sees
 # 45 x 34 cells, each wider than a pixel: the view asks for bricks of single cells, and the
-# image is the uncapped one (measured: identical), while without bricks it is not (64.1 dB).
+# image is the uncapped one (measured: identical), while without bricks it is not (61.6 dB).
 close=(--camera 110,10,150,20,0 --width 160 --height 90 --no-legend --terrain off --globe off)
 ocast-render "$S" "${close[@]}" --out close_full.png
 ocast-render "$S" "${close[@]}" --max-texture 64 --out close_win.png --stats-json close_win.json 2> close_win.err
@@ -68,11 +68,13 @@ assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_by
 print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
 PY
 # Pre-integration: at sf 1 (few samples) segments coloured from the integral functions come
-# closer to the reference than point samples, with the same samples per ray (measured: +0.96 dB;
-# 0 dB would mean the table is not used, a wrong table loses). And where long steps meet the
-# seabed (sf 0.5, looking down the slopes from 2,500 km), no further from it than point samples
-# (measured: -0.14 dB; -1.48 while a step that ended its water at a seabed was joined to the next
-# sample's segment, which gave the front half its water).
+# closer to the reference than point samples, with the same samples per ray (measured: +1.90 dB;
+# +0.96 before the step's water ended at the seabed's crossing; 0 dB would mean the table is not
+# used, a wrong table loses). And where long steps meet the
+# seabed (sf 0.5, looking down the slopes from 2,500 km), not much further from it than point
+# samples (measured: -0.57 dB, 67.60 against 68.17, since the step's water ends at the seabed's
+# crossing, which gained them 4.1 and 4.5 dB; -0.14 before it; -1.48 while a step that ended its
+# water at a seabed was joined to the next sample's segment, which gave the front half its water).
 for pre in off on; do
   ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 1 --preintegrate $pre --out pre_$pre.png --stats-json pre_$pre.json
   ocast-compare pre_$pre.png ref.png --json-out precmp_$pre.json > /dev/null
@@ -93,7 +95,7 @@ assert c_on["psnr"] >= c_off["psnr"] + 0.5, (c_on["psnr"], c_off["psnr"])
 print(f"sf 1: pre-integrated {c_on['psnr']:.2f} dB against point samples {c_off['psnr']:.2f} dB, {on['samples_per_ray']['mean']:.1f} samples per ray")
 s_off, s_on = (json.load(open(f"slopecmp_{p}.json"))["psnr"] for p in ("off", "on"))
 print(f"sf 0.5 down the slopes: pre-integrated {s_on:.2f} dB against point samples {s_off:.2f} dB")
-assert s_on >= s_off - 0.5, (s_on, s_off)
+assert s_on >= s_off - 1.0, (s_on, s_off)
 PY
 # GPU memory: the renderer counts every texture it holds; the level-of-detail render differs
 # from the full one by the volume texture alone, and the total holds the 160 x 90 targets.
@@ -108,8 +110,11 @@ PY
 # The step follows the transfer function: with the warm pool (an edge at V = 0.9) the
 # macrocells whose values cross the edge take up to 4 times the samples, and the image comes
 # closer to a reference converged for a step in opacity (64 sub-steps); --tf-refine 1 is the
-# step of the layers alone. On the ROMS scene's thin warm sheets at 160x90 (measured: +3.46 dB
-# for 7.4% more samples; +1.03 before the reference cut its sub-steps at the seabed); a step factor that was not applied gives equal samples.
+# step of the layers alone. On the ROMS scene's thin warm sheets at 160x90 (measured: +1.35 dB,
+# 43.62 against 42.27 on 2026-12-18, the same with the step's water cut at the seabed's
+# crossing or not; +3.46 dB for 7.4% more samples when this was written, a change not traced; +1.03 before
+# the reference cut its sub-steps at the seabed); a step factor that was not applied gives
+# equal samples.
 W="$OCAST_WORK/render_scenes/roms/scene.json"
 ocast-reference "$W" --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out warm_ref.png
 for f in 1 4; do
@@ -127,7 +132,8 @@ assert c4["psnr"] >= c1["psnr"] + 0.5, (c4["psnr"], c1["psnr"])
 print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
 PY
 # Early ray termination leaves less than the output can show: an opaque warm pool converges to the
-# reference as the step shrinks (measured 61.6 dB at sf 4, 71.6 at sf 16). Terminating at 0.995
+# reference as the step shrinks (measured 67.0 dB at sf 4, 71.7 at sf 16; 61.6 and
+# 71.6 before the step's water ended at the seabed's crossing). Terminating at 0.995
 # stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
 # 55.5 dB at sf 4, 53.4 at sf 16.
 ocast-reference "$S" "${view[@]}" --opacity 0.9-1:1 --out pool_ref.png
@@ -144,7 +150,7 @@ PY
 # The last sample above the seabed weighs only the water down to it: on the ROMS scene's shallow
 # shelf a full step counted rock as water and the image lay above the reference nearly everywhere
 # (measured: default settings 47.9 dB before, 56.3 after; sf 20 57.7, 60.7). And the reference
-# counts only the water part of the sub-step that crosses the seabed (measured 65.8 dB; 56.3
+# counts only the water part of the sub-step that crosses the seabed (measured 65.8 dB, 72.6 since the renderer's steps also end their water at the crossing; 56.3
 # while the sub-step's midpoint decided it all).
 ocast-reference "$W" --width 160 --height 90 --no-legend --out shelf_ref.png
 ocast-render "$W" --width 160 --height 90 --no-legend --terrain off --globe off --out shelf.png
@@ -154,4 +160,23 @@ import json
 c = json.load(open("shelfcmp.json"))["psnr"]
 assert c >= 60, c
 print(f"shallow shelf, default settings: {c:.2f} dB")
+PY
+# A step that meets the seabed counts the water to where the ray crosses it (linear between the
+# depths below the seabed at the step's two ends, as the reference's sub-steps do), not to the
+# last sample's own seabed or halfway: on real data, Levitus with ETOPO5 in the deep North
+# Atlantic (0-5000 m, 1-degree cells, the ridge and the shelves), the renderer comes closer to
+# the reference (measured at 160x90: sf 4 62.55 dB, sf 1 51.89; 58.09 and 49.96 with the last
+# sample's seabed; a search for the crossing along the ray gave 64.47 and 53.24, at four times
+# the frame time on llvmpipe).
+levitus_scene natl -80,0,0,60 5000
+ocast-reference natl/scene.json --width 160 --height 90 --no-legend --out natl_ref.png
+for sf in 1 4; do
+  ocast-render natl/scene.json --width 160 --height 90 --no-legend --terrain off --globe off --sf $sf --out natl_$sf.png
+  ocast-compare natl_$sf.png natl_ref.png --json-out natlcmp_$sf.json > /dev/null
+done
+python3 - <<'PY'
+import json
+c1, c4 = (json.load(open(f"natlcmp_{sf}.json"))["psnr"] for sf in (1, 4))
+assert c4 >= 61 and c4 > c1 + 6, (c1, c4)
+print(f"North Atlantic over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
 PY

@@ -14,14 +14,18 @@ ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 20 --out minimal.p
 ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 20 --proxy shell --out shell.png
 ocast-compare minimal.png ref.png --json-out minimal.json > /dev/null
 ocast-compare shell.png ref.png --json-out shell.json > /dev/null
+ocast-compare minimal.png shell.png --json-out same.json > /dev/null
 python3 - "$T/scs/proxy.ply.json" <<'PY' || fail "minimal proxy against the shell and the reference"
 import json, sys
-m, s = (json.load(open(f)) for f in ("minimal.json", "shell.json"))
+m, s, same = (json.load(open(f)) for f in ("minimal.json", "shell.json", "same.json"))
 proxy = json.load(open(sys.argv[1]))
 print(f"South China Sea (Levitus, ETOPO5, NE 10m), sf 20 against ocast-reference: minimal proxy {m['psnr']:.2f} dB, "
       f"shell {s['psnr']:.2f} dB; proxy volume {proxy['volume_ratio']:.3f} of the double shell, coast margin {proxy['land']['coast_margin_deg']:.4f} deg")
 assert m["psnr"] >= 55, m
-assert m["psnr"] >= s["psnr"] - 0.2, (m, s)
+# The two images are one: at most one 8-bit level apart in a few pixels (measured 83.0 dB, and
+# 70.17 against 70.44 dB from the reference: such levels moved the two by up to 0.27 dB).
+assert same["psnr"] >= 75 and same["max_error"] <= 2 / 255, same
+assert m["psnr"] >= s["psnr"] - 0.5, (m, s)
 assert proxy["volume_ratio"] < 0.7, proxy["volume_ratio"]  # still far smaller than the shell
 # Default margin: one DEM pixel plus the coast's simplification (a quarter of Levitus's cell).
 assert abs(proxy["land"]["coast_margin_deg"] - (1 / 12 + 0.25)) < 1e-9, proxy["land"]
