@@ -175,8 +175,9 @@ float trapezoid_length(float behind, float water, bool whole) {
 
 // The last sample, for settle: in the water (wet) or in the rock, its s and its depth below the
 // bottom of the water there (g: negative in the water); in the water its V, the share behind it,
-// its step, the water ahead by its own seabed (reach), whether that ends the water (whole, or
-// ended where the seabed does it rather than the ray's exit).
+// its step, the water ahead of it to its own seabed (reach), whether that seabed ends the water
+// within the step (ended) and whether the step ends the water at all (whole: ended, or the
+// step reaches the ray's exit).
 struct Edge {
   bool wet, rock, ended, whole;
   float s, g, v, behind, segment, reach;

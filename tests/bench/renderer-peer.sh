@@ -5,15 +5,20 @@
 #  1. ocast-bench --peer-only at 1280x720 on the HYCOM-size synthetic scene (391 x 463 x 40,
 #     0-5000 m, examples/synthetic-hycom): ms per frame, us per covered pixel, ns per sample for
 #     ocast-render (the volume alone, and with terrain and globe) and vtkGPUVolumeRayCastMapper.
+#     The same comparison on real data: Levitus with ETOPO5 and Natural Earth 10m in the North
+#     Atlantic (80W-0, 0-60N, 0-5000 m) through examples/levitus.mk.
 #  2. The same scene with the warm-pool transfer function (0.9-1:1): samples and frame time.
 #  3. A 2400 x 2400 x 20 volume (ocast-synth --kind hycom --size, 0-100 m) at 1280x720: the
 #     level of detail it is drawn at, its texture bytes and frame time.
-# Not part of CI (about five minutes here); its last results are committed.
+# Not part of CI (about six minutes here); its last results are committed.
 #   tests/bench/renderer-peer.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/renderer-peer.md
 #   and docs/bench/6_peer_accuracy.png)
 source "$(dirname "$0")/lib.sh" "$@"
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$build/tools" RBIN="$build/renderer" "$work/hycom/scene.json" > /dev/null
 "$build/renderer/ocast-bench" --peer-only "$work/hycom/scene.json" --out "$work/peer" --frames 5 > /dev/null
+printf 'HERE := %s\nREGION := -80,0,0,60\nDEPTH := 5000\ninclude %s\n' "$here/examples/south-china-sea" "$here/examples/levitus.mk" > "$work/natl.mk"
+make -s -f "$work/natl.mk" OUT="$work/natl" BIN="$build/tools" RBIN="$build/renderer" "$work/natl/scene.json" > /dev/null 2>&1
+"$build/renderer/ocast-bench" --peer-only "$work/natl/scene.json" --out "$work/peer-natl" --frames 5 > /dev/null
 feature=()
 for tf in "0-1:0.02" "0.9-1:1"; do
   "$build/renderer/ocast-render" "$work/hycom/scene.json" --terrain off --globe off --no-legend --opacity "$tf" --frames 5 \
@@ -28,7 +33,8 @@ big="| 2400 x 2400 x 20 | $(stat "$work/big.json" "'x'.join(map(str, d['volume_t
 report=$(cat <<MD
 # Renderer against VTK, feature skipping and a large volume
 
-\`tests/bench/renderer-peer.sh\` on $(stat "$work/big.json" "d['gl']"), $(nproc) cores, $(date -u +%Y-%m-%d).
+\`tests/bench/renderer-peer.sh\` on $(stat "$work/big.json" "d['gl']"), $(nproc) cores, $(date -u +%Y-%m-%d). The
+HYCOM-size synthetic scene (391 x 463 x 40 levels, 0-5000 m, examples/synthetic-hycom) but where said.
 
 $(sed -n '/^## Against/,$p' "$work/peer/peer.md")
 
@@ -45,11 +51,18 @@ $(printf '%s\n' "${feature[@]}")
 | volume | texture texels | level (f x f cells) | MiB | ms per frame |
 |---|---|---|---|---|
 $big
+
+## Real data: Levitus, ETOPO5 and Natural Earth 10m, North Atlantic 80W-0, 0-60N, 0-5000 m
+
+$(sed -n '/^## Against/,$p' "$work/peer-natl/peer.md" | sed 's/^#/#/')
+
+Chart: 6_peer_accuracy_levitus.png.
 MD
 )
 echo "$report"
 if [[ $docs == --docs ]]; then
   printf '%s\n' "$report" > "$here/docs/bench/renderer-peer.md"
   cp "$work/peer/6_peer_accuracy.png" "$here/docs/bench/6_peer_accuracy.png"
+  cp "$work/peer-natl/6_peer_accuracy.png" "$here/docs/bench/6_peer_accuracy_levitus.png"
 fi
 exit 0
