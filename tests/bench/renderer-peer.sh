@@ -12,7 +12,7 @@
 #     level of detail it is drawn at, its texture bytes and frame time.
 # Not part of CI (about six minutes here); its last results are committed.
 #   tests/bench/renderer-peer.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/renderer-peer.md
-#   and docs/bench/6_peer_accuracy.png)
+#   and docs/bench/peer_accuracy_synthetic.png, peer_accuracy_levitus.png)
 source "$(dirname "$0")/lib.sh" "$@"
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$build/tools" RBIN="$build/renderer" "$work/hycom/scene.json" > /dev/null
 "$build/renderer/ocast-bench" --peer-only "$work/hycom/scene.json" --out "$work/peer" --frames 5 > /dev/null
@@ -38,7 +38,7 @@ HYCOM-size synthetic scene (391 x 463 x 40 levels, 0-5000 m, examples/synthetic-
 
 $(sed -n '/^## Against/,$p' "$work/peer/peer.md")
 
-Chart: 6_peer_accuracy.png (microseconds per covered pixel against PSNR, both sweeps).
+Chart: peer_accuracy_synthetic.png (microseconds per covered pixel against PSNR, both sweeps).
 
 ## Transfer-function skipping (the same scene, volume alone, 1280x720, median of 5)
 
@@ -54,15 +54,15 @@ $big
 
 ## Real data: Levitus, ETOPO5 and Natural Earth 10m, North Atlantic 80W-0, 0-60N, 0-5000 m
 
-$(sed -n '/^## Against/,$p' "$work/peer-natl/peer.md" | sed 's/^#/#/')
+$(sed -n '/^## Against/,$p' "$work/peer-natl/peer.md" | sed 's/^#/##/')
 
-Chart: 6_peer_accuracy_levitus.png.
+Chart: peer_accuracy_levitus.png.
 MD
 )
 echo "$report"
 if [[ $docs == --docs ]]; then
   printf '%s\n' "$report" > "$here/docs/bench/renderer-peer.md"
-  cp "$work/peer/6_peer_accuracy.png" "$here/docs/bench/6_peer_accuracy.png"
-  cp "$work/peer-natl/6_peer_accuracy.png" "$here/docs/bench/6_peer_accuracy_levitus.png"
+  cp "$work/peer/6_peer_accuracy.png" "$here/docs/bench/peer_accuracy_synthetic.png"
+  cp "$work/peer-natl/6_peer_accuracy.png" "$here/docs/bench/peer_accuracy_levitus.png"
 fi
 exit 0
