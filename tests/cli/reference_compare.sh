@@ -6,6 +6,16 @@
 # the GPU memory count, pre-integration, the transfer-function-aware step, early termination and
 # the step at the seabed against the reference.
 source "$(dirname "$0")/lib.sh"
+# compare_sfs NAME REF "SF..." SCENE ARGS...: the volume alone (ocast-render SCENE ARGS) at each
+# sf as NAME_SF.png, compared with REF into NAMEcmp_SF.json.
+compare_sfs() {
+  local name=$1 ref=$2 sfs=$3 scene=$4 sf
+  shift 4
+  for sf in $sfs; do
+    ocast-render "$scene" "$@" --terrain off --globe off --sf "$sf" --out "${name}_$sf.png"
+    ocast-compare "${name}_$sf.png" "$ref" --json-out "${name}cmp_$sf.json" > /dev/null
+  done
+}
 S="$OCAST_WORK/render_scenes/hycom/scene.json"
 view=(--camera 110,10,1500,20,45 --width 160 --height 90 --no-legend)
 ocast-reference "$S" "${view[@]}" --out ref.png --stats-json ref.json
@@ -137,10 +147,7 @@ PY
 # stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
 # 55.5 dB at sf 4, 53.4 at sf 16.
 ocast-reference "$S" "${view[@]}" --opacity 0.9-1:1 --out pool_ref.png
-for sf in 4 16; do
-  ocast-render "$S" "${view[@]}" --terrain off --globe off --opacity 0.9-1:1 --sf $sf --out pool_$sf.png
-  ocast-compare pool_$sf.png pool_ref.png --json-out poolcmp_$sf.json > /dev/null
-done
+compare_sfs pool pool_ref.png "4 16" "$S" "${view[@]}" --opacity 0.9-1:1
 python3 - <<'PY'
 import json
 c4, c16 = (json.load(open(f"poolcmp_{sf}.json"))["psnr"] for sf in (4, 16))
@@ -170,10 +177,7 @@ PY
 # the frame time on llvmpipe).
 levitus_scene natl -80,0,0,60 5000
 ocast-reference natl/scene.json --width 160 --height 90 --no-legend --out natl_ref.png
-for sf in 1 4; do
-  ocast-render natl/scene.json --width 160 --height 90 --no-legend --terrain off --globe off --sf $sf --out natl_$sf.png
-  ocast-compare natl_$sf.png natl_ref.png --json-out natlcmp_$sf.json > /dev/null
-done
+compare_sfs natl natl_ref.png "1 4" natl/scene.json --width 160 --height 90 --no-legend
 python3 - <<'PY'
 import json
 c1, c4 = (json.load(open(f"natlcmp_{sf}.json"))["psnr"] for sf in (1, 4))
