@@ -493,8 +493,8 @@ void write_summary(const fs::path& out, const std::vector<Row>& rows, const std:
   std::cout << md.str();
 }
 
-// Chart 6: cost per covered pixel against accuracy for ocast-render (its sf) and VTK (its sample
-// distance), each against its own converged image (peer.hpp).
+// Chart 6: cost per covered pixel against accuracy for ocast-render (its sf; the volume alone and
+// with its defaults) and VTK (its sample distance), each against its own converged image (peer.hpp).
 void peer_chart(const fs::path& out, const PeerResult& p, const std::string& gl) {
   if (p.vtk_sweep.empty()) return;
   auto curve = [](const std::vector<AccuracyPoint>& v, long covered) {
@@ -503,9 +503,10 @@ void peer_chart(const fs::path& out, const PeerResult& p, const std::string& gl)
     return d;
   };
   chart(out, "6_peer_accuracy",
-        "The volume alone at " + std::to_string(p.width) + "x" + std::to_string(p.height) + " on " + gl + ": cost against accuracy",
+        "At " + std::to_string(p.width) + "x" + std::to_string(p.height) + " on " + gl + ": cost against accuracy",
         "microseconds per covered pixel", "PSNR against its own converged image (dB)",
         {{"ocast-render, sf 1/16 to 4", curve(p.ours_sweep, p.ours.covered_pixels)},
+         {"ocast-render with the terrain and globe (its defaults), sf 1/16 to 4", curve(p.defaults_sweep, p.ours_defaults.covered_pixels)},
          {"VTK vtkGPUVolumeRayCastMapper, 4 to 1/4 x its sample distance", curve(p.vtk_sweep, p.vtk->covered_pixels)}},
         "set logscale x\nset key inside top left\n");
 }

@@ -22,19 +22,22 @@ namespace fs = std::filesystem;
 
 constexpr double kKmPerDegree = 6371.0088 * M_PI / 180.0;
 
-// PSNR (dB, capped at 999) of a against the converged image over the pixels that image covers
-// (any channel off the background): the box and the proxy leave different shares of the frame
-// empty, and empty pixels would raise the PSNR of whichever leaves more.
-double covered_psnr(const Image& a, const Image& converged) {
-  if (a.width != converged.width || a.height != converged.height)
+// PSNR (dB, capped at 999) of a against the converged image over the pixels that `covering`
+// covers (any channel off the background; by default the converged image itself): the box and
+// the proxy leave different shares of the frame empty, and empty pixels would raise the PSNR of
+// whichever leaves more; with the terrain and globe drawn, the volume alone's converged image
+// says which pixels the volume covers (the globe and dry land are drawn exactly at any step).
+double covered_psnr(const Image& a, const Image& converged, const Image* covering = nullptr) {
+  const Image& mask = covering ? *covering : converged;
+  if (a.width != converged.width || a.height != converged.height || mask.width != a.width || mask.height != a.height)
     throw Error(Exit::internal, "peer: images of different sizes compared");
   const int bg[3] = {static_cast<int>(std::lround(kBackground.x * 255)), static_cast<int>(std::lround(kBackground.y * 255)),
                      static_cast<int>(std::lround(kBackground.z * 255))};
   double sum = 0;
   long n = 0;
   for (std::size_t p = 0; p + 3 < converged.rgba.size(); p += 4) {
-    const std::uint8_t* c = &converged.rgba[p];
-    if (c[0] == bg[0] && c[1] == bg[1] && c[2] == bg[2]) continue;
+    const std::uint8_t *c = &converged.rgba[p], *m = &mask.rgba[p];
+    if (m[0] == bg[0] && m[1] == bg[1] && m[2] == bg[2]) continue;
     for (int k = 0; k < 3; ++k) {
       const double d = (a.rgba[p + k] - c[k]) / 255.0;
       sum += d * d;
@@ -121,9 +124,9 @@ constexpr double kVtkConverged = 0.0625;
 
 }  // namespace
 
-double PeerResult::equal_pixel_ratio() const {
-  if (!equal || !vtk || ours.covered_pixels == 0 || vtk->frame_ms <= 0) return 0;
-  return (equal->frame_ms / ours.covered_pixels) / (vtk->frame_ms / vtk->covered_pixels);
+double PeerResult::pixel_ratio_at(const std::optional<EqualAccuracy>& e, const PeerSide& side) const {
+  if (!e || !vtk || side.covered_pixels == 0 || vtk->frame_ms <= 0) return 0;
+  return (e->frame_ms / side.covered_pixels) / (vtk->frame_ms / vtk->covered_pixels);
 }
 
 PeerResult measure_peer(const std::string& manifest, const std::string& script, const std::string& dir_name, int width, int height,
@@ -148,6 +151,7 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
     if (image) *image = std::move(im);
     return PeerSide{"", t.empty() ? 0 : t[t.size() / 2], st.samples_mean, st.covered_pixels};
   };
+  const RenderOptions defaults = o;
   p.ours_defaults = measure(o);
   o.terrain = false;
   o.globe = false;
@@ -182,19 +186,33 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
     p.vtk_sweep.push_back({s.at("factor").get<double>(), s.at("frame_ms").get<double>(), s.at("samples_per_ray").get<double>(),
                            covered_psnr(read_png_rgba(s.at("png").get<std::string>()), vtk_converged)});
   std::sort(p.vtk_sweep.begin(), p.vtk_sweep.end(), [](const AccuracyPoint& x, const AccuracyPoint& y) { return x.step > y.step; });
-  Image ours_converged;
-  RenderOptions fine = o;
-  fine.sf = kOursConvergedSf;
-  measure(fine, &ours_converged, 0);
-  for (double sf : kOursSfs) {
-    RenderOptions r = o;
-    r.sf = sf;
+  // ocast-render's sweep from `base` (its sf last: `at_base`, measured already, and its image),
+  // against its converged image over the pixels `covering` covers (by default that image's).
+  auto sweep = [&](const RenderOptions& base, const PeerSide& at_base, const Image* base_image, const Image* covering, Image* converged) {
+    RenderOptions fine = base;
+    fine.sf = kOursConvergedSf;
+    measure(fine, converged, 0);
+    std::vector<AccuracyPoint> points;
+    for (double sf : kOursSfs) {
+      RenderOptions r = base;
+      r.sf = sf;
+      Image im;
+      const PeerSide side = measure(r, &im);
+      points.push_back({sf, side.frame_ms, side.samples_per_ray, covered_psnr(im, *converged, covering)});
+    }
     Image im;
-    const PeerSide side = measure(r, &im);
-    p.ours_sweep.push_back({sf, side.frame_ms, side.samples_per_ray, covered_psnr(im, ours_converged)});
-  }
-  p.ours_sweep.push_back({o.sf, p.ours.frame_ms, p.ours.samples_per_ray, covered_psnr(ours_image, ours_converged)});
+    if (!base_image) measure(base, &im, 0);
+    points.push_back({base.sf, at_base.frame_ms, at_base.samples_per_ray, covered_psnr(base_image ? *base_image : im, *converged, covering)});
+    return points;
+  };
+  Image ours_converged, defaults_converged;
+  p.ours_sweep = sweep(o, p.ours, &ours_image, nullptr, &ours_converged);
   p.equal = equal_accuracy(p.ours_sweep, p.vtk_psnr);
+  // The same with the terrain and globe drawn, where the rays end at the seabed: what a user
+  // sees, and where the water pockets a ray crosses under the land and in the rock (drawn by
+  // the volume alone, resolved only as the step shrinks) are hidden.
+  p.defaults_sweep = sweep(defaults, p.ours_defaults, nullptr, &ours_converged, &defaults_converged);
+  p.equal_defaults = equal_accuracy(p.defaults_sweep, p.vtk_psnr);
   return p;
 }
 
@@ -232,16 +250,29 @@ std::string peer_markdown(const PeerResult& p) {
                     1e3 * a.frame_ms / p.vtk->covered_pixels, a.psnr);
       md << line;
     }
-    if (p.equal) {
-      std::snprintf(line, sizeof line,
-                    "\nVTK at its sample distance: %.2f dB. ocast-render reaches it %s sf %.3g in %s%.1f ms: per covered pixel at equal "
-                    "accuracy, ocast-render / VTK = %s%.2f.\n",
-                    p.vtk_psnr, p.equal->at_most ? "already at its coarsest" : "at about", p.equal->sf, p.equal->at_most ? "at most " : "",
-                    p.equal->frame_ms, p.equal->at_most ? "at most " : "", p.equal_pixel_ratio());
+    auto reached = [&](const char* who, const std::optional<EqualAccuracy>& e, double ratio) {
+      if (e)
+        std::snprintf(line, sizeof line,
+                      "\nVTK at its sample distance: %.2f dB. %s reaches it %s sf %.3g in %s%.1f ms: per covered pixel at equal "
+                      "accuracy, ocast-render / VTK = %s%.2f.\n",
+                      p.vtk_psnr, who, e->at_most ? "already at its coarsest" : "at about", e->sf, e->at_most ? "at most " : "", e->frame_ms,
+                      e->at_most ? "at most " : "", ratio);
+      else
+        std::snprintf(line, sizeof line, "\nVTK at its sample distance: %.2f dB; no sf of %s's sweep reaches it.\n", p.vtk_psnr, who);
       md << line;
-    } else {
-      std::snprintf(line, sizeof line, "\nVTK at its sample distance: %.2f dB; no sf of ocast-render's sweep reaches it.\n", p.vtk_psnr);
-      md << line;
+    };
+    reached("ocast-render", p.equal, p.equal_pixel_ratio());
+    if (!p.defaults_sweep.empty()) {
+      md << "\n#### ocast-render's defaults (terrain and globe drawn) at equal accuracy\n\n"
+         << "The same sweep with the seabed drawn, where each ray ends at the terrain, against its own converged image (sf "
+         << kOursConvergedSf << ") over the pixels the volume alone's converged image covers.\n\n"
+         << "| step | samples per ray | ms per frame | us per pixel | PSNR dB |\n|---|---|---|---|---|\n";
+      for (const AccuracyPoint& a : p.defaults_sweep) {
+        std::snprintf(line, sizeof line, "| sf %g | %.1f | %.1f | %.2f | %.2f |\n", a.step, a.samples_per_ray, a.frame_ms,
+                      1e3 * a.frame_ms / p.ours_defaults.covered_pixels, a.psnr);
+        md << line;
+      }
+      reached("ocast-render with its defaults", p.equal_defaults, p.equal_defaults_pixel_ratio());
     }
   }
   return md.str();
@@ -265,9 +296,12 @@ json peer_json(const PeerResult& p) {
     };
     json acc = {{"ours", points(p.ours_sweep, "sf")}, {"vtk", points(p.vtk_sweep, "distance_factor")}, {"vtk_psnr", p.vtk_psnr},
                 {"ours_converged_sf", kOursConvergedSf}, {"vtk_converged_factor", kVtkConverged}};
-    if (p.equal)
-      acc["equal"] = {{"psnr", p.equal->psnr}, {"frame_ms", p.equal->frame_ms}, {"sf", p.equal->sf}, {"at_most", p.equal->at_most},
-                      {"pixel_ratio", p.equal_pixel_ratio()}};
+    auto equal = [](const EqualAccuracy& e, double ratio) {
+      return json{{"psnr", e.psnr}, {"frame_ms", e.frame_ms}, {"sf", e.sf}, {"at_most", e.at_most}, {"pixel_ratio", ratio}};
+    };
+    if (p.equal) acc["equal"] = equal(*p.equal, p.equal_pixel_ratio());
+    acc["defaults"] = points(p.defaults_sweep, "sf");
+    if (p.equal_defaults) acc["equal_defaults"] = equal(*p.equal_defaults, p.equal_defaults_pixel_ratio());
     j["accuracy"] = acc;
   }
   return j;

@@ -7,7 +7,8 @@
 // sample; and both at equal accuracy: each swept over its step (ocast-render's sf, VTK's sample
 // distance) and measured against its own converged image (sf 64; a sixteenth of VTK's distance)
 // by PSNR over the pixels that image covers, so that ocast-render's frame time at the PSNR of
-// VTK's own sample distance is read off its sweep.
+// VTK's own sample distance is read off its sweep; ocast-render's defaults are swept the same
+// way, over the pixels the volume covers.
 #pragma once
 #include <optional>
 #include <string>
@@ -47,10 +48,16 @@ struct PeerResult {
   std::optional<PeerSide> vtk;  // absent when python3-vtk9 or xvfb-run is missing
   std::string vtk_note;         // why it is absent, or how the box was set up
   std::vector<AccuracyPoint> ours_sweep, vtk_sweep;  // sf / distance multiple ascending; with vtk only
-  std::optional<EqualAccuracy> equal;
+  // ocast-render's defaults swept as ours_sweep, against their own converged image over the
+  // pixels the volume alone's converged image covers; with vtk only.
+  std::vector<AccuracyPoint> defaults_sweep;
+  std::optional<EqualAccuracy> equal, equal_defaults;
   double vtk_psnr = 0;          // VTK's PSNR at its sample distance (the vtk side)
-  // At equal accuracy, per covered pixel: ocast-render's frame at `equal` over VTK's (0 without).
-  double equal_pixel_ratio() const;
+  // At equal accuracy, per covered pixel: ocast-render's frame at e over VTK's, with side's
+  // covered pixels (0 without).
+  double pixel_ratio_at(const std::optional<EqualAccuracy>& e, const PeerSide& side) const;
+  double equal_pixel_ratio() const { return pixel_ratio_at(equal, ours); }
+  double equal_defaults_pixel_ratio() const { return pixel_ratio_at(equal_defaults, ours_defaults); }
 };
 
 // Draws `manifest`'s first variable both ways at width x height, `frames` timed frames each

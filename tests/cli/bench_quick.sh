@@ -105,6 +105,16 @@ if "equal" in a:
     print("equal accuracy:", round(a["vtk_psnr"], 2), "dB, ocast-render / VTK per covered pixel", round(e["pixel_ratio"], 2))
 else:
     assert all(x["psnr"] < a["vtk_psnr"] for x in ours), a
+# The defaults (terrain and globe drawn) swept the same way: converging as sf grows, their sf 4
+# the frame measured as ours_defaults, and the equal-accuracy frame within their sweep.
+d = a["defaults"]
+assert [x["sf"] for x in d] == [x["sf"] for x in ours], d
+assert d[-1]["psnr"] > d[0]["psnr"] + 6 and d[-1]["frame_ms"] == p["ours_defaults"]["frame_ms"], (d, p["ours_defaults"])
+if "equal_defaults" in a:
+    e = a["equal_defaults"]
+    times = [x["frame_ms"] for x in d]
+    assert e["psnr"] == a["vtk_psnr"] and min(times) <= e["frame_ms"] <= max(times), (e, times)
+    assert abs(e["pixel_ratio"] - (e["frame_ms"] / p["ours_defaults"]["covered_pixels"]) / (p["vtk"]["frame_ms"] / p["vtk"]["covered_pixels"])) < 1e-9, e
 PY
 [ "$(head -c 4 6_peer_accuracy.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "no cost-against-accuracy chart"
 grep -q "## Against VTK's GPU ray caster (320x180" summary.md || fail "no VTK section in summary.md"
