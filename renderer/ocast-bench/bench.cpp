@@ -505,7 +505,7 @@ void peer_chart(const fs::path& out, const PeerResult& p, const std::string& gl)
   chart(out, "6_peer_accuracy",
         "At " + std::to_string(p.width) + "x" + std::to_string(p.height) + " on " + gl + ": cost against accuracy",
         "microseconds per covered pixel", "PSNR against its own converged image (dB)",
-        {{"ocast-render, sf 1/16 to 4", curve(p.ours_sweep, p.ours.covered_pixels)},
+        {{"ocast-render, the volume alone, sf 1/16 to 4", curve(p.ours_sweep, p.ours.covered_pixels)},
          {"ocast-render with the terrain and globe (its defaults), sf 1/16 to 4", curve(p.defaults_sweep, p.ours_defaults.covered_pixels)},
          {"VTK vtkGPUVolumeRayCastMapper, 4 to 1/4 x its sample distance", curve(p.vtk_sweep, p.vtk->covered_pixels)}},
         "set logscale x\nset key inside top left\n");
