@@ -502,12 +502,16 @@ void peer_chart(const fs::path& out, const PeerResult& p, const std::string& gl)
     for (const AccuracyPoint& a : v) d += fmt(1e3 * a.frame_ms / covered) + " " + fmt(a.psnr) + "\n";
     return d;
   };
+  // A sweep's steps as the label says them: 0.0625 as 1/16.
+  auto step = [](double x) { return x < 1 ? "1/" + fmt(1 / x) : fmt(x); };
+  auto span = [&](const std::vector<AccuracyPoint>& v) { return step(v.front().step) + " to " + step(v.back().step); };
   chart(out, "6_peer_accuracy",
         "At " + std::to_string(p.width) + "x" + std::to_string(p.height) + " on " + gl + ": cost against accuracy",
         "microseconds per covered pixel", "PSNR against its own converged image (dB)",
-        {{"ocast-render, the volume alone, sf 1/16 to 4", curve(p.ours_sweep, p.ours.covered_pixels)},
-         {"ocast-render with the terrain and globe (its defaults), sf 1/16 to 4", curve(p.defaults_sweep, p.ours_defaults.covered_pixels)},
-         {"VTK vtkGPUVolumeRayCastMapper, 4 to 1/4 x its sample distance", curve(p.vtk_sweep, p.vtk->covered_pixels)}},
+        {{"ocast-render, the volume alone, sf " + span(p.ours_sweep), curve(p.ours_sweep, p.ours.covered_pixels)},
+         {"ocast-render with the terrain and globe (its defaults), sf " + span(p.defaults_sweep),
+          curve(p.defaults_sweep, p.ours_defaults.covered_pixels)},
+         {"VTK vtkGPUVolumeRayCastMapper, " + span(p.vtk_sweep) + " x its sample distance", curve(p.vtk_sweep, p.vtk->covered_pixels)}},
         "set logscale x\nset key inside top left\n");
 }
 
