@@ -240,16 +240,16 @@ std::string peer_markdown(const PeerResult& p) {
        << "PSNR over the pixels the converged image covers; ocast-render converged at sf " << kOursConvergedSf << ", VTK at "
        << kVtkConverged << " of its sample distance.\n\n"
        << "| renderer | step | samples per ray | ms per frame | us per pixel | PSNR dB |\n|---|---|---|---|---|---|\n";
-    for (const AccuracyPoint& a : p.ours_sweep) {
-      std::snprintf(line, sizeof line, "| ocast-render | sf %g | %.1f | %.1f | %.2f | %.2f |\n", a.step, a.samples_per_ray, a.frame_ms,
-                    1e3 * a.frame_ms / p.ours.covered_pixels, a.psnr);
-      md << line;
-    }
-    for (const AccuracyPoint& a : p.vtk_sweep) {
-      std::snprintf(line, sizeof line, "| VTK | %g x its distance | %.1f | %.1f | %.2f | %.2f |\n", a.step, a.samples_per_ray, a.frame_ms,
-                    1e3 * a.frame_ms / p.vtk->covered_pixels, a.psnr);
-      md << line;
-    }
+    // A sweep's rows: `lead` (the renderer's column, if any), the step as "sf" or a multiple of VTK's distance.
+    auto rows = [&](const char* lead, bool sf, const std::vector<AccuracyPoint>& sweep, long covered) {
+      for (const AccuracyPoint& a : sweep) {
+        std::snprintf(line, sizeof line, "| %s%s%g%s | %.1f | %.1f | %.2f | %.2f |\n", lead, sf ? "sf " : "", a.step, sf ? "" : " x its distance",
+                      a.samples_per_ray, a.frame_ms, 1e3 * a.frame_ms / covered, a.psnr);
+        md << line;
+      }
+    };
+    rows("ocast-render | ", true, p.ours_sweep, p.ours.covered_pixels);
+    rows("VTK | ", false, p.vtk_sweep, p.vtk->covered_pixels);
     auto reached = [&](const char* who, const std::optional<EqualAccuracy>& e, double ratio) {
       if (e)
         std::snprintf(line, sizeof line,
@@ -267,11 +267,7 @@ std::string peer_markdown(const PeerResult& p) {
          << "The same sweep with the seabed drawn, where each ray ends at the terrain, against its own converged image (sf "
          << kOursConvergedSf << ") over the pixels the volume alone's converged image covers.\n\n"
          << "| step | samples per ray | ms per frame | us per pixel | PSNR dB |\n|---|---|---|---|---|\n";
-      for (const AccuracyPoint& a : p.defaults_sweep) {
-        std::snprintf(line, sizeof line, "| sf %g | %.1f | %.1f | %.2f | %.2f |\n", a.step, a.samples_per_ray, a.frame_ms,
-                      1e3 * a.frame_ms / p.ours_defaults.covered_pixels, a.psnr);
-        md << line;
-      }
+      rows("", true, p.defaults_sweep, p.ours_defaults.covered_pixels);
       reached("ocast-render with its defaults", p.equal_defaults, p.equal_defaults_pixel_ratio());
     }
   }
