@@ -152,7 +152,8 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
     return PeerSide{"", t.empty() ? 0 : t[t.size() / 2], st.samples_mean, st.covered_pixels};
   };
   const RenderOptions defaults = o;
-  p.ours_defaults = measure(o);
+  Image defaults_image;
+  p.ours_defaults = measure(o, &defaults_image);
   o.terrain = false;
   o.globe = false;
   Image ours_image;
@@ -188,7 +189,7 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
   std::sort(p.vtk_sweep.begin(), p.vtk_sweep.end(), [](const AccuracyPoint& x, const AccuracyPoint& y) { return x.step > y.step; });
   // ocast-render's sweep from `base` (its sf last: `at_base`, measured already, and its image),
   // against its converged image over the pixels `covering` covers (by default that image's).
-  auto sweep = [&](const RenderOptions& base, const PeerSide& at_base, const Image* base_image, const Image* covering, Image* converged) {
+  auto sweep = [&](const RenderOptions& base, const PeerSide& at_base, const Image& base_image, const Image* covering, Image* converged) {
     RenderOptions fine = base;
     fine.sf = kOursConvergedSf;
     measure(fine, converged, 0);
@@ -200,18 +201,16 @@ PeerResult measure_peer(const std::string& manifest, const std::string& script, 
       const PeerSide side = measure(r, &im);
       points.push_back({sf, side.frame_ms, side.samples_per_ray, covered_psnr(im, *converged, covering)});
     }
-    Image im;
-    if (!base_image) measure(base, &im, 0);
-    points.push_back({base.sf, at_base.frame_ms, at_base.samples_per_ray, covered_psnr(base_image ? *base_image : im, *converged, covering)});
+    points.push_back({base.sf, at_base.frame_ms, at_base.samples_per_ray, covered_psnr(base_image, *converged, covering)});
     return points;
   };
   Image ours_converged, defaults_converged;
-  p.ours_sweep = sweep(o, p.ours, &ours_image, nullptr, &ours_converged);
+  p.ours_sweep = sweep(o, p.ours, ours_image, nullptr, &ours_converged);
   p.equal = equal_accuracy(p.ours_sweep, p.vtk_psnr);
   // The same with the terrain and globe drawn, where the rays end at the seabed: what a user
   // sees, and where the water pockets a ray crosses under the land and in the rock (drawn by
   // the volume alone, resolved only as the step shrinks) are hidden.
-  p.defaults_sweep = sweep(defaults, p.ours_defaults, nullptr, &ours_converged, &defaults_converged);
+  p.defaults_sweep = sweep(defaults, p.ours_defaults, defaults_image, &ours_converged, &defaults_converged);
   p.equal_defaults = equal_accuracy(p.defaults_sweep, p.vtk_psnr);
   return p;
 }
