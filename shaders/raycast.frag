@@ -185,7 +185,9 @@ struct Edge {
 
 // Composites the last sample (point values; with PREINT, preint_sample does, and this sets its
 // front's water) once this sample says how far its water reaches: wet, this sample is in the
-// water; rock, below the seabed or the last layer; g, its depth below that bottom. The ray
+// water; rock, below the seabed or the last layer, or under land (where the bottom, the seabed,
+// is above the surface: a coast crossed from under land was the trapezoid's half step, however
+// near the coast lay to either sample); g, its depth below that bottom. The ray
 // crosses the bottom where g, linear between the two samples, is 0, from each sample's own
 // seabed, as the reference's sub-steps cut theirs. Into the rock, the last sample's water ends
 // at the crossing (at its own seabed, taken for the whole step, it was off by up to the step
@@ -328,7 +330,7 @@ void main() {
 
     float value, bottom;
     bool wet = !hidden && field_sample(ll, depth, k, page, value, bottom);
-    bool rock = !wet && !hidden && bottom >= 0.0 && depth >= bottom;
+    bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);

@@ -114,13 +114,16 @@ float water_bottom(vec2 ll) {
   return bottom;
 }
 
+const float kOutside = -3e38;      // field_sample's bottom outside the grid
+
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
 // (layer_index's, which the caller also needs for its step) and page brick_page(ll); false where
-// the sample must not contribute. bottom: water_bottom(ll) inside the grid, -1 outside it; a
-// false return with depth >= bottom >= 0 is a sample in the rock (or below the last layer).
+// the sample must not contribute. bottom: water_bottom(ll) inside the grid (negative under
+// land), kOutside outside it; a false return with depth >= bottom > kOutside is a sample in the
+// rock, under land or below the last layer.
 bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out float bottom) {
   value = 0.0;
-  bottom = -1.0;
+  bottom = kOutside;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
   // Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
