@@ -184,3 +184,16 @@ c1, c4 = (json.load(open(f"natlcmp_{sf}.json"))["psnr"] for sf in (1, 4))
 assert c4 >= 61 and c4 > c1 + 6, (c1, c4)
 print(f"North Atlantic over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
 PY
+# A ray that comes out from under land into the sea (through the coast-clipped proxy's walls,
+# where ETOPO5 has land inside Natural Earth's coast) counts the water from where the ground,
+# linear between its two samples, meets the ray, as it does out of the rock: measured at
+# 640x360, sf 1, 52.26 dB (sf 0.5 48.29, sf 2 57.02), and 52.05 (48.24, 57.00) while a sample
+# under land passed the trapezoid's half step on to the water after it, wherever the coast lay.
+ocast-reference natl/scene.json --width 640 --height 360 --no-legend --out natl_ref640.png
+compare_sfs natl640 natl_ref640.png 1 natl/scene.json --width 640 --height 360 --no-legend
+python3 - <<'PY'
+import json
+c = json.load(open("natl640cmp_1.json"))["psnr"]
+assert c >= 52.15, c
+print(f"North Atlantic out from under land, 640x360 sf 1: {c:.2f} dB")
+PY
