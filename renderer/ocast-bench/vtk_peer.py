@@ -123,8 +123,9 @@ def main():
     renderer.ResetCameraClippingRange()
     background = np.round(np.array(job["background"]) * 255).astype(int)
 
-    def render(distance, frames, png):
-        """Median frame time (ms) at this sample distance after one untimed frame; writes png."""
+    def render(distance, frames, png, count=False):
+        """Frame times (ms) at this sample distance after one untimed frame; writes png; with
+        count, also the pixels that differ from the background (else None)."""
         mapper.SetSampleDistance(distance)
         window.Render()  # upload and shader compilation, or the new distance's first frame
         times = []
@@ -144,11 +145,13 @@ def main():
             writer.SetFileName(png)
             writer.SetInputConnection(grab.GetOutputPort())
             writer.Write()
+        if not count:
+            return times, None
         pixels = numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(height, width, 3)
         return times, int(np.any(np.abs(pixels.astype(int) - background) > 0, axis=-1).sum())
 
     distance = job["sample_distance_km"]
-    times, covered = render(distance, job["frames"], job.get("png"))
+    times, covered = render(distance, job["frames"], job.get("png"), count=True)
     chord = chords(cam, box, width, height)
     hit = chord > 0
     mean_chord = float(chord[hit].mean()) if hit.any() else 0.0
