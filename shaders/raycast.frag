@@ -10,11 +10,12 @@
 // for it where the transfer function is not one constant on [0, 1], and never while
 // tweening); PREINT 0/1 (each
 // segment between two samples from the pre-integrated table; the host then leaves
-// OPACITY_CORRECTION 0, as the segment's length scales it); and volume.glsl's.
+// OPACITY_CORRECTION 0, as the segment's length scales it); GLOBE 0/1 (the globe round the
+// region under the volume, globe_hit); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
 #include "defines.glsl"
-#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP) || !defined(PREINT)
-#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION, SKIP and PREINT"
+#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP) || !defined(PREINT) || !defined(GLOBE)
+#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION, SKIP, PREINT and GLOBE"
 #endif
 #include "geo.glsl"
 #include "volume.glsl"
@@ -64,6 +65,38 @@ uniform int u_macro;
 #if BRICKS
 layout(binding = 13) uniform sampler3D u_brickOccupancy;
 #endif
+#endif
+
+#if GLOBE
+uniform vec3 u_lightEarth;        // unit direction towards the light
+uniform vec4 u_region;            // the data's west, south, east (continuous from west), north
+
+// The globe round the region: where the ray meets the sphere outside the region, the near side
+// or else the far side seen through the region's hole, its lit colour (a 10-degree graticule)
+// and distance; false where it meets neither. Drawn here, exact, rather than as a mesh in the
+// surface pass: rasterizing the disc cost llvmpipe about 40 ms of a 1280x720 frame (the North
+// Atlantic's defaults, 183 ms) whatever its fragments did, and every pixel runs this pass anyway.
+bool globe_hit(dvec3 dir, out vec3 color, out float t) {
+  double b = dot(u_eyeEarth, dir);
+  double disc = b * b - (dot(u_eyeEarth, u_eyeEarth) - u_earthRadius * u_earthRadius);
+  if (disc < 0.0) return false;
+  double root = sqrt(disc);
+  for (int side = 0; side < 2; ++side) {
+    double at = side == 0 ? -b - root : -b + root;
+    if (at <= 0.0) continue;
+    vec3 p = vec3(u_eyeEarth + dir * at);
+    vec2 ll = lon_lat(p, u_region.x);
+    if (ll.x <= u_region.z && ll.y >= u_region.y && ll.y <= u_region.w) continue;
+    vec3 n = normalize(p);
+    vec2 g = abs(fract(ll / 10.0 + 0.5) - 0.5) * 10.0;  // distance to the graticule, degrees
+    float grid = 1.0 - smoothstep(0.0, 0.15, min(g.x * cos(ll.y / kDegrees), g.y));
+    vec3 albedo = mix(vec3(0.13, 0.19, 0.30), vec3(0.35, 0.42, 0.52), grid * 0.6);
+    color = albedo * (0.35 + 0.65 * max(dot(n, u_lightEarth), 0.0));
+    t = float(at);
+    return true;
+  }
+  return false;
+}
 #endif
 
 layout(location = 0) out vec4 out_color;
@@ -253,6 +286,17 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 surface = texelFetch(u_surfaceColor, pixel, 0);
   vec2 hit = texelFetch(u_surfaceHit, pixel, 0).rg;
+  dvec2 ndc = dvec2(2.0 * dvec2(gl_FragCoord.xy) / dvec2(u_viewport) - 1.0);
+  dvec3 dirD = normalize(u_right * (ndc.x * u_tanHalfFov.x) + u_up * (ndc.y * u_tanHalfFov.y) - u_back);
+#if GLOBE
+  vec3 globe;
+  float tGlobe;
+  // Nearer than the terrain: the depth test the surface pass had when it drew the globe too.
+  if (globe_hit(dirD, globe, tGlobe) && (surface.a == 0.0 || tGlobe < hit.r)) {
+    surface = vec4(globe, 1.0);
+    hit = vec2(tGlobe, 0.0);
+  }
+#endif
   vec3 under = surface.a > 0.0 ? surface.rgb : u_background;
   float tEntry = texelFetch(u_entry, pixel, 0).r;
   float tExit = texelFetch(u_exit, pixel, 0).r;
@@ -262,8 +306,6 @@ void main() {
 #endif
   if (!(tEntry < tExit)) { out_color = vec4(under, 1.0); return; }
 
-  dvec2 ndc = dvec2(2.0 * dvec2(gl_FragCoord.xy) / dvec2(u_viewport) - 1.0);
-  dvec3 dirD = normalize(u_right * (ndc.x * u_tanHalfFov.x) + u_up * (ndc.y * u_tanHalfFov.y) - u_back);
   dvec3 entryD = u_eyeEarth + dirD * double(tEntry);
   double rEntryD = length(entryD);
   double hEntryD = u_earthRadius - rEntryD;  // render depth of the entry, exact to double

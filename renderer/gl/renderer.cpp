@@ -113,14 +113,13 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
   const Region& r = scene_.region;
   origin_ = ecef((r.west + r.east_unwrapped()) / 2, (r.south + r.north) / 2, scene_.earth_radius_m);
   glCreateVertexArrays(1, &empty_vao_);
-  glCreateQueries(GL_TIMESTAMP, 2, timers_);
   upload_scene();
   check_gl("uploading the scene");
 }
 
 Renderer::~Renderer() {
-  for (MeshBuffers* m : {&globe_, &terrain_, &proxy_}) free_mesh(*m);
-  for (GLuint p : {globe_prog_, terrain_prog_, proxy_prog_})
+  for (MeshBuffers* m : {&terrain_, &proxy_}) free_mesh(*m);
+  for (GLuint p : {terrain_prog_, proxy_prog_})
     if (p) glDeleteProgram(p);
   for (const auto& [key, program] : raycast_programs_) glDeleteProgram(program.first);
   GLuint tex[] = {pool_tex_, pages_tex_, brick_occupancy_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
@@ -130,7 +129,6 @@ Renderer::~Renderer() {
   GLuint fbo[] = {surface_fbo_, proxy_fbo_, volume_fbo_};
   glDeleteFramebuffers(3, fbo);
   glDeleteVertexArrays(1, &empty_vao_);
-  glDeleteQueries(2, timers_);
 }
 
 void Renderer::upload_scene() {
@@ -552,8 +550,24 @@ GLuint Renderer::new_texture(GLenum target, GLenum internal, int w, int h, int d
 Renderer::GpuBytes Renderer::gpu_bytes() const {
   GpuBytes g;
   g.textures = peak_texture_bytes_;  // never below what is held now; the brick pool's growth held two pools at once
-  g.buffers = globe_.bytes + terrain_.bytes + proxy_.bytes + 4.0 * width_ * height_;  // + the DEPTH_COMPONENT32F renderbuffer
+  g.buffers = terrain_.bytes + proxy_.bytes + 4.0 * width_ * height_;  // + the DEPTH_COMPONENT32F renderbuffer
   return g;
+}
+
+// A mesh's triangles in draws of at most kPartTriangles, each flushed. llvmpipe bins a whole
+// scene's triangles on the calling thread before its threads rasterize any; flushed in parts,
+// binning one overlaps rasterizing the last. The North Atlantic's 347,282 terrain triangles at
+// 1280x720: 136-143 ms a frame by the wall clock, against 274-293 ms in one draw (the globe,
+// drawn first as a mesh until then, had split the scene by chance: 174-194 ms). A GPU driver
+// takes a flush as an early submit.
+void Renderer::draw_in_parts(const MeshBuffers& m) {
+  glBindVertexArray(m.vao);
+  constexpr int kPartTriangles = 1 << 15;
+  for (int first = 0; first < m.count; first += 3 * kPartTriangles) {
+    const int n = std::min(m.count - first, 3 * kPartTriangles);
+    glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * 4));
+    if (m.count > 3 * kPartTriangles) glFlush();
+  }
 }
 
 void Renderer::free_mesh(MeshBuffers& m) {
@@ -602,23 +616,6 @@ Renderer::MeshBuffers Renderer::proxy_mesh(const Mesh& mesh) const {
 }
 
 void Renderer::build_meshes() {
-  const double R = scene_.earth_radius_m;
-  if (!globe_.vao) {
-    std::vector<float> v;
-    std::vector<std::uint32_t> idx;
-    const int nlon = 180, nlat = 90;
-    for (int j = 0; j <= nlat; ++j)
-      for (int i = 0; i <= nlon; ++i) {
-        const double lon = -180.0 + 360.0 * i / nlon, lat = -90.0 + 180.0 * j / nlat;
-        push_vertex(v, ecef(lon, lat, R) - origin_, normalize(ecef(lon, lat, 1)), 0);
-      }
-    for (int j = 0; j < nlat; ++j)
-      for (int i = 0; i < nlon; ++i) {
-        const std::uint32_t a = j * (nlon + 1) + i, b = a + 1, c = a + nlon + 1, d = c + 1;
-        idx.insert(idx.end(), {a, b, d, a, d, c});
-      }
-    globe_ = upload_mesh(v, idx);
-  }
   free_mesh(terrain_);
   terrain_ = terrain_mesh();
   free_mesh(proxy_);
@@ -705,15 +702,13 @@ void Renderer::build_programs() {
                                             define("TWEEN", options_.tween > 0), define("SKIP", skips()),
                                             // A branch never taken still costs on llvmpipe (the old view window's: a
                                             // third of the frame, hycom40 at 1280x720), so bricks are a define.
-                                            define("BRICKS", !bricks_.empty())};
+                                            define("BRICKS", !bricks_.empty()), define("GLOBE", options_.globe)};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;
-  if (!globe_prog_) {
-    globe_prog_ = build_program("mesh.vert", "surface.frag", {"SURFACE SURFACE_GLOBE"});
-    terrain_prog_ = build_program("mesh.vert", "surface.frag", {"SURFACE SURFACE_TERRAIN"});
+  if (!terrain_prog_) {
+    terrain_prog_ = build_program("mesh.vert", "surface.frag", {});
     proxy_prog_ = build_program("mesh.vert", "proxy.frag", {});
-    globe_u_ = SurfaceUniforms(globe_prog_);
     terrain_u_ = SurfaceUniforms(terrain_prog_);
     proxy_u_ = CameraUniforms(proxy_prog_);
   }
@@ -782,28 +777,32 @@ std::string Renderer::method_line() const {
 }
 
 double Renderer::draw(const Camera& camera, int width, int height) {
+  const auto started = std::chrono::steady_clock::now();
   if (built_exaggeration_ != options_.exaggeration || built_proxy_ != options_.proxy || !proxy_.vao) build_meshes();
   ensure_targets(width, height);
   frame_ = camera_frame(camera, scene_.earth_radius_m, width, height);
   update_bricks(width, height);
   build_programs();  // after the bricks: BRICKS
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
-  glQueryCounter(timers_[0], GL_TIMESTAMP);
   glViewport(0, 0, width, height);
   draw_surfaces(view, proj);
   draw_proxy(view, proj);
   draw_volume(width, height);
-  glQueryCounter(timers_[1], GL_TIMESTAMP);
-  GLuint64 start = 0, end = 0;
-  glGetQueryObjectui64v(timers_[0], GL_QUERY_RESULT, &start);
-  glGetQueryObjectui64v(timers_[1], GL_QUERY_RESULT, &end);
-  const double ns = static_cast<double>(end - start);
+  glFinish();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("drawing a frame");
-  return ns / 1e6;
+  return ms;
 }
 
-// (1) Globe and terrain: colour, distance from the eye and land flag, with a depth test.
+// The light, from above the scene and over the viewer's left shoulder.
+dvec3 Renderer::light_direction() const {
+  const dvec3 vertical = normalize(origin_);
+  return normalize(vertical * 0.8 + frame_.back * 0.4 - frame_.right * 0.35 + frame_.up * 0.35);
+}
+
+// (1) Terrain: colour, distance from the eye and land flag, with a depth test. The globe round
+// it is drawn by the ray caster (raycast.frag, globe_hit).
 void Renderer::draw_surfaces(const dmat4& view, const dmat4& proj) {
   glBindFramebuffer(GL_FRAMEBUFFER, surface_fbo_);
   const float zero[4] = {0, 0, 0, 0}, far_hit[4] = {kFar, 0, 0, 0}, one = 1.0f;
@@ -813,25 +812,13 @@ void Renderer::draw_surfaces(const dmat4& view, const dmat4& proj) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
-  const dvec3 vertical = normalize(origin_);
-  const dvec3 light = normalize(vertical * 0.8 + frame_.back * 0.4 - frame_.right * 0.35 + frame_.up * 0.35);
-  const Region& d = scene_.data;
-  for (auto [p, u] : {std::pair{globe_prog_, &globe_u_}, std::pair{terrain_prog_, &terrain_u_}}) {
-    setmat(p, u->camera.originToEye, view);
-    setmat(p, u->camera.eyeToClip, proj);
-    set3f(p, u->originEarth, origin_);
-    set3f(p, u->lightEarth, light);
-    set4f(p, u->region, d.west, d.south, d.east, d.north);
-  }
-  if (options_.globe) {
-    glUseProgram(globe_prog_);
-    glBindVertexArray(globe_.vao);
-    glDrawElements(GL_TRIANGLES, globe_.count, GL_UNSIGNED_INT, nullptr);
-  }
+  const GLuint p = terrain_prog_;
+  setmat(p, terrain_u_.camera.originToEye, view);
+  setmat(p, terrain_u_.camera.eyeToClip, proj);
+  set3f(p, terrain_u_.lightEarth, light_direction());
   if (options_.terrain && terrain_.vao) {
     glUseProgram(terrain_prog_);
-    glBindVertexArray(terrain_.vao);
-    glDrawElements(GL_TRIANGLES, terrain_.count, GL_UNSIGNED_INT, nullptr);
+    draw_in_parts(terrain_);
   }
   glDisable(GL_DEPTH_TEST);
 }
@@ -850,8 +837,7 @@ void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
   setmat(proxy_prog_, proxy_u_.originToEye, view);
   setmat(proxy_prog_, proxy_u_.eyeToClip, proj);
   glUseProgram(proxy_prog_);
-  glBindVertexArray(proxy_.vao);
-  glDrawElements(GL_TRIANGLES, proxy_.count, GL_UNSIGNED_INT, nullptr);
+  draw_in_parts(proxy_);
   glDisable(GL_BLEND);
   glFrontFace(GL_CCW);
 }
@@ -909,6 +895,9 @@ void Renderer::set_volume_uniforms(int width, int height) {
   set2f(p, u.cellAngle, radians(std::fabs(scene_.lon.step)), radians(std::fabs(scene_.lat.step)));
   set1f(p, u.gridBlock, grid_.lod());
   set3f(p, u.background, kBackground);
+  set3f(p, u.lightEarth, light_direction());
+  const Region& d = scene_.data;
+  set4f(p, u.region, d.west, d.south, d.east, d.north);
   set1f(p, u.depthidResolution, scene_.depthid.resolution_m);
   const RegularAxis none{0, 1, 1};
   const RegularAxis dlon = scene_.dem ? scene_.dem->lon : none, dlat = scene_.dem ? scene_.dem->lat : none;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The GPU renderer: uploads a Scene once, then draws frames for a camera and options.
-// Passes: (1) globe and terrain surface -> colour, distance, land flag; (2) proxy front and
-// back faces -> ray entry and exit distances; (3) ray casting between them, composited over
-// the surface by depth. Every pass draws into the renderer's own framebuffer.
+// Passes: (1) terrain surface -> colour, distance, land flag; (2) proxy front and back faces
+// -> ray entry and exit distances; (3) ray casting between them, composited over the terrain
+// and the globe (a sphere, intersected per pixel) by depth. Every pass draws into the renderer's own framebuffer.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -59,7 +59,11 @@ class Renderer {
   RenderOptions& options() { return options_; }
   const RenderOptions& options() const { return options_; }
 
-  // Draws one frame at width x height; returns the GPU time. Leaves the result in the framebuffer.
+  // Draws one frame at width x height; returns its time in ms by the wall clock, from the call
+  // to the GL's completion of the frame (glFinish), as VTK's peer is timed (vtk_peer.py: Render
+  // and WaitForCompletion). GL timestamps around the passes, used until 2026-12-18, missed
+  // llvmpipe's binning of the first pass's triangles, done before its threads start. Leaves the
+  // result in the framebuffer.
   double draw(const Camera& camera, int width, int height);
   // Reads the last frame (colour, row 0 at the top) and computes its statistics.
   Image read_image(FrameStats& stats);
@@ -102,8 +106,10 @@ class Renderer {
   unsigned new_texture(unsigned target, unsigned internal, int w, int h, int d, unsigned filter);
   static MeshBuffers upload_mesh(const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices);
   static void free_mesh(MeshBuffers& m);
+  static void draw_in_parts(const MeshBuffers& m);
   MeshBuffers proxy_mesh(const Mesh& mesh) const;
   // The three passes of draw().
+  dvec3 light_direction() const;
   void draw_surfaces(const dmat4& view, const dmat4& proj);
   void draw_proxy(const dmat4& view, const dmat4& proj);
   void draw_volume(int width, int height);
@@ -164,13 +170,13 @@ class Renderer {
   unsigned preint_tex_ = 0;                  // RGBA32F integral functions K, T (--preintegrate), kTransferSize
   unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,
            depth_rb_ = 0;
-  unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0, timers_[2] = {0, 0};
-  unsigned globe_prog_ = 0, terrain_prog_ = 0, proxy_prog_ = 0, raycast_prog_ = 0;
+  unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0;
+  unsigned terrain_prog_ = 0, proxy_prog_ = 0, raycast_prog_ = 0;
   // Uniform locations, looked up once per program link.
-  SurfaceUniforms globe_u_, terrain_u_;
+  SurfaceUniforms terrain_u_;
   CameraUniforms proxy_u_;
   RaycastUniforms raycast_u_;
-  MeshBuffers globe_, terrain_, proxy_;
+  MeshBuffers terrain_, proxy_;
   std::map<unsigned, double> texture_bytes_;  // per texture name, from new_texture
   double peak_texture_bytes_ = 0;             // the most texture_bytes_ ever summed to
 };

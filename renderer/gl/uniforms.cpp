@@ -9,10 +9,7 @@ CameraUniforms::CameraUniforms(unsigned p)
     : originToEye(glGetUniformLocation(p, "u_originToEye")), eyeToClip(glGetUniformLocation(p, "u_eyeToClip")) {}
 
 SurfaceUniforms::SurfaceUniforms(unsigned p)
-    : camera(p),
-      originEarth(glGetUniformLocation(p, "u_originEarth")),
-      lightEarth(glGetUniformLocation(p, "u_lightEarth")),
-      region(glGetUniformLocation(p, "u_region")) {}
+    : camera(p), lightEarth(glGetUniformLocation(p, "u_lightEarth")) {}
 
 RaycastUniforms::RaycastUniforms(unsigned p) {
   auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
@@ -36,6 +33,8 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   rateThreshold = at("u_rateThreshold");
   cellAngle = at("u_cellAngle");
   background = at("u_background");
+  lightEarth = at("u_lightEarth");
+  region = at("u_region");
   depthidResolution = at("u_depthidResolution");
   demAxes = at("u_demAxes");
   gridAxes = at("u_gridAxes");

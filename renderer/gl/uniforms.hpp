@@ -13,10 +13,10 @@ struct CameraUniforms {
   explicit CameraUniforms(unsigned program);
 };
 
-// surface.frag (globe and terrain).
+// surface.frag (terrain).
 struct SurfaceUniforms {
   CameraUniforms camera;
-  int originEarth = -1, lightEarth = -1, region = -1;
+  int lightEarth = -1;
   SurfaceUniforms() = default;
   explicit SurfaceUniforms(unsigned program);
 };
@@ -26,7 +26,8 @@ struct RaycastUniforms {
   // raycast.frag: the camera in double, the march.
   int eyeEarth = -1, right = -1, up = -1, back = -1, tanHalfFov = -1, viewport = -1, earthRadius = -1,
       originEarthD = -1, originEarth = -1, exaggeration = -1, west = -1, valueRange = -1, sf = -1, step = -1,
-      dsRef = -1, minStep = -1, maxSamples = -1, rateThreshold = -1, cellAngle = -1, background = -1;
+      dsRef = -1, minStep = -1, maxSamples = -1, rateThreshold = -1, cellAngle = -1, background = -1,
+      lightEarth = -1, region = -1;
   // volume.glsl: the grid, depth identification and DEM.
   int depthidResolution = -1, demAxes = -1, gridAxes = -1, gridSize = -1, depths = -1, tween = -1, volumeScale = -1, macro = -1,
       sceneAxes = -1, sceneSize = -1, gridBlock = -1, poolSize = -1, poolColumns = -1;

@@ -179,4 +179,22 @@ print(f"bricks across the seam: {b['count']} of single cells, {cw['psnr']:.1f} d
       f"from 12,000 km: {graze['count']} of single cells, {g:.1f} dB from the uncapped image, in 1 MiB {tight['levels']} {t:.1f} dB, "
       f"without bricks {o:.1f} dB")
 PY
-echo "ok: the globe's seam draws no gap, and bricks cross it, round the pole, at several levels and in a small pool"
+# The globe is the sphere, intersected per pixel (raycast.frag, globe_hit): seen straight down
+# from 20,000 km, its disc is 2 R / sqrt(d^2 - R^2) / tan(20 deg) x 100 pixels across at 200 x 200
+# (d = R + 20,000 km), across the equator and from pole to pole alike; the region's hole north
+# of 60N, with the volume under it, is inside that outline.
+ocast-render am.json --width 200 --height 200 --no-legend --terrain off --proxy shell --camera 0,0,20000,0,0 --out disc.png 2>/dev/null
+PYTHONPATH="$OCAST_TESTS/cli" python3 - disc.png <<'PY'
+import math, sys
+from png import read_png
+w, h, ch, rows = read_png(sys.argv[1])
+bg = (5, 6, 13)  # kBackground in 8 bits
+lit = [[tuple(r[ch * x:ch * x + 3]) != bg for x in range(w)] for r in rows]
+R, d = 6371e3, 6371e3 + 20000e3
+want = 2 * R / math.sqrt(d * d - R * R) / math.tan(math.radians(20)) * h / 2
+across = sum(lit[h // 2])
+down = sum(lit[y][w // 2] for y in range(h))
+print(f"the globe from 20,000 km: {across} pixels across, {down} from pole to pole, the sphere {want:.2f}")
+assert abs(across - want) <= 1.5 and abs(down - want) <= 1.5, (across, down, want)
+PY
+echo "ok: the globe's seam draws no gap, and bricks cross it, round the pole, at several levels and in a small pool; the globe is the sphere"

@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
-# Every shader stage, in every define combination the renderer can ask for, compiles with
-# glslangValidator (Debian's glslang-tools), expanded exactly as the renderer expands it; every
-# vertex/fragment pair the renderer links (ocast-shader-source --programs) links, which compiles
-# both stages again (raycast.frag's 216 combinations are compiled that way only); a stage
-# without its required defines fails with its #error.
+# Every shader stage, in every define combination the renderer can ask for (GLOBE 0 in fewer:
+# see below), compiles with glslangValidator (Debian's glslang-tools), expanded exactly as the
+# renderer expands it; every vertex/fragment pair the renderer links (ocast-shader-source
+# --programs) links, which compiles both stages again (raycast.frag's 366 combinations are
+# compiled that way only); a stage without its required defines fails with its #error.
 source "$(dirname "$0")/lib.sh"
 command -v glslangValidator >/dev/null || fail "glslangValidator not found (tools/install-deps.sh installs glslang-tools)"
 n=0
@@ -29,17 +29,21 @@ done
 check mesh.vert
 check fullscreen.vert
 check proxy.frag
-check surface.frag "SURFACE SURFACE_GLOBE"
-check surface.frag "SURFACE SURFACE_TERRAIN"
+check surface.frag
 raycast_combos=()
 # SKIP (transfer-function skipping) and BRICKS (the view's bricks) are never asked for with TWEEN,
 # PREINT (pre-integration) only with OPACITY_CORRECTION 0: 3 x 2^3 x 3 x 5 combinations (TWEEN,
-# SKIP, BRICKS: 000, 001, 010, 011, 100).
+# SKIP, BRICKS: 000, 001, 010, 011, 100), each with GLOBE 1. GLOBE's code (globe_hit, and the
+# surface it stands in for at the start of main) reads no other define but INTERP's clip after
+# it, so GLOBE 0 is linked with each SAMPLING and INTERP (6 more; all 720 took 200 s, not 84).
 for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do for tw in 0 1; do for sk in 0 1; do for pre in 0 1; do for win in 0 1; do
   [ "$tw$sk" = 11 ] || [ "$tw$win" = 11 ] || [ "$oc$pre" = 11 ] ||
-    raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre|BRICKS $win")
+    raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre|BRICKS $win|GLOBE 1")
 done; done; done; done; done; done; done; done; done
-[ "$n" -eq 5 ] || fail "compiled $n stage/define combinations, expected 5"
+for s in 0 1 2; do for i in 0 1; do
+  raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION 1|REFINE 1|HAS_DEM 1|TWEEN 0|SKIP 0|PREINT 0|BRICKS 0|GLOBE 0")
+done; done
+[ "$n" -eq 4 ] || fail "compiled $n stage/define combinations, expected 4"
 echo "compiled $n stage/define combinations"
 
 # Link every program the renderer builds, in every define combination it can ask for.
@@ -47,24 +51,19 @@ programs=$(ocast-shader-source --programs)
 [ "$(echo "$programs" | wc -l)" -eq 3 ] || fail "expected 3 programs, got: $programs"
 while read -r vert frag; do
   case "$frag" in
-    surface.frag) link "$vert" "$frag" "SURFACE SURFACE_GLOBE"; link "$vert" "$frag" "SURFACE SURFACE_TERRAIN" ;;
     raycast.frag) for c in "${raycast_combos[@]}"; do IFS='|' read -r -a d <<<"$c"; link "$vert" "$frag" "${d[@]}"; done ;;
     *) link "$vert" "$frag" ;;
   esac
 done <<<"$programs"
-[ "$links" -eq 363 ] || fail "linked $links programs, expected 2 + 1 + 360 (raycast.frag: 3 x 2^3 x 3 x 5 define combinations)"
+[ "$links" -eq 368 ] || fail "linked $links programs, expected 1 + 1 + 366 (raycast.frag: 3 x 2^3 x 3 x 5 define combinations, and 6 with GLOBE 0)"
 echo "linked $links programs"
 
 # A stage without its required define must fail with its #error, or this test could not catch anything.
-for stage in surface.frag raycast.frag; do
-  ocast-shader-source "$stage" > "bad.${stage##*.}"
-  if glslangValidator "bad.${stage##*.}" > log.txt 2>&1; then fail "$stage without its defines should not compile"; fi
-  grep -q "#error" log.txt || fail "$stage without its defines: no #error in $(cat log.txt)"
-done
-# Line directives: the #error of surface.frag is reported at its own file's source-string number and line.
-ocast-shader-source surface.frag > bad.frag
-glslangValidator bad.frag > log.txt 2>&1 || true
-num=$(( $(ocast-shader-source --list | grep -n '^surface.frag$' | cut -d: -f1) - 1 ))
-line=$(grep -n '^#error' "$OCAST_TESTS/../shaders/surface.frag" | head -1 | cut -d: -f1)
-grep -q "$num:$line:" log.txt || fail "surface.frag's #error is not reported at $num:$line: $(cat log.txt)"
+ocast-shader-source raycast.frag > bad.frag
+if glslangValidator bad.frag > log.txt 2>&1; then fail "raycast.frag without its defines should not compile"; fi
+grep -q "#error" log.txt || fail "raycast.frag without its defines: no #error in $(cat log.txt)"
+# Line directives: the #error of raycast.frag is reported at its own file's source-string number and line.
+num=$(( $(ocast-shader-source --list | grep -n '^raycast.frag$' | cut -d: -f1) - 1 ))
+line=$(grep -n '^#error' "$OCAST_TESTS/../shaders/raycast.frag" | head -1 | cut -d: -f1)
+grep -q "$num:$line:" log.txt || fail "raycast.frag's #error is not reported at $num:$line: $(cat log.txt)"
 echo "required defines enforced"
