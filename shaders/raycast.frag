@@ -282,21 +282,29 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 }
 #endif
 
-void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  vec4 surface = texelFetch(u_surfaceColor, pixel, 0);
-  vec2 hit = texelFetch(u_surfaceHit, pixel, 0).rg;
-  dvec2 ndc = dvec2(2.0 * dvec2(gl_FragCoord.xy) / dvec2(u_viewport) - 1.0);
-  dvec3 dirD = normalize(u_right * (ndc.x * u_tanHalfFov.x) + u_up * (ndc.y * u_tanHalfFov.y) - u_back);
+// The surface the ray ends at: the surface pass's terrain (colour, alpha 0 where none; distance
+// and land flag), or the globe where it is nearer, as the depth test had it when the surface
+// pass drew the globe too.
+void pixel_surface(ivec2 pixel, dvec3 dir, out vec4 surface, out vec2 hit) {
+  surface = texelFetch(u_surfaceColor, pixel, 0);
+  hit = texelFetch(u_surfaceHit, pixel, 0).rg;
 #if GLOBE
   vec3 globe;
-  float tGlobe;
-  // Nearer than the terrain: the depth test the surface pass had when it drew the globe too.
-  if (globe_hit(dirD, globe, tGlobe) && (surface.a == 0.0 || tGlobe < hit.r)) {
+  float t;
+  if (globe_hit(dir, globe, t) && (surface.a == 0.0 || t < hit.r)) {
     surface = vec4(globe, 1.0);
-    hit = vec2(tGlobe, 0.0);
+    hit = vec2(t, 0.0);
   }
 #endif
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  dvec2 ndc = dvec2(2.0 * dvec2(gl_FragCoord.xy) / dvec2(u_viewport) - 1.0);
+  dvec3 dirD = normalize(u_right * (ndc.x * u_tanHalfFov.x) + u_up * (ndc.y * u_tanHalfFov.y) - u_back);
+  vec4 surface;
+  vec2 hit;
+  pixel_surface(pixel, dirD, surface, hit);
   vec3 under = surface.a > 0.0 ? surface.rgb : u_background;
   float tEntry = texelFetch(u_entry, pixel, 0).r;
   float tExit = texelFetch(u_exit, pixel, 0).r;
