@@ -119,7 +119,7 @@ Renderer::Renderer(const Scene& scene, const RenderOptions& options) : scene_(sc
 
 Renderer::~Renderer() {
   for (MeshBuffers* m : {&terrain_, &proxy_}) free_mesh(*m);
-  for (GLuint p : {terrain_prog_, proxy_prog_})
+  for (GLuint p : {terrain_prog_, proxy_prog_, background_prog_[0], background_prog_[1]})
     if (p) glDeleteProgram(p);
   for (const auto& [key, program] : raycast_programs_) glDeleteProgram(program.first);
   GLuint tex[] = {pool_tex_, pages_tex_, brick_occupancy_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
@@ -710,6 +710,10 @@ void Renderer::build_programs() {
     terrain_prog_ = build_program("mesh.vert", "surface.frag", {});
     proxy_prog_ = build_program("mesh.vert", "proxy.frag", {});
     terrain_u_ = SurfaceUniforms(terrain_prog_);
+    for (int g = 0; g < 2; ++g) {
+      background_prog_[g] = build_program("fullscreen.vert", "background.frag", {define("GLOBE", g)});
+      background_u_[g] = RaycastUniforms(background_prog_[g]);
+    }
     proxy_u_ = CameraUniforms(proxy_prog_);
   }
   auto [at, added] = raycast_programs_.try_emplace(key);
@@ -756,8 +760,9 @@ void Renderer::ensure_targets(int width, int height) {
     return f;
   };
   surface_fbo_ = fbo_with({surface_color_tex_, surface_hit_tex_}, depth_rb_);
-  proxy_fbo_ = fbo_with({entry_tex_, exit_tex_}, 0);
-  volume_fbo_ = fbo_with({color_tex_, aux_tex_}, 0);
+  // The depth buffer, after the surface pass, marks the pixels the proxy covers (draw_volume).
+  proxy_fbo_ = fbo_with({entry_tex_, exit_tex_}, depth_rb_);
+  volume_fbo_ = fbo_with({color_tex_, aux_tex_}, depth_rb_);
 }
 
 double Renderer::nonlinear_L() const { return nonlinear_factor(variable(), options_); }
@@ -823,12 +828,16 @@ void Renderer::draw_surfaces(const dmat4& view, const dmat4& proj) {
   glDisable(GL_DEPTH_TEST);
 }
 
-// (2) Ray entry (nearest front face) and exit (farthest back face) of the proxy.
+// (2) Ray entry (nearest front face) and exit (farthest back face) of the proxy; every pixel
+// it covers gets a depth below 1, for draw_volume.
 void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
   glBindFramebuffer(GL_FRAMEBUFFER, proxy_fbo_);
-  const float entry_clear[4] = {kFar, 0, 0, 0}, exit_clear[4] = {-kFar, 0, 0, 0};
+  const float entry_clear[4] = {kFar, 0, 0, 0}, exit_clear[4] = {-kFar, 0, 0, 0}, one = 1.0f;
   glClearBufferfv(GL_COLOR, 0, entry_clear);
   glClearBufferfv(GL_COLOR, 1, exit_clear);
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_ALWAYS);
   glEnable(GL_BLEND);
   glBlendFunc(GL_ONE, GL_ONE);
   glBlendEquationi(0, GL_MIN);
@@ -839,10 +848,16 @@ void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
   glUseProgram(proxy_prog_);
   draw_in_parts(proxy_);
   glDisable(GL_BLEND);
+  glDisable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glFrontFace(GL_CCW);
 }
 
-// (3) Ray casting between entry and exit, composited over the surfaces.
+// (3) Ray casting between entry and exit, composited over the surfaces: background.frag on every
+// pixel, then raycast.frag only where the proxy pass wrote a depth (its triangle at depth 1,
+// GL_GREATER). llvmpipe skips a fragment shader where the early depth test fails, but runs one
+// that returns early to the end, every branch on all its SIMD lanes: on every pixel the ray
+// caster cost the North Atlantic's 1280x720 frame 35 ms where no ray entered the volume.
 void Renderer::draw_volume(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, volume_fbo_);
   // Texture units as the shaders' layout(binding = N) declare them.
@@ -858,15 +873,23 @@ void Renderer::draw_volume(int width, int height) {
     glBindTextureUnit(9, occupancy_tex_);
     if (brick_occupancy_tex_) glBindTextureUnit(13, brick_occupancy_tex_);
   }
-  set_volume_uniforms(width, height);
-  glUseProgram(raycast_prog_);
+  const int g = options_.globe ? 1 : 0;
+  set_volume_uniforms(background_prog_[g], background_u_[g], width, height);
+  set_volume_uniforms(raycast_prog_, raycast_u_, width, height);
   glBindVertexArray(empty_vao_);
+  glUseProgram(background_prog_[g]);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glDepthFunc(GL_GREATER);
+  glUseProgram(raycast_prog_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
 }
 
-void Renderer::set_volume_uniforms(int width, int height) {
-  const GLuint p = raycast_prog_;
-  const RaycastUniforms& u = raycast_u_;
+void Renderer::set_volume_uniforms(unsigned p, const RaycastUniforms& u, int width, int height) {
   const double K = options_.exaggeration;
   const Variable& var = variable();
   set1f(p, u.tween, volume_next_tex_ ? tween_u_ : 0.0);

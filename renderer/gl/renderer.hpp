@@ -113,7 +113,8 @@ class Renderer {
   void draw_surfaces(const dmat4& view, const dmat4& proj);
   void draw_proxy(const dmat4& view, const dmat4& proj);
   void draw_volume(int width, int height);
-  void set_volume_uniforms(int width, int height);
+  // The ray caster's uniforms, or background.frag's (those it lacks are location -1: ignored).
+  void set_volume_uniforms(unsigned program, const RaycastUniforms& u, int width, int height);
   void update_transfer_table();
   void update_occupancy();
   bool skips() const;
@@ -171,11 +172,11 @@ class Renderer {
   unsigned color_tex_ = 0, aux_tex_ = 0, surface_color_tex_ = 0, surface_hit_tex_ = 0, entry_tex_ = 0, exit_tex_ = 0,
            depth_rb_ = 0;
   unsigned surface_fbo_ = 0, proxy_fbo_ = 0, volume_fbo_ = 0, empty_vao_ = 0;
-  unsigned terrain_prog_ = 0, proxy_prog_ = 0, raycast_prog_ = 0;
+  unsigned terrain_prog_ = 0, proxy_prog_ = 0, raycast_prog_ = 0, background_prog_[2] = {0, 0};  // background: GLOBE 0, 1
   // Uniform locations, looked up once per program link.
   SurfaceUniforms terrain_u_;
   CameraUniforms proxy_u_;
-  RaycastUniforms raycast_u_;
+  RaycastUniforms raycast_u_, background_u_[2];
   MeshBuffers terrain_, proxy_;
   std::map<unsigned, double> texture_bytes_;  // per texture name, from new_texture
   double peak_texture_bytes_ = 0;             // the most texture_bytes_ ever summed to

@@ -75,7 +75,7 @@ std::string shader_source_numbers() {
 
 const std::vector<ProgramStages>& program_stages() {
   static const std::vector<ProgramStages> p = {
-      {"mesh.vert", "surface.frag"}, {"mesh.vert", "proxy.frag"}, {"fullscreen.vert", "raycast.frag"}};
+      {"mesh.vert", "surface.frag"}, {"mesh.vert", "proxy.frag"}, {"fullscreen.vert", "background.frag"}, {"fullscreen.vert", "raycast.frag"}};
   return p;
 }
 

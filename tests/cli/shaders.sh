@@ -23,13 +23,15 @@ link() {  # link VERTEX FRAGMENT DEFINES...: the two stages link into one progra
   glslangValidator -l "$vf" "$ff" > log.txt 2>&1 || fail "$v + $f with [$*] does not link: $(cat log.txt)"
 }
 listed=$(ocast-shader-source --list | tr '\n' ' ')
-for f in defines.glsl fullscreen.vert geo.glsl mesh.vert proxy.frag raycast.frag surface.frag transfer.glsl view.glsl volume.glsl; do
+for f in background.frag defines.glsl fullscreen.vert geo.glsl mesh.vert pixel.glsl proxy.frag raycast.frag surface.frag transfer.glsl view.glsl volume.glsl; do
   case " $listed " in *" $f "*) ;; *) fail "$f is not compiled into the renderer";; esac
 done
 check mesh.vert
 check fullscreen.vert
 check proxy.frag
 check surface.frag
+check background.frag "GLOBE 0"
+check background.frag "GLOBE 1"
 raycast_combos=()
 # SKIP (transfer-function skipping) and BRICKS (the view's bricks) are never asked for with TWEEN,
 # PREINT (pre-integration) only with OPACITY_CORRECTION 0: 3 x 2^3 x 3 x 5 combinations (TWEEN,
@@ -43,25 +45,28 @@ done; done; done; done; done; done; done; done; done
 for s in 0 1 2; do for i in 0 1; do
   raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION 1|REFINE 1|HAS_DEM 1|TWEEN 0|SKIP 0|PREINT 0|BRICKS 0|GLOBE 0")
 done; done
-[ "$n" -eq 4 ] || fail "compiled $n stage/define combinations, expected 4"
+[ "$n" -eq 6 ] || fail "compiled $n stage/define combinations, expected 6"
 echo "compiled $n stage/define combinations"
 
 # Link every program the renderer builds, in every define combination it can ask for.
 programs=$(ocast-shader-source --programs)
-[ "$(echo "$programs" | wc -l)" -eq 3 ] || fail "expected 3 programs, got: $programs"
+[ "$(echo "$programs" | wc -l)" -eq 4 ] || fail "expected 4 programs, got: $programs"
 while read -r vert frag; do
   case "$frag" in
+    background.frag) link "$vert" "$frag" "GLOBE 0"; link "$vert" "$frag" "GLOBE 1" ;;
     raycast.frag) for c in "${raycast_combos[@]}"; do IFS='|' read -r -a d <<<"$c"; link "$vert" "$frag" "${d[@]}"; done ;;
     *) link "$vert" "$frag" ;;
   esac
 done <<<"$programs"
-[ "$links" -eq 368 ] || fail "linked $links programs, expected 1 + 1 + 366 (raycast.frag: 3 x 2^3 x 3 x 5 define combinations, and 6 with GLOBE 0)"
+[ "$links" -eq 370 ] || fail "linked $links programs, expected 1 + 1 + 2 + 366 (background.frag: GLOBE 0, 1; raycast.frag: 3 x 2^3 x 3 x 5 define combinations, and 6 with GLOBE 0)"
 echo "linked $links programs"
 
 # A stage without its required define must fail with its #error, or this test could not catch anything.
-ocast-shader-source raycast.frag > bad.frag
-if glslangValidator bad.frag > log.txt 2>&1; then fail "raycast.frag without its defines should not compile"; fi
-grep -q "#error" log.txt || fail "raycast.frag without its defines: no #error in $(cat log.txt)"
+for stage in background.frag raycast.frag; do
+  ocast-shader-source "$stage" > bad.frag
+  if glslangValidator bad.frag > log.txt 2>&1; then fail "$stage without its defines should not compile"; fi
+  grep -q "#error" log.txt || fail "$stage without its defines: no #error in $(cat log.txt)"
+done
 # Line directives: the #error of raycast.frag is reported at its own file's source-string number and line.
 num=$(( $(ocast-shader-source --list | grep -n '^raycast.frag$' | cut -d: -f1) - 1 ))
 line=$(grep -n '^#error' "$OCAST_TESTS/../shaders/raycast.frag" | head -1 | cut -d: -f1)
