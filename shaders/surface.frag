@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: MIT
 // Terrain: the DEM heightfield, lit and coloured by elevation, writing its colour and, for the
 // ray caster, the distance from the eye along the ray and whether it is land. The globe round
-// it is the ray caster's (raycast.frag, globe_hit). Outside symbols: view.glsl's camera
-// through mesh.vert. Uniforms set by Renderer::draw_surfaces.
+// it is met per pixel after this pass (pixel.glsl, globe_hit). Outside symbols: view.glsl's
+// camera through mesh.vert. Uniforms set by Renderer::draw_surfaces.
 
 in vec3 v_positionOrigin;
 in vec3 v_positionEye;

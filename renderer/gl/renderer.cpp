@@ -556,10 +556,11 @@ Renderer::GpuBytes Renderer::gpu_bytes() const {
 
 // A mesh's triangles in draws of at most kPartTriangles, each flushed. llvmpipe bins a whole
 // scene's triangles on the calling thread before its threads rasterize any; flushed in parts,
-// binning one overlaps rasterizing the last. The North Atlantic's 347,282 terrain triangles at
-// 1280x720: 136-143 ms a frame by the wall clock, against 274-293 ms in one draw (the globe,
-// drawn first as a mesh until then, had split the scene by chance: 174-194 ms). A GPU driver
-// takes a flush as an early submit.
+// binning one overlaps rasterizing the last. The North Atlantic's defaults at sf 0.147, 1280x720
+// (347,282 terrain triangles, 90,516 in the proxy): 136-152 ms a frame against 142-183 in one
+// draw each, interleaved; while the globe was a mesh drawn before the terrain, the terrain alone
+// took twice its time in one draw (274-293 against 165-192 ms by GL timestamps, the globe having
+// split the scene). A GPU driver takes a flush as an early submit.
 void Renderer::draw_in_parts(const MeshBuffers& m) {
   glBindVertexArray(m.vao);
   constexpr int kPartTriangles = 1 << 15;
@@ -807,7 +808,7 @@ dvec3 Renderer::light_direction() const {
 }
 
 // (1) Terrain: colour, distance from the eye and land flag, with a depth test. The globe round
-// it is drawn by the ray caster (raycast.frag, globe_hit).
+// it is met per pixel in pass (3) (shaders/pixel.glsl, globe_hit).
 void Renderer::draw_surfaces(const dmat4& view, const dmat4& proj) {
   glBindFramebuffer(GL_FRAMEBUFFER, surface_fbo_);
   const float zero[4] = {0, 0, 0, 0}, far_hit[4] = {kFar, 0, 0, 0}, one = 1.0f;
