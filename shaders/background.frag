@@ -17,7 +17,7 @@
 uniform vec3 u_background;
 
 layout(location = 0) out vec4 out_color;
-layout(location = 1) out vec4 out_aux;  // as raycast.frag's: samples, volume opacity, debug depth, debug s
+layout(location = 1) out vec4 out_aux;  // as raycast.frag's: no samples, opacity 0, debug s -1
 
 void main() {
   vec4 surface;

@@ -1,18 +1,17 @@
 #version 450 core
 // SPDX-License-Identifier: MIT
-// Ray casting between the proxy's entry and exit distances, composited over the surface the
-// pixel sees (pixel.glsl), on the pixels the proxy pass drew (background.frag draws the rest).
-// Outside symbols: volume.glsl (field_sample, layer_index), transfer.glsl (transfer), geo.glsl
-// (lon_lat), pixel.glsl (pixel_ray, pixel_surface), defines.glsl. Uniforms set by Renderer::set_volume_uniforms
-// (renderer/gl/renderer.cpp). Defines (required): SAMPLING (SAMPLING_UNIFORM, _PAPER or
-// _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only); OPACITY_CORRECTION 0/1; SKIP
-// 0/1 (step over the macrocells the transfer function hides, and with SAMPLING_ADAPTIVE
-// shorten the step where its opacity changes over a macrocell's values: the host asks
-// for it where the transfer function is not one constant on [0, 1], and never while
-// tweening); PREINT 0/1 (each
-// segment between two samples from the pre-integrated table; the host then leaves
-// OPACITY_CORRECTION 0, as the segment's length scales it); GLOBE 0/1 (the globe round the
-// region under the volume, globe_hit); and volume.glsl's.
+// Ray casting between the proxy's entry and exit distances, composited over the surface the pixel
+// sees (pixel.glsl), on the pixels the proxy pass drew (background.frag draws the rest). Outside
+// symbols: volume.glsl (field_sample, layer_index), transfer.glsl (transfer), geo.glsl (lon_lat),
+// pixel.glsl (pixel_ray, pixel_surface), defines.glsl. Uniforms set by
+// Renderer::set_volume_uniforms (renderer/gl/renderer.cpp). Defines (required): SAMPLING
+// (SAMPLING_UNIFORM, _PAPER or _ADAPTIVE); REFINE 0/1 (change-rate refinement, adaptive only);
+// OPACITY_CORRECTION 0/1; SKIP 0/1 (step over the macrocells the transfer function hides, and with
+// SAMPLING_ADAPTIVE shorten the step where its opacity changes over a macrocell's values: the host
+// asks for it where the transfer function is not one constant on [0, 1], and never while tweening);
+// PREINT 0/1 (each segment between two samples from the pre-integrated table; the host then leaves
+// OPACITY_CORRECTION 0, as the segment's length scales it); GLOBE 0/1 (the globe round the region
+// under the volume, globe_hit); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
 #include "defines.glsl"
 #if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP) || !defined(PREINT) || !defined(GLOBE)
