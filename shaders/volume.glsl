@@ -5,7 +5,8 @@
 // neighbours, linear between layers, seabed rule; INTERP_TRILINEAR: the paper's conventional
 // baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1;
 // TWEEN 0/1 (1: the value between two time steps, u_volume's and u_volumeNext's, at u_tween);
-// BRICKS 0/1 (1: the view's cells as bricks, u_pool through u_pages, where one is drawn; never with TWEEN).
+// BRICKS 0/1 (1: the view's cells as bricks, u_pool through u_pages, where one is drawn; with TWEEN
+// the next step's in u_poolNext, slot for slot).
 #ifndef OCAST_VOLUME_GLSL
 #define OCAST_VOLUME_GLSL
 #include "defines.glsl"
@@ -38,6 +39,9 @@ uniform ivec3 u_gridSize;         // lon count, lat count, layers
 const int kBrick = 32;            // render::kBrick
 layout(binding = 11) uniform sampler3D u_pool;
 layout(binding = 12) uniform usampler2D u_pages;
+#if TWEEN
+layout(binding = 14) uniform sampler3D u_poolNext;
+#endif
 uniform vec4 u_sceneAxes;         // as u_gridAxes, for the scene's cells
 uniform ivec2 u_sceneSize;        // its lon and lat cells
 uniform ivec3 u_poolSize;         // texels
@@ -114,6 +118,20 @@ float water_bottom(vec2 ll) {
   return bottom;
 }
 
+#if TWEEN
+// The value between the two steps at u_tween, from `now`'s texels and `next`'s at the same place,
+// each with its own validity: a cell valid in one step only takes the nearer step's rule.
+bool tween_value(sampler3D now, sampler3D next, vec3 size, vec2 xy, int k, float w, out float value) {
+  float a, b;
+  bool va = step_value(now, size, u_volumeScale.xy, xy, k, w, a), vb = step_value(next, size, u_volumeScale.zw, xy, k, w, b);
+  value = 0.0;
+  if (va && vb) { value = mix(a, b, u_tween); return true; }
+  if (va && u_tween < 0.5) { value = a; return true; }
+  if (vb && u_tween >= 0.5) { value = b; return true; }
+  return false;
+}
+#endif
+
 const float kOutside = -3e38;      // field_sample's bottom outside the grid
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
@@ -134,16 +152,6 @@ bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out 
   xy = clamp(xy, vec2(0.0), size - 1.0);
   float w = 0.0;
   if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
-#if TWEEN
-  // Each step with its own validity; a cell valid in one step only takes the nearer step's rule.
-  float a, b;
-  vec3 cells = vec3(u_gridSize);
-  bool va = step_value(u_volume, cells, u_volumeScale.xy, xy, k, w, a), vb = step_value(u_volumeNext, cells, u_volumeScale.zw, xy, k, w, b);
-  if (va && vb) { value = mix(a, b, u_tween); return true; }
-  if (va && u_tween < 0.5) { value = a; return true; }
-  if (vb && u_tween >= 0.5) { value = b; return true; }
-  return false;
-#else
 #if BRICKS
   {  // a level-l cell spans 2^l scene cells
     if (page.r > 0u) {
@@ -151,10 +159,17 @@ bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out 
       ivec2 tile = ivec2(p) / kBrick;
       int slot = int(page.r) - 1, level = int(page.g);
       vec2 at = vec2(ivec2(slot % u_poolColumns, slot / u_poolColumns) * (kBrick + 2) - (tile >> level) * kBrick) + p / float(1 << level) + 0.5;
+#if TWEEN
+      return tween_value(u_pool, u_poolNext, vec3(u_poolSize), at, k, w, value);
+#else
       return step_value(u_pool, vec3(u_poolSize), u_volumeScale.xy, at, k, w, value);
+#endif
     }
   }
 #endif
+#if TWEEN
+  return tween_value(u_volume, u_volumeNext, vec3(u_gridSize), xy, k, w, value);
+#else
   return step_value(u_volume, vec3(u_gridSize), u_volumeScale.xy, xy, k, w, value);
 #endif
 }

@@ -122,7 +122,7 @@ Renderer::~Renderer() {
   for (GLuint p : {terrain_prog_, proxy_prog_, background_prog_[0], background_prog_[1]})
     if (p) glDeleteProgram(p);
   for (const auto& [key, program] : raycast_programs_) glDeleteProgram(program.first);
-  GLuint tex[] = {pool_tex_, pages_tex_, brick_occupancy_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
+  GLuint tex[] = {pool_tex_, pool_next_tex_, pages_tex_, brick_occupancy_tex_, preint_tex_, occupancy_tex_, volume_next_tex_, volume_tex_, depthid_tex_, dem_tex_, transfer_tex_, color_tex_, aux_tex_, surface_color_tex_, surface_hit_tex_,
                   entry_tex_, exit_tex_};
   glDeleteTextures(sizeof tex / sizeof tex[0], tex);
   glDeleteRenderbuffers(1, &depth_rb_);
@@ -216,20 +216,27 @@ void Renderer::reload_volume() {
   const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
-  resident_.clear();  // update_bricks uploads the new step's bricks
-  std::fill(slot_brick_.begin(), slot_brick_.end(), std::nullopt);
-  for (auto& r : slot_ranges_) r.clear();
-  bricks_.clear();
-  bricks_key_.clear();
+  forget_bricks();  // update_bricks uploads the new step's bricks
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
 }
 
+// The pool's bricks are another step's: none is resident any more, and the next frame chooses
+// and uploads the view's bricks again.
+void Renderer::forget_bricks() {
+  resident_.clear();
+  std::fill(slot_brick_.begin(), slot_brick_.end(), std::nullopt);
+  for (auto& r : slot_ranges_) r.clear();
+  bricks_.clear();
+  bricks_key_.clear();
+}
+
 // The pool's shape, once: its capacity (the slots --brick-memory allows, or every brick finer
 // than grid_'s if fewer, within the GL's largest 3D texture; rounded up to whole rows of slots)
 // and its columns (about the square root of that, so that it grows by rows of a few MiB), and
-// the page table. The pool itself is allocated by grow_pool as views need slots.
+// the page table. The pool itself is allocated by grow_pool as views need slots; while tweening
+// there are two pools (the next step's too), and --brick-memory counts both.
 void Renderer::plan_pool() {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   constexpr int side = kBrick + 2;
@@ -238,7 +245,8 @@ void Renderer::plan_pool() {
   GLint max = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);  // the pool's own limit; --max-texture caps the whole volume's texture
   const int per_side = std::max(1, (max > 0 ? max : 1 << 14) / side);
-  const long budget = std::max(1L, static_cast<long>(options_.brick_memory_mib * 1048576.0 / (4.0 * side * side * nz)));
+  const double pools = tweening_bricks() ? 2.0 : 1.0;
+  const long budget = std::max(1L, static_cast<long>(options_.brick_memory_mib * 1048576.0 / (pools * 4.0 * side * side * nz)));
   const long slots = std::min({all, budget, static_cast<long>(per_side) * per_side});
   pool_columns_ = static_cast<int>(std::min<long>(per_side, std::lround(std::ceil(std::sqrt(static_cast<double>(slots))))));
   pool_rows_max_ = static_cast<int>((slots + pool_columns_ - 1) / pool_columns_);
@@ -277,14 +285,18 @@ void Renderer::grow_pool(std::size_t slots) {
   const int rows = std::min(pool_rows_max_, std::max(need, rows_now + rows_now / 2));
   const int nz = static_cast<int>(scene_.depths_m.size());
   const std::array<int, 3> size{pool_columns_ * (kBrick + 2), rows * (kBrick + 2), nz};
-  const GLuint tex = new_texture(GL_TEXTURE_3D, GL_RG16, size[0], size[1], nz, GL_LINEAR);
-  check_allocation(4.0 * size[0] * size[1] * nz, "the brick pool");
-  if (pool_tex_) {
-    glCopyImageSubData(pool_tex_, GL_TEXTURE_3D, 0, 0, 0, 0, tex, GL_TEXTURE_3D, 0, 0, 0, 0, pool_size_[0], pool_size_[1], nz);
-    glDeleteTextures(1, &pool_tex_);
-    texture_bytes_.erase(pool_tex_);
-  }
-  pool_tex_ = tex;
+  auto grow = [&](GLuint& pool, const char* what) {
+    const GLuint tex = new_texture(GL_TEXTURE_3D, GL_RG16, size[0], size[1], nz, GL_LINEAR);
+    check_allocation(4.0 * size[0] * size[1] * nz, what);
+    if (pool) {
+      glCopyImageSubData(pool, GL_TEXTURE_3D, 0, 0, 0, 0, tex, GL_TEXTURE_3D, 0, 0, 0, 0, pool_size_[0], pool_size_[1], nz);
+      glDeleteTextures(1, &pool);
+      texture_bytes_.erase(pool);
+    }
+    pool = tex;
+  };
+  grow(pool_tex_, "the brick pool");
+  if (tweening_bricks()) grow(pool_next_tex_, "the next step's brick pool");
   pool_size_ = size;
   slot_used_.resize(static_cast<std::size_t>(pool_columns_) * rows, -1);
   slot_brick_.resize(slot_used_.size(), std::nullopt);
@@ -300,10 +312,10 @@ void Renderer::grow_pool(std::size_t slots) {
 // give their slots to new ones. The page table maps only the bricks this view asks for, so a
 // frame's image does not depend on the frames before it. In the window at most
 // --brick-uploads are uploaded per frame, finest first; until the rest follow (bricks_pending),
-// the whole volume's blocks draw where they are missing. Not while tweening (the next step has
-// no bricks).
+// the whole volume's blocks draw where they are missing. While tweening each slot holds the
+// brick in both steps, in pool_tex_ and pool_next_tex_ (set_next_step).
 void Renderer::update_bricks(int width, int height) {
-  const bool on = options_.bricks && grid_.lod() > 1 && options_.tween == 0;
+  const bool on = options_.bricks && grid_.lod() > 1 && (options_.tween == 0 || next_variable_);
   if (on && !pages_tex_) plan_pool();
   const auto started = std::chrono::steady_clock::now();
   ++frame_count_;
@@ -366,6 +378,9 @@ int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
     const std::vector<std::uint16_t> texels = brick_texels(variable(), nx, ny, b);
     glTextureSubImage3D(pool_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
                         GL_UNSIGNED_SHORT, texels.data());
+    if (pool_next_tex_)
+      glTextureSubImage3D(pool_next_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
+                          GL_UNSIGNED_SHORT, brick_texels(*next_variable_, nx, ny, b).data());
     slot_ranges_[slot] = brick_ranges(texels, nz, ranges_trilinear_);  // SKIP's (update_occupancy)
     slot_stale_[slot] = 1;
     ++uploaded;
@@ -392,7 +407,7 @@ void Renderer::write_pages() {
   check_gl("writing the page table");
 }
 
-void Renderer::set_next_step(const Variable& next) {
+void Renderer::set_next_step(Variable next) {
   const int nz = static_cast<int>(scene_.depths_m.size());
   if (next.values.size() != scene_.variables[var_].values.size())
     throw Error(Exit::internal, "set_next_step: the next step's volume has another size");
@@ -400,6 +415,10 @@ void Renderer::set_next_step(const Variable& next) {
   glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
                       volume_texels(next, grid_, scene_.lon.size(), scene_.lat.size()).data());
   volume_next_scale_ = volume_scale(next);
+  if (tweening_bricks()) {  // the pools hold both steps' bricks: upload them again
+    next_variable_ = std::move(next);
+    forget_bricks();
+  }
   check_gl("uploading the next time step");
 }
 
@@ -868,6 +887,7 @@ void Renderer::draw_volume(int width, int height) {
   update_transfer_table();
   if (options_.preintegrate) glBindTextureUnit(10, preint_tex_);
   glBindTextureUnit(11, pool_tex_ ? pool_tex_ : volume_tex_);
+  glBindTextureUnit(14, pool_next_tex_ ? pool_next_tex_ : (pool_tex_ ? pool_tex_ : volume_tex_));
   if (pages_tex_) glBindTextureUnit(12, pages_tex_);
   if (skips()) {
     update_occupancy();

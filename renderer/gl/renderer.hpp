@@ -72,8 +72,9 @@ class Renderer {
   // Uploads the variable's values again (after load_time_step changed the scene's step).
   void reload_volume();
   // With options().tween > 0: draws the field between the scene's step (u = 0) and `next`, the
-  // variable at the following step (u = 1), interpolated in the shader at set_tween's u.
-  void set_next_step(const Variable& next);
+  // variable at the following step (u = 1), interpolated in the shader at set_tween's u. Where
+  // bricks draw it is kept, for the next step's bricks.
+  void set_next_step(Variable next);
   void set_tween(double u) { tween_u_ = u; }
 
   double nonlinear_L() const;        // the L in use
@@ -143,6 +144,8 @@ class Renderer {
   void write_pages();
   void plan_pool();
   void grow_pool(std::size_t slots);
+  void forget_bricks();
+  bool tweening_bricks() const { return options_.tween > 0 && options_.bricks && grid_.lod() > 1; }
   void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
   std::vector<BrickKey> bricks_;            // what the page table maps now
   std::vector<BrickKey> bricks_want_;       // what the view asks for (bricks_ lacks some while bricks_pending_)
@@ -155,6 +158,8 @@ class Renderer {
   std::array<int, 3> pool_size_{0, 0, 0};
   int pool_columns_ = 0, pool_rows_max_ = 0;
   unsigned pool_tex_ = 0, pages_tex_ = 0;
+  unsigned pool_next_tex_ = 0;                 // tweening: the next step's bricks, slot for slot as pool_tex_
+  std::optional<Variable> next_variable_;      // tweening with bricks: the next step (set_next_step)
   std::vector<std::vector<std::array<float, 2>>> slot_ranges_;  // per slot: its brick's brick_ranges (SKIP)
   std::vector<char> slot_stale_;                                 // per slot: 1 where brick_occupancy_tex_ lags slot_ranges_
   unsigned brick_occupancy_tex_ = 0;                             // R8 per slot and layer, as occupancy_tex_
