@@ -1,8 +1,8 @@
 #version 450 core
 // SPDX-License-Identifier: MIT
-// What every pixel shows where no ray is cast: the surface it ends at (pixel.glsl: the terrain
+// What a pixel the proxy does not cover shows: the surface it ends at (pixel.glsl: the terrain
 // or the globe) or the background, and the ray caster's "no samples" in out_aux. raycast.frag
-// then runs only where the proxy pass drew (Renderer::draw_volume's depth test): llvmpipe runs
+// runs only where the proxy pass drew (Renderer::draw_volume's depth tests): llvmpipe runs
 // a shader's every branch on all its SIMD lanes, the lanes masked off, so a ray caster on every
 // pixel cost the North Atlantic's 1280x720 frame 35 ms where no ray entered the volume. Outside
 // symbols: pixel.glsl, geo.glsl, defines.glsl. Defines (required): GLOBE 0/1.

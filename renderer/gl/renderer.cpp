@@ -873,11 +873,12 @@ void Renderer::draw_proxy(const dmat4& view, const dmat4& proj) {
   glFrontFace(GL_CCW);
 }
 
-// (3) Ray casting between entry and exit, composited over the surfaces: background.frag on every
-// pixel, then raycast.frag only where the proxy pass wrote a depth (its triangle at depth 1,
-// GL_GREATER). llvmpipe skips a fragment shader where the early depth test fails, but runs one
-// that returns early to the end, every branch on all its SIMD lanes: on every pixel the ray
-// caster cost the North Atlantic's 1280x720 frame 35 ms where no ray entered the volume.
+// (3) Ray casting between entry and exit, composited over the surfaces: background.frag where
+// the proxy pass wrote no depth (its triangle at depth 1, GL_LEQUAL), raycast.frag where it did
+// (GL_GREATER), so each pixel meets its surface once. llvmpipe skips a fragment shader where the
+// early depth test fails, but runs one that returns early to the end, every branch on all its
+// SIMD lanes: on every pixel the ray caster cost the North Atlantic's 1280x720 frame 35 ms where
+// no ray entered the volume.
 void Renderer::draw_volume(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, volume_fbo_);
   // Texture units as the shaders' layout(binding = N) declare them.
@@ -898,10 +899,11 @@ void Renderer::draw_volume(int width, int height) {
   set_volume_uniforms(background_prog_[g], background_u_[g], width, height);
   set_volume_uniforms(raycast_prog_, raycast_u_, width, height);
   glBindVertexArray(empty_vao_);
-  glUseProgram(background_prog_[g]);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
+  glDepthFunc(GL_LEQUAL);
+  glUseProgram(background_prog_[g]);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthFunc(GL_GREATER);
   glUseProgram(raycast_prog_);
   glDrawArrays(GL_TRIANGLES, 0, 3);

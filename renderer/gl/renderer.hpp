@@ -2,7 +2,8 @@
 // The GPU renderer: uploads a Scene once, then draws frames for a camera and options.
 // Passes: (1) terrain surface -> colour, distance, land flag; (2) proxy front and back faces
 // -> ray entry and exit distances; (3) ray casting between them, composited over the terrain
-// and the globe (a sphere, intersected per pixel) by depth. Every pass draws into the renderer's own framebuffer.
+// and the globe (a sphere, intersected per pixel) by depth. Every pass draws into the
+// renderer's own framebuffer.
 #pragma once
 #include <algorithm>
 #include <array>
