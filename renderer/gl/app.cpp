@@ -147,7 +147,7 @@ void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const Re
         }
         const std::size_t next = steps[std::min(i + 1, steps.size() - 1)];
         if (o.tween > 0 && next_loaded != next) {
-          r.set_next_step(load_step_variable(scene, var, next));
+          r.set_next_step(load_step_variable(scene, var, next), next);
           next_loaded = next;
         }
         r.set_tween(plan.u(k));

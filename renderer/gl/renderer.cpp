@@ -216,7 +216,14 @@ void Renderer::reload_volume() {
   const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
-  forget_bricks();  // update_bricks uploads the new step's bricks
+  if (pool_next_tex_ && next_step_ == scene_.step) {
+    // Tweening on to the step the next pool holds: it becomes the pool, and the next frame fills
+    // the other with the step after (set_next_step's), slot for slot, for the bricks resident now.
+    std::swap(pool_tex_, pool_next_tex_);
+    next_pool_stale_ = true;
+  } else {
+    forget_bricks();  // update_bricks uploads the new step's bricks
+  }
   macro_ranges_.clear();  // update_occupancy computes them again when SKIP needs them
   occupancy_key_.clear();
   check_gl("uploading a time step");
@@ -313,11 +320,21 @@ void Renderer::grow_pool(std::size_t slots) {
 // frame's image does not depend on the frames before it. In the window at most
 // --brick-uploads are uploaded per frame, finest first; until the rest follow (bricks_pending),
 // the whole volume's blocks draw where they are missing. While tweening each slot holds the
-// brick in both steps, in pool_tex_ and pool_next_tex_ (set_next_step).
+// brick in both steps, in pool_tex_ and pool_next_tex_ (set_next_step, reload_volume).
 void Renderer::update_bricks(int width, int height) {
   const bool on = options_.bricks && grid_.lod() > 1 && (options_.tween == 0 || next_variable_);
   if (on && !pages_tex_) plan_pool();
   const auto started = std::chrono::steady_clock::now();
+  if (next_pool_stale_) {  // after reload_volume's swap: the resident bricks in the next step
+    const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+    constexpr int side = kBrick + 2;
+    for (const auto& [b, slot] : resident_)
+      glTextureSubImage3D(pool_next_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
+                          GL_UNSIGNED_SHORT, brick_texels(*next_variable_, nx, ny, b).data());
+    next_pool_stale_ = false;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "ocast-render: the next step's %zu resident bricks uploaded (%.0f ms)\n", resident_.size(), ms);
+  }
   ++frame_count_;
   // The same view asks for the same bricks: choose them again only when it changes.
   const bool far_side = !options_.globe && !options_.terrain;
@@ -407,7 +424,7 @@ void Renderer::write_pages() {
   check_gl("writing the page table");
 }
 
-void Renderer::set_next_step(Variable next) {
+void Renderer::set_next_step(Variable next, std::size_t step) {
   const int nz = static_cast<int>(scene_.depths_m.size());
   if (next.values.size() != scene_.variables[var_].values.size())
     throw Error(Exit::internal, "set_next_step: the next step's volume has another size");
@@ -415,9 +432,10 @@ void Renderer::set_next_step(Variable next) {
   glTextureSubImage3D(volume_next_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT,
                       volume_texels(next, grid_, scene_.lon.size(), scene_.lat.size()).data());
   volume_next_scale_ = volume_scale(next);
-  if (tweening_bricks()) {  // the pools hold both steps' bricks: upload them again
+  if (tweening_bricks()) {
     next_variable_ = std::move(next);
-    forget_bricks();
+    next_step_ = step;
+    if (!next_pool_stale_) forget_bricks();  // the pools hold both steps' bricks: upload them again
   }
   check_gl("uploading the next time step");
 }

@@ -73,9 +73,10 @@ class Renderer {
   // Uploads the variable's values again (after load_time_step changed the scene's step).
   void reload_volume();
   // With options().tween > 0: draws the field between the scene's step (u = 0) and `next`, the
-  // variable at the following step (u = 1), interpolated in the shader at set_tween's u. Where
-  // bricks draw it is kept, for the next step's bricks.
-  void set_next_step(Variable next);
+  // variable at the following step (u = 1, the scene's step `step`), interpolated in the shader at
+  // set_tween's u. Where bricks draw it is kept, for the next step's bricks; when reload_volume
+  // then moves on to `step`, its bricks are reused and only the step after is uploaded.
+  void set_next_step(Variable next, std::size_t step);
   void set_tween(double u) { tween_u_ = u; }
 
   double nonlinear_L() const;        // the L in use
@@ -161,6 +162,8 @@ class Renderer {
   unsigned pool_tex_ = 0, pages_tex_ = 0;
   unsigned pool_next_tex_ = 0;                 // tweening: the next step's bricks, slot for slot as pool_tex_
   std::optional<Variable> next_variable_;      // tweening with bricks: the next step (set_next_step)
+  std::optional<std::size_t> next_step_;       // its index in the scene's steps
+  bool next_pool_stale_ = false;               // reload_volume swapped the pools: set_next_step refills pool_next_tex_
   std::vector<std::vector<std::array<float, 2>>> slot_ranges_;  // per slot: its brick's brick_ranges (SKIP)
   std::vector<char> slot_stale_;                                 // per slot: 1 where brick_occupancy_tex_ lags slot_ranges_
   unsigned brick_occupancy_tex_ = 0;                             // R8 per slot and layer, as occupancy_tex_

@@ -142,21 +142,23 @@ echo "ok: --tween 1 middle frame $(centre tw/f_1.png) (viridis(0.5) = 33 145 140
 
 # --tween with bricks: the atlas's 17 x 16 cells capped at 16 texels are 9 x 8 blocks of 2 x 2;
 # close up, the view asks for a brick of single cells in both steps (two pools, slot for slot),
-# and every frame, the one between the months too, is the uncapped animation's (measured:
-# identical; the blocks alone, --bricks off, rmse 4.5 of 255).
+# and every frame of three months, those between them too, is the uncapped animation's (measured:
+# identical; the blocks alone, --bricks off, rmse 4.2 of 255). Moving on a month reuses the
+# next pool's bricks, so the brick is chosen and uploaded once and then only the month after is.
 near=(--proxy shell --width 160 --height 100 --camera 62,12,1500,0,20 --no-legend)
-ocast-render scene.json "${near[@]}" --time 0:1 --tween 1 --out twfull/f_%d.png 2>/dev/null
-ocast-render scene.json "${near[@]}" --time 0:1 --tween 1 --max-texture 16 --out twcap/f_%d.png 2> twcap.err
-ocast-render scene.json "${near[@]}" --time 0:1 --tween 1 --max-texture 16 --bricks off --out twoff/f_%d.png 2>/dev/null
-grep -q "the view's cells as 1 bricks of 32 x 32 (1 of blocks 1 x 1;" twcap.err || fail "no bricks while tweening: $(cat twcap.err)"
-for f in 0 1 2; do
+ocast-render scene.json "${near[@]}" --time 0:2 --tween 1 --out twfull/f_%d.png 2>/dev/null
+ocast-render scene.json "${near[@]}" --time 0:2 --tween 1 --max-texture 16 --out twcap/f_%d.png 2> twcap.err
+ocast-render scene.json "${near[@]}" --time 0:2 --tween 1 --max-texture 16 --bricks off --out twoff/f_%d.png 2>/dev/null
+[ "$(grep -c "the view's cells as 1 bricks of 32 x 32 (1 of blocks 1 x 1; 1 uploaded" twcap.err)" -eq 1 ] || fail "bricks while tweening: $(cat twcap.err)"
+[ "$(grep -c "the next step's 1 resident bricks uploaded" twcap.err)" -eq 2 ] || fail "the next pool at each new month: $(cat twcap.err)"
+for f in 0 1 2 3 4; do
   d=$(ocast-test-imgdiff twfull/f_$f.png twcap/f_$f.png 0)
   [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -eq 0 ] || fail "tween frame $f with bricks is not the uncapped one: $d"
 done
-off=$(ocast-test-imgdiff twfull/f_1.png twoff/f_1.png 0)
+off=$(ocast-test-imgdiff twfull/f_3.png twoff/f_3.png 0)
 python3 -c "import json, sys; sys.exit(0 if json.loads(sys.argv[1])['rmse'] > 1 else 'the blocks alone match too: ' + sys.argv[1])" "$off" \
   || fail "the capped tween without bricks is as fine as with them: $off"
-! cmp -s twcap/f_0.png twcap/f_1.png || fail "the middle frame with bricks is step 0's"
+! cmp -s twcap/f_2.png twcap/f_3.png || fail "the frame after February with bricks is February's"
 echo "ok: --tween with bricks gives the uncapped frames (blocks alone: $off)"
 
 # The window starts at the step --time names (space plays, arrows step) and draws what headless does.
