@@ -163,7 +163,7 @@ class Renderer {
   unsigned pool_next_tex_ = 0;                 // tweening: the next step's bricks, slot for slot as pool_tex_
   std::optional<Variable> next_variable_;      // tweening with bricks: the next step (set_next_step)
   std::optional<std::size_t> next_step_;       // its index in the scene's steps
-  bool next_pool_stale_ = false;               // reload_volume swapped the pools: set_next_step refills pool_next_tex_
+  bool next_pool_stale_ = false;               // reload_volume swapped the pools: update_bricks refills pool_next_tex_
   std::vector<std::vector<std::array<float, 2>>> slot_ranges_;  // per slot: its brick's brick_ranges (SKIP)
   std::vector<char> slot_stale_;                                 // per slot: 1 where brick_occupancy_tex_ lags slot_ranges_
   unsigned brick_occupancy_tex_ = 0;                             // R8 per slot and layer, as occupancy_tex_
