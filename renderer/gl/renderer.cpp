@@ -326,11 +326,7 @@ void Renderer::update_bricks(int width, int height) {
   if (on && !pages_tex_) plan_pool();
   const auto started = std::chrono::steady_clock::now();
   if (next_pool_stale_) {  // after reload_volume's swap: the resident bricks in the next step
-    const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-    constexpr int side = kBrick + 2;
-    for (const auto& [b, slot] : resident_)
-      glTextureSubImage3D(pool_next_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
-                          GL_UNSIGNED_SHORT, brick_texels(*next_variable_, nx, ny, b).data());
+    for (const auto& [b, slot] : resident_) write_slot(pool_next_tex_, slot, brick_texels(*next_variable_, scene_.lon.size(), scene_.lat.size(), b));
     next_pool_stale_ = false;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     std::fprintf(stderr, "ocast-render: the next step's %zu resident bricks uploaded (%.0f ms)\n", resident_.size(), ms);
@@ -376,7 +372,6 @@ void Renderer::update_bricks(int width, int height) {
 // recently drawn, never one of this frame's (want fits the pool). Returns how many it uploaded.
 int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  constexpr int side = kBrick + 2;
   for (const BrickKey& b : want)
     if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
   std::vector<int> order(slot_used_.size());
@@ -393,17 +388,21 @@ int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
     slot_brick_[slot] = b;
     slot_used_[slot] = frame_count_;
     const std::vector<std::uint16_t> texels = brick_texels(variable(), nx, ny, b);
-    glTextureSubImage3D(pool_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
-                        GL_UNSIGNED_SHORT, texels.data());
-    if (pool_next_tex_)
-      glTextureSubImage3D(pool_next_tex_, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side, nz, GL_RG,
-                          GL_UNSIGNED_SHORT, brick_texels(*next_variable_, nx, ny, b).data());
+    write_slot(pool_tex_, slot, texels);
+    if (pool_next_tex_) write_slot(pool_next_tex_, slot, brick_texels(*next_variable_, nx, ny, b));
     slot_ranges_[slot] = brick_ranges(texels, nz, ranges_trilinear_);  // SKIP's (update_occupancy)
     slot_stale_[slot] = 1;
     ++uploaded;
   }
   check_gl("uploading bricks");
   return uploaded;
+}
+
+// A brick's texels (brick_texels) into pool slot `slot` of `pool` (pool_tex_ or pool_next_tex_).
+void Renderer::write_slot(unsigned pool, int slot, const std::vector<std::uint16_t>& texels) {
+  constexpr int side = kBrick + 2;
+  glTextureSubImage3D(pool, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side,
+                      static_cast<int>(scene_.depths_m.size()), GL_RG, GL_UNSIGNED_SHORT, texels.data());
 }
 
 // The page table: per level-0 brick, the finest of bricks_ drawn over it (coarse ones written

@@ -147,6 +147,7 @@ class Renderer {
   void plan_pool();
   void grow_pool(std::size_t slots);
   void forget_bricks();
+  void write_slot(unsigned pool, int slot, const std::vector<std::uint16_t>& texels);
   bool tweening_bricks() const { return options_.tween > 0 && options_.bricks && grid_.lod() > 1; }
   void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
   std::vector<BrickKey> bricks_;            // what the page table maps now
