@@ -142,10 +142,14 @@ const float kOutside = -3e38;      // field_sample's bottom outside the grid
 bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out float bottom) {
   value = 0.0;
   bottom = kOutside;
+  // Inside the scene's cells, whatever blocks the volume texture holds (a block's tolerance was
+  // f times a cell's, and drew water up to 0.002 f degrees past the data's edge: round the pole
+  // on the atlas's 2-degree globe capped at 32 texels, 15 pixels up to 4 levels off the uncapped
+  // image). Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
+  vec2 cell = (ll - u_sceneAxes.xz) / u_sceneAxes.yw;
+  if (any(lessThan(cell, vec2(-0.501))) || any(greaterThan(cell, vec2(u_sceneSize) - 0.499))) return false;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
-  // Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
-  if (any(lessThan(xy, vec2(-0.501))) || any(greaterThan(xy, size - 0.499))) return false;
   bottom = water_bottom(ll);
   if (depth < -0.05 || depth >= bottom) return false;  // no sample below the seabed ever contributes
   depth = max(depth, 0.0);

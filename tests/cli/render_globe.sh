@@ -15,6 +15,7 @@
 # - The whole globe against ocast-reference, through the double shell and through the minimal
 #   proxy (Natural Earth 110m, no DEM): the shell's top above the sea at the equator, and the
 #   water the data has beyond the coast file's coast kept by a margin of one data cell.
+# - The data's edge round the pole on NOAA's 2-degree atlas, capped: the uncapped image.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
 #   single cells (measured: 34 bricks, the uncapped image exactly, 21.8 dB without bricks); a
@@ -173,12 +174,28 @@ assert slots == 16 and tight["count"] <= slots and tight["levels"][-1]["block"] 
 gs = (graze["pool"][0] // 34) * (graze["pool"][1] // 34)  # a pool of the slots it needs, in whole rows, not of 256 MiB
 assert graze["count"] <= gs < 2 * graze["count"] and graze["pool_bytes"] < 4 * 2**20, graze
 g, t, o = (json.load(open(f + "_cmp.json"))["psnr"] for f in ("grazing", "tight", "grazing_off"))
-assert g >= 60 and g > t > o, (g, t, o)
+assert g >= 90 and g > t > o, (g, t, o)  # measured: identical
 print(f"bricks across the seam: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB; "
       f"round the pole {pb['count']}, {pw['psnr']:.1f} dB, without {po['psnr']:.1f}; the globe from 40,000 km: {far['count']} of 2 x 2; "
       f"from 12,000 km: {graze['count']} of single cells, {g:.1f} dB from the uncapped image, in 1 MiB {tight['levels']} {t:.1f} dB, "
       f"without bricks {o:.1f} dB")
 PY
+# The data's edge in a capped volume: NOAA's 2-degree atlas ends at 89.5N. Capped at 32 texels
+# (blocks of 6 x 6), round the pole, the view draws the uncapped image exactly. While the edge
+# was tested in the texture's blocks, its rounding tolerance was 6 cells' and the water reached
+# about 1 km past the edge: 16 pixels up to 4 levels off.
+ATLAS=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
+ocast-pack "$ATLAS" --var TEMP --time 0 --depth-max 1000 --out atlas.png 2>/dev/null
+ocast-depthid "$ATLAS" --var TEMP --depth-max 1000 --out atlas_depth.png 2>/dev/null
+ocast-manifest atlas.png.json atlas_depth.png.json --out atlas.json 2>/dev/null
+north=(--proxy shell --width 320 --height 180 --camera 30,88,3000,0,10 --no-legend)
+ocast-render atlas.json "${north[@]}" --out north_full.png 2>/dev/null
+ocast-render atlas.json "${north[@]}" --max-texture 32 --out north_cap.png 2> north_cap.err
+grep -q "drawn as 30 x 15 blocks of 6 x 6" north_cap.err || fail "the atlas capped at 32: $(cat north_cap.err)"
+d=$(ocast-test-imgdiff north_full.png north_cap.png 0)
+[ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -eq 0 ] || fail "the capped atlas round the pole is not the uncapped image: $d"
+echo "ok: the atlas capped at 32 round the pole is the uncapped image ($d)"
+
 # The globe is the sphere, intersected per pixel (raycast.frag, globe_hit): seen straight down
 # from 20,000 km, its disc is 2 R / sqrt(d^2 - R^2) / tan(20 deg) x 100 pixels across at 200 x 200
 # (d = R + 20,000 km), across the equator and from pole to pole alike; the region's hole north
