@@ -98,7 +98,7 @@ float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, uvec2 pag
     if (page.r > 0u) {
       int slot = int(page.r) - 1;
       occupancy = texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
-      xy = (ll - u_sceneAxes.xz) / u_sceneAxes.yw + 0.5;
+      xy = scene_coords(ll) + 0.5;
       lo = vec2(ivec2(scene_cell(ll)) / kBrick * kBrick);
       hi = lo + float(kBrick);
       unit = u_sceneAxes.yw;

@@ -51,8 +51,10 @@ uniform float u_depths[kMaxLayers];
 
 uniform float u_gridBlock;        // the volume texture's block side in scene cells (VolumeGrid::lod)
 
+// Scene cell coordinates of (lon, lat): cell i's centre at i.
+vec2 scene_coords(vec2 ll) { return (ll - u_sceneAxes.xz) / u_sceneAxes.yw; }
 // p: scene cell coordinates of (lon, lat) from the first cell's corner, clamped to the cells.
-vec2 scene_cell(vec2 ll) { return clamp((ll - u_sceneAxes.xz) / u_sceneAxes.yw, vec2(0.0), vec2(u_sceneSize) - 1.0) + 0.5; }
+vec2 scene_cell(vec2 ll) { return clamp(scene_coords(ll), vec2(0.0), vec2(u_sceneSize) - 1.0) + 0.5; }
 
 // The page table's texel over (lon, lat): slot + 1 (0: no brick) and level; (0, 0) without
 // BRICKS. The ray caster fetches it once per sample for both block_side and field_sample.
@@ -146,7 +148,7 @@ bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out 
   // f times a cell's, and drew water up to 0.002 f degrees past the data's edge: round the pole
   // on the atlas's 2-degree globe capped at 32 texels, 15 pixels up to 4 levels off the uncapped
   // image). Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
-  vec2 cell = (ll - u_sceneAxes.xz) / u_sceneAxes.yw;
+  vec2 cell = scene_coords(ll);
   if (any(lessThan(cell, vec2(-0.501))) || any(greaterThan(cell, vec2(u_sceneSize) - 0.499))) return false;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
