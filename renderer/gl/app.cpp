@@ -189,6 +189,12 @@ struct WindowState {
   std::size_t pos = 0;
   bool playing = false;
   double next_frame_s = 0;  // glfwGetTime() at which playback shows the next step
+  // --camera-path: the camera flies it, frame k at k / fps as an animation's frames do (at --fps
+  // in time, or one a frame in a scripted run), until its end or until the mouse takes the camera.
+  std::optional<CameraPath> path;
+  bool following = false;
+  std::size_t path_frame = 0;
+  double next_path_s = 0;
 };
 
 // Shows step position pos + delta (wrapping around the played steps).
@@ -255,6 +261,7 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   const double dx = x - s->last_x, dy = y - s->last_y;
   s->last_x = x;
   s->last_y = y;
+  if (s->dragging || s->rotating) s->following = false;
   if (s->dragging) {
     // Orbit: move the target against the drag, scaled by the range.
     const double deg = s->cam.range_m / kEarthRadius * 57.3 / 600.0;
@@ -271,6 +278,7 @@ void on_cursor(GLFWwindow* w, double x, double y) {
 
 void on_scroll(GLFWwindow* w, double, double dy) {
   auto* s = static_cast<WindowState*>(glfwGetWindowUserPointer(w));
+  s->following = false;
   s->cam.range_m = std::clamp(s->cam.range_m * std::pow(0.85, dy), 1000.0, 4e7);
   s->dirty = true;
 }
@@ -319,6 +327,8 @@ void run_window(const RenderOptions& o) {
   state.cam = o.camera.value_or(default_camera(scene));
   state.renderer = &r;
   state.has_proxy = scene.proxy.has_value();
+  if (!o.camera_path.empty()) state.path = read_camera_path(o.camera_path);
+  state.following = state.path.has_value();
   GLFWwindow* w = ctx->glfw_window();
   glfwSetWindowUserPointer(w, &state);
   glfwSetKeyCallback(w, on_key);
@@ -334,6 +344,16 @@ void run_window(const RenderOptions& o) {
   int frames = 0, shots = 0, views = 0;
   ShownTexture shown;
   while (!glfwWindowShouldClose(w)) {
+    if (state.following && (o.exit_after > 0 || glfwGetTime() >= state.next_path_s)) {
+      const double t = static_cast<double>(state.path_frame) / o.fps;
+      state.following = t <= state.path->duration();
+      if (state.following) {
+        state.cam = state.path->at(t);
+        ++state.path_frame;
+        state.next_path_s = glfwGetTime() + 1.0 / o.fps;
+        state.dirty = true;
+      }
+    }
     if (state.dirty) {
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(w, &fw, &fh);
@@ -381,7 +401,12 @@ void run_window(const RenderOptions& o) {
         step_by(state, 1);
         state.next_frame_s = now + 1.0 / o.fps;
       }
-      glfwWaitEventsTimeout(std::clamp(state.next_frame_s - glfwGetTime(), 0.001, 0.1));
+      const double due = state.following ? std::min(state.next_frame_s, state.next_path_s) : state.next_frame_s;
+      glfwWaitEventsTimeout(std::clamp(due - glfwGetTime(), 0.001, 0.1));
+      continue;
+    }
+    if (state.following && !state.dirty) {
+      glfwWaitEventsTimeout(std::clamp(state.next_path_s - glfwGetTime(), 0.001, 0.1));
       continue;
     }
     if (state.dirty) glfwPollEvents();

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   app.add_option("--time", o.time, "Time step(s): index I, inclusive range I:J, all, or an ISO 8601 date; several make an animation (--out NAME.mp4 or DIR/frame_%04d.png)");
   app.add_option("--fps", o.fps, "Frames per second of an MP4 animation (default 4)")->check(CLI::Range(1, 120));
   app.add_option("--tween", o.tween, "Frames interpolated in time between consecutive steps, on the GPU (default 0)")->check(CLI::Range(0, 1000));
-  app.add_option("--camera-path", o.camera_path, "Camera keyframes JSON (schemas/camera-path.schema.json): frame k's camera is the path's at k / fps");
+  app.add_option("--camera-path", o.camera_path, "Camera keyframes JSON (schemas/camera-path.schema.json): frame k's camera is the path's at k / fps "
+                 "(window: flown at --fps, or one frame a frame with --exit-after, until the mouse moves the camera)");
   app.add_option("--max-texture", o.max_texture, "Largest 3D texture side the volume may take (default: the GL's); a larger grid is drawn as blocks of f x f cells")
       ->check(CLI::Range(16, 65536));
   std::string bricks;
