@@ -236,6 +236,7 @@ void Renderer::forget_bricks() {
   std::fill(slot_brick_.begin(), slot_brick_.end(), std::nullopt);
   for (auto& r : slot_ranges_) r.clear();
   bricks_.clear();
+  stand_ins_.clear();
   bricks_key_.clear();
 }
 
@@ -316,10 +317,11 @@ void Renderer::grow_pool(std::size_t slots) {
 // view needs (wanted_bricks) finer than grid_'s, in a pool that grows to what the views ask for
 // up to --brick-memory (plan_pool, grow_pool), streamed in as the view asks for them: bricks
 // still in the pool from earlier frames are not uploaded again, and the least recently drawn
-// give their slots to new ones. The page table maps only the bricks this view asks for, so a
-// frame's image does not depend on the frames before it. In the window at most
-// --brick-uploads are uploaded per frame, finest first; until the rest follow (bricks_pending),
-// the whole volume's blocks draw where they are missing. While tweening each slot holds the
+// give their slots to new ones. Once all have come the page table maps only the bricks this view
+// asks for, so a headless frame's image does not depend on the frames before it. In the window at
+// most --brick-uploads are uploaded per frame, finest first; until the rest follow
+// (bricks_pending), resident bricks of other levels stand in where there are any
+// (stand_in_bricks), else the whole volume's blocks draw. While tweening each slot holds the
 // brick in both steps, in pool_tex_ and pool_next_tex_ (set_next_step, reload_volume).
 void Renderer::update_bricks(int width, int height) {
   const bool on = options_.bricks && grid_.lod() > 1 && (options_.tween == 0 || next_variable_);
@@ -351,18 +353,22 @@ void Renderer::update_bricks(int width, int height) {
   }
   bricks_pending_ = false;
   bricks_.clear();
+  stand_ins_.clear();
   if (want.empty()) return;
   grow_pool(want.size());
   const int uploaded = upload_bricks(want, options_.window ? options_.brick_uploads : 0);
   for (const BrickKey& b : want)
     if (resident_.count(b)) bricks_.push_back(b);
   bricks_pending_ = bricks_.size() < want.size();
+  stand_ins_ = bricks_pending_ ? stand_in_bricks(want) : std::vector<BrickKey>{};
   write_pages();
   std::string levels;
   for (const auto& [block, n] : bricks_per_block(want))
     levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(block) + " x " + std::to_string(block);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  const std::string later = bricks_pending_ ? ", " + std::to_string(want.size() - bricks_.size()) + " in the next frames" : "";
+  const std::string later = !bricks_pending_ ? ""
+                            : ", " + std::to_string(want.size() - bricks_.size()) + " in the next frames, " + std::to_string(stand_ins_.size()) +
+                                  " resident of other levels meanwhile";
   std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu%s; %.0f ms)\n", want.size(),
                kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), later.c_str(), ms);
 }
@@ -405,20 +411,50 @@ void Renderer::write_slot(unsigned pool, int slot, const std::vector<std::uint16
                       static_cast<int>(scene_.depths_m.size()), GL_RG, GL_UNSIGNED_SHORT, texels.data());
 }
 
-// The page table: per level-0 brick, the finest of bricks_ drawn over it (coarse ones written
-// first); 0 where none is.
+// Calls f(t) for the page table texel t (one per level-0 brick, px to a row) of each level-0
+// brick under brick b, in a table of px x py.
+template <class F>
+static void for_pages(const BrickKey& b, int px, int py, F f) {
+  for (int ty = b.by << b.level; ty < std::min(py, (b.by + 1) << b.level); ++ty)
+    for (int tx = b.bx << b.level; tx < std::min(px, (b.bx + 1) << b.level); ++tx) f(static_cast<std::size_t>(ty) * px + tx);
+}
+
+// Where bricks the view asks for are still to come (the window's --brick-uploads), the resident
+// bricks of other levels over them, kept from earlier frames (a zoom's coarser ones, or finer
+// ones when it draws back): those places draw from them, not from the whole volume's blocks,
+// until their own come. Marked drawn this frame, so they are the last to give up their slots.
+std::vector<BrickKey> Renderer::stand_in_bricks(const std::vector<BrickKey>& want) {
+  const int px = level_bricks(scene_.lon.size(), 0), py = level_bricks(scene_.lat.size(), 0);
+  pending_pages_.assign(static_cast<std::size_t>(px) * py, 0);
+  for (const BrickKey& b : want)
+    if (!resident_.count(b)) for_pages(b, px, py, [&](std::size_t t) { pending_pages_[t] = 1; });
+  std::vector<BrickKey> out;
+  for (const auto& [b, slot] : resident_) {
+    if (std::binary_search(want.begin(), want.end(), b)) continue;  // want is sorted (wanted_bricks)
+    bool over = false;
+    for_pages(b, px, py, [&](std::size_t t) { over = over || pending_pages_[t]; });
+    if (!over) continue;
+    out.push_back(b);
+    slot_used_[slot] = frame_count_;
+  }
+  return out;
+}
+
+// The page table: per level-0 brick, the finest brick drawn over it (coarse ones written first),
+// of bricks_ and, only where the view's own are still to come, of stand_ins_; 0 where none is.
 void Renderer::write_pages() {
   const int px = level_bricks(scene_.lon.size(), 0), py = level_bricks(scene_.lat.size(), 0);
   std::vector<std::uint16_t> pages(2 * static_cast<std::size_t>(px) * py, 0);
-  std::vector<BrickKey> coarse_first = bricks_;
-  std::stable_sort(coarse_first.begin(), coarse_first.end(), [](const BrickKey& a, const BrickKey& b) { return a.level > b.level; });
-  for (const BrickKey& b : coarse_first) {
-    for (int ty = b.by << b.level; ty < std::min(py, (b.by + 1) << b.level); ++ty)
-      for (int tx = b.bx << b.level; tx < std::min(px, (b.bx + 1) << b.level); ++tx) {
-        pages[2 * (static_cast<std::size_t>(ty) * px + tx)] = static_cast<std::uint16_t>(resident_.at(b) + 1);
-        pages[2 * (static_cast<std::size_t>(ty) * px + tx) + 1] = static_cast<std::uint16_t>(b.level);
-      }
-  }
+  std::vector<std::pair<BrickKey, bool>> coarse_first;  // brick, whether it stands in
+  for (const BrickKey& b : bricks_) coarse_first.emplace_back(b, false);
+  for (const BrickKey& b : stand_ins_) coarse_first.emplace_back(b, true);
+  std::stable_sort(coarse_first.begin(), coarse_first.end(), [](const auto& a, const auto& b) { return a.first.level > b.first.level; });
+  for (const auto& [b, stand_in] : coarse_first)
+    for_pages(b, px, py, [&, stand_in = stand_in, b = b](std::size_t t) {
+      if (stand_in && !pending_pages_[t]) return;
+      pages[2 * t] = static_cast<std::uint16_t>(resident_.at(b) + 1);
+      pages[2 * t + 1] = static_cast<std::uint16_t>(b.level);
+    });
   glTextureSubImage2D(pages_tex_, 0, 0, 0, px, py, GL_RG_INTEGER, GL_UNSIGNED_SHORT, pages.data());
   check_gl("writing the page table");
 }
@@ -739,7 +775,7 @@ void Renderer::build_programs() {
                                             define("TWEEN", options_.tween > 0), define("SKIP", skips()),
                                             // A branch never taken still costs on llvmpipe (the old view window's: a
                                             // third of the frame, hycom40 at 1280x720), so bricks are a define.
-                                            define("BRICKS", !bricks_.empty()), define("GLOBE", options_.globe)};
+                                            define("BRICKS", !bricks_.empty() || !stand_ins_.empty()), define("GLOBE", options_.globe)};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;

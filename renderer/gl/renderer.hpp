@@ -144,6 +144,7 @@ class Renderer {
   void update_bricks(int width, int height);
   int upload_bricks(const std::vector<BrickKey>& want, int budget);
   void write_pages();
+  std::vector<BrickKey> stand_in_bricks(const std::vector<BrickKey>& want);
   void plan_pool();
   void grow_pool(std::size_t slots);
   void forget_bricks();
@@ -152,6 +153,8 @@ class Renderer {
   void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
   std::vector<BrickKey> bricks_;            // what the page table maps now
   std::vector<BrickKey> bricks_want_;       // what the view asks for (bricks_ lacks some while bricks_pending_)
+  std::vector<BrickKey> stand_ins_;         // while bricks_pending_: resident bricks of other levels over the missing ones
+  std::vector<char> pending_pages_;         // per page table texel: whether a brick the view asks for is missing there
   bool bricks_pending_ = false;
   std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot

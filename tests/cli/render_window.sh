@@ -65,6 +65,19 @@ d=$(ocast-test-imgdiff win_path1.png zoom/f_1.png 0)
 echo "the window's frame 1 of the path, against the animation's: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window flies the camera path elsewhere"
 cmp -s zoom/f_2.png still_bricks.png || fail "the path's last frame is not the still image of its camera"
+# Bricks still to come stand in: at 12,000 km, 8 of the 34 bricks of single cells come in the
+# first frame there, and the 2 x 2 bricks the window kept from 40,000 km draw most of the rest,
+# not the whole volume's 12 x 12 blocks. Measured: rmse 8.9 against the still image, where the
+# blocks (what drew there before) gave 20.7; --bricks off gives 20.8.
+xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --camera-path zoom.json --fps 1 --exit-after 3 --brick-uploads 8 \
+  --out win_zoom.png 2> win_zoom.err
+ocast-render "${g[@]}" --camera 150,0,12000,0,0 --bricks off --out blocks.png 2>/dev/null
+grep -q "26 in the next frames, [1-9][0-9]* resident of other levels meanwhile" win_zoom.err || fail "no bricks stood in: $(grep bricks win_zoom.err)"
+d=$(ocast-test-imgdiff win_zoom.png still_bricks.png 16)
+b=$(ocast-test-imgdiff blocks.png still_bricks.png 16)
+echo "the first frame at 12,000 km with 8 of 34 bricks: $d; the blocks alone: $b"
+python3 -c 'import json, sys; d, b = (json.loads(a)["rmse"] for a in sys.argv[1:]); assert d < 0.6 * b, (d, b)' "$d" "$b" \
+  || fail "the bricks kept from 40,000 km did not stand in for those still to come"
 # No display: a clear error, not a crash.
 expect_fail 10 "no OpenGL 4.5 context: glfwInit failed" w.png -- env -u DISPLAY -u WAYLAND_DISPLAY ocast-render "$S" --window --out w.png
 
