@@ -340,7 +340,8 @@ void run_window(const RenderOptions& o) {
             << "  l/L nonlinear L up/down, n linear, a auto L, p proxy, i interpolation, o opacity correction,\n"
             << "  r refinement, t terrain, e/E exaggeration, F1-F4 feature presets, 0 default opacity, s screenshot,\n"
             << "  v save the view (camera, range, L, transfer function, method) as JSON, q quit\n"
-            << "  space play/pause the time steps, right/left (or . and ,) one step forward/back\n";
+            << "  space play/pause the time steps, right/left (or . and ,) one step forward/back\n"
+            << (state.path ? "  the camera flies --camera-path; drag or wheel to take it\n" : "");
   int frames = 0, shots = 0, views = 0;
   ShownTexture shown;
   while (!glfwWindowShouldClose(w)) {
