@@ -36,8 +36,10 @@ Image figure(Renderer& r, const Scene& scene, Image frame, std::string date = ""
   return compose_figure(std::move(frame), o, legend, scale_note(scene, o, date));
 }
 
+// The stats document of a still (times: its --frames) or of an animation (frames: one entry per
+// frame, times their draw times; st, cam and the bricks: its last frame's).
 json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx, const FrameStats& st,
-                const std::vector<double>& times, const Camera& cam, const Scene& scene) {
+                const std::vector<double>& times, const Camera& cam, const Scene& scene, const json& frames = nullptr) {
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
   json j = document_head("ocast-render-stats", "ocast-render");
@@ -84,8 +86,21 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
                         {"max_abs_error_m", st.depth_max_error_m},
                         {"naive_float32_max_abs_error_m", st.depth_naive_float_max_error_m},
                         {"min_layer_interval_m", scene.min_interval()}};
+  if (!frames.is_null()) j["frames"] = frames;
   validate_document(j, o.stats_json, "ocast-render-stats");
   return j;
+}
+
+// One animation frame's entry in the stats document (schemas/render-stats.schema.json, frames).
+json frame_json(std::size_t k, const std::string& label, const Camera& cam, double ms, const FrameStats& st, const Renderer& r) {
+  const Renderer::BrickWork work = r.brick_work();
+  return {{"frame", k},
+          {"label", label},
+          {"camera", {cam.lon, cam.lat, cam.range_m / 1000.0, cam.heading, cam.pitch}},
+          {"frame_ms", ms},
+          {"samples_per_ray", {{"mean", st.samples_mean}, {"max", st.samples_max}}},
+          {"covered_pixels", st.covered_pixels},
+          {"bricks", {{"count", r.bricks().size()}, {"uploaded", work.uploaded}, {"refilled", work.refilled}, {"ms", work.ms}}}};
 }
 
 // Writes the view of r's options with camera cam at a w x h image and says where.
@@ -125,8 +140,7 @@ std::string frame_label(const Scene& scene, const FramePlan& plan, std::size_t k
 // --camera and a view's camera).
 void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const RenderOptions& o) {
   const FrameSink sink(o.out);
-  if (o.frames > 1 || !o.stats_json.empty() || !o.save_view.empty())
-    throw Error(Exit::usage, "--frames, --stats-json and --save-view take one image, not an animation");
+  if (o.frames > 1 || !o.save_view.empty()) throw Error(Exit::usage, "--frames and --save-view take one image, not an animation");
   const std::optional<CameraPath> path = o.camera_path.empty() ? std::nullopt : std::optional(read_camera_path(o.camera_path));
   FramePlan plan{steps, o.tween, (steps.size() - 1) * static_cast<std::size_t>(o.tween + 1) + 1};
   if (steps.size() == 1 && path) plan.frames = static_cast<std::size_t>(std::floor(path->duration() * o.fps)) + 1;
@@ -137,6 +151,10 @@ void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const Re
   const int w = scene_width(o, o.width);
   std::size_t next_loaded = SIZE_MAX;
   const std::size_t var = find_variable(scene, o.var);
+  json frames = json::array();  // --stats-json: per frame
+  std::vector<double> times;
+  FrameStats last;
+  Camera last_cam = fixed;
   write_frames(
       plan.frames,
       [&](std::size_t k) {
@@ -151,11 +169,21 @@ void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const Re
           next_loaded = next;
         }
         r.set_tween(plan.u(k));
-        r.draw(path ? path->at(static_cast<double>(k) / o.fps) : fixed, w, o.height);
+        const Camera cam = path ? path->at(static_cast<double>(k) / o.fps) : fixed;
+        const double ms = r.draw(cam, w, o.height);
         FrameStats st;
-        return figure(r, scene, r.read_image(st), frame_label(scene, plan, k));
+        Image img = figure(r, scene, r.read_image(st), frame_label(scene, plan, k));
+        if (!o.stats_json.empty()) {
+          frames.push_back(frame_json(k, frame_label(scene, plan, k), cam, ms, st, r));
+          times.push_back(ms);
+          last = st;
+          last_cam = cam;
+        }
+        return img;
       },
       [&](std::size_t k) { return frame_label(scene, plan, k); }, sink, o.fps);
+  if (!o.stats_json.empty())
+    write_text_atomic(o.stats_json, dump_json(stats_json(o, r, *ctx, last, times, last_cam, scene, frames)));
 }
 
 void run_headless(const RenderOptions& o) {

@@ -327,11 +327,14 @@ void Renderer::update_bricks(int width, int height) {
   const bool on = options_.bricks && grid_.lod() > 1 && (options_.tween == 0 || next_variable_);
   if (on && !pages_tex_) plan_pool();
   const auto started = std::chrono::steady_clock::now();
+  const auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count(); };
+  brick_work_ = {};
   if (next_pool_stale_) {  // after reload_volume's swap: the resident bricks in the next step
     for (const auto& [b, slot] : resident_) write_slot(pool_next_tex_, slot, brick_texels(*next_variable_, scene_.lon.size(), scene_.lat.size(), b));
     next_pool_stale_ = false;
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-    std::fprintf(stderr, "ocast-render: the next step's %zu resident bricks uploaded (%.0f ms)\n", resident_.size(), ms);
+    brick_work_.refilled = static_cast<int>(resident_.size());
+    brick_work_.ms = elapsed_ms();
+    std::fprintf(stderr, "ocast-render: the next step's %zu resident bricks uploaded (%.0f ms)\n", resident_.size(), brick_work_.ms);
   }
   ++frame_count_;
   // The same view asks for the same bricks: choose them again only when it changes.
@@ -357,6 +360,7 @@ void Renderer::update_bricks(int width, int height) {
   if (want.empty()) return;
   grow_pool(want.size());
   const int uploaded = upload_bricks(want, options_.window ? options_.brick_uploads : 0);
+  brick_work_.uploaded = uploaded;
   for (const BrickKey& b : want)
     if (resident_.count(b)) bricks_.push_back(b);
   bricks_pending_ = bricks_.size() < want.size();
@@ -365,7 +369,8 @@ void Renderer::update_bricks(int width, int height) {
   std::string levels;
   for (const auto& [block, n] : bricks_per_block(want))
     levels += (levels.empty() ? "" : ", ") + std::to_string(n) + " of blocks " + std::to_string(block) + " x " + std::to_string(block);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  const double ms = elapsed_ms();
+  brick_work_.ms = ms;
   const std::string later = !bricks_pending_ ? ""
                             : ", " + std::to_string(want.size() - bricks_.size()) + " in the next frames, " + std::to_string(stand_ins_.size()) +
                                   " resident of other levels meanwhile";

@@ -85,6 +85,10 @@ class Renderer {
   const std::vector<BrickKey>& bricks() const { return bricks_; }
   // In the window (--brick-uploads): the view still lacks bricks that the next frames upload.
   bool bricks_pending() const { return bricks_pending_; }
+  // The last frame's brick work: bricks uploaded (into both pools while tweening, each counted
+  // once), the resident ones refilled with the next step after a step's swap, and the time taken.
+  struct BrickWork { int uploaded = 0, refilled = 0; double ms = 0; };
+  BrickWork brick_work() const { return brick_work_; }
   std::array<int, 3> brick_pool_size() const { return pool_size_; }
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
@@ -156,6 +160,7 @@ class Renderer {
   std::vector<BrickKey> stand_ins_;         // while bricks_pending_: resident bricks of other levels over the missing ones
   std::vector<char> pending_pages_;         // per page table texel: whether a brick the view asks for is missing there
   bool bricks_pending_ = false;
+  BrickWork brick_work_;
   std::vector<double> bricks_key_;          // the view and options they were chosen for
   std::map<BrickKey, int> resident_;       // brick -> pool slot
   std::vector<std::optional<BrickKey>> slot_brick_;  // pool slot -> the brick it holds
