@@ -20,7 +20,8 @@ d=$(ocast-test-imgdiff window_fig.png view_fig.png 0)
 echo "window figure vs its saved view headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the saved view does not reproduce the window's figure"
 # Bricks in the window: at most --brick-uploads a frame, the whole volume's blocks where the rest
-# are still missing, and once they have all come, the headless image (which waits for them all).
+# are still missing (nothing kept from earlier frames stands in for them: this is the first
+# view), and once they have all come, the headless image (which waits for them all).
 LEVITUS="$OCAST_LEVITUS"
 [ -r "$LEVITUS" ] || fail "missing $LEVITUS (tools/install-deps.sh installs ferret-datasets)"
 ocast-pack "$LEVITUS" --var TEMP --region -180,-90,180,90 --depth-max 1000 --out globe.png 2>/dev/null
