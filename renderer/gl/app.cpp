@@ -77,7 +77,8 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
     for (const auto& [block, n] : bricks_per_block(r.bricks())) levels.push_back({{"block", block}, {"bricks", n}});
     const auto pool = r.brick_pool_size();
     j["volume_texture"]["bricks"] = {{"side", kBrick}, {"count", r.bricks().size()}, {"levels", levels},
-                                     {"pool", {pool[0], pool[1], pool[2]}}, {"pool_bytes", 4.0 * pool[0] * pool[1] * pool[2]}};
+                                     {"pool", {pool[0], pool[1], pool[2]}}, {"pools", r.brick_pools()},
+                                     {"pool_bytes", 4.0 * pool[0] * pool[1] * pool[2]}};
   }
   const Renderer::GpuBytes gpu = r.gpu_bytes();
   j["gpu_bytes"] = {{"textures", gpu.textures}, {"buffers", gpu.buffers}, {"total", gpu.textures + gpu.buffers}};

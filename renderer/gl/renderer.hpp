@@ -90,6 +90,7 @@ class Renderer {
   struct BrickWork { int uploaded = 0, refilled = 0; double ms = 0; };
   BrickWork brick_work() const { return brick_work_; }
   std::array<int, 3> brick_pool_size() const { return pool_size_; }
+  int brick_pools() const { return pool_next_tex_ ? 2 : 1; }  // 2 while tweening: the next step's, slot for slot
   double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
   // (bytes as allocated: texels x texel size, vertices and indices; not the driver's overhead).

@@ -171,6 +171,8 @@ assert [x["frame"] for x in f] == [0, 1, 2, 3, 4] and len(d["frame_ms_all"]) == 
 assert [(x["bricks"]["count"], x["bricks"]["uploaded"], x["bricks"]["refilled"]) for x in f] == [(1, 1, 0), (1, 0, 0), (1, 0, 1), (1, 0, 0), (1, 0, 1)], f
 assert f[0]["label"] != f[2]["label"] and all(x["frame_ms"] > 0 and x["covered_pixels"] > 0 for x in f), f
 assert d["frame_ms"] == sorted(d["frame_ms_all"])[2] and d["camera"] == f[4]["camera"], d
+b = d["volume_texture"]["bricks"]
+assert b["pools"] == 2 and d["gpu_bytes"]["textures"] >= 2 * b["pool_bytes"] + 2 * d["volume_texture"]["bytes"], (b, d["gpu_bytes"])
 PY
 
 # The window starts at the step --time names (space plays, arrows step) and draws what headless does.
