@@ -351,13 +351,13 @@ void run_window(const RenderOptions& o) {
   // The steps --time names (default: every step), starting at the first.
   state.steps = select_scene_steps(scene, o.time.empty() && scene.time ? "all" : o.time);
   load_time_step(scene, state.steps.front());
+  if (!o.camera_path.empty()) state.path = read_camera_path(o.camera_path);  // a bad path fails before a window opens
+  state.following = state.path.has_value();
   auto ctx = GlContext::window(o.width, o.height, "ocast-render");
   Renderer r(scene, o);
   state.cam = o.camera.value_or(default_camera(scene));
   state.renderer = &r;
   state.has_proxy = scene.proxy.has_value();
-  if (!o.camera_path.empty()) state.path = read_camera_path(o.camera_path);
-  state.following = state.path.has_value();
   GLFWwindow* w = ctx->glfw_window();
   glfwSetWindowUserPointer(w, &state);
   glfwSetKeyCallback(w, on_key);

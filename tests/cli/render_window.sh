@@ -79,6 +79,9 @@ b=$(ocast-test-imgdiff blocks.png still_bricks.png 16)
 echo "the first frame at 12,000 km with 8 of 34 bricks: $d; the blocks alone: $b"
 python3 -c 'import json, sys; d, b = (json.loads(a)["rmse"] for a in sys.argv[1:]); assert d < 0.6 * b, (d, b)' "$d" "$b" \
   || fail "the bricks kept from 40,000 km did not stand in for those still to come"
+# A bad camera path fails before the window opens (no display needed), naming the file and key.
+printf '{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": [{"t": 1, "camera": {"lon": 0, "lat": 0, "range_km": 9000, "heading": 0, "pitch": 0}}, {"t": 1, "camera": {"lon": 1, "lat": 0, "range_km": 9000, "heading": 0, "pitch": 0}}]}\n' > still.json
+expect_fail 8 "still.json: keyframes[1].t: 1 does not come after" w.png -- env -u DISPLAY -u WAYLAND_DISPLAY ocast-render "$S" --window --camera-path still.json --out w.png
 # No display: a clear error, not a crash.
 expect_fail 10 "no OpenGL 4.5 context: glfwInit failed" w.png -- env -u DISPLAY -u WAYLAND_DISPLAY ocast-render "$S" --window --out w.png
 
