@@ -38,3 +38,18 @@ levitus_scene() {
   printf 'HERE := %s\nREGION := %s\nDEPTH := %s\ninclude %s\n' "$ex/south-china-sea" "$2" "$3" "$ex/levitus.mk" > "$1.mk"
   make -s -f "$1.mk" OUT="$1" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" "$1/scene.json" > "$1.log" 2>&1 || fail "make $1: $(tail -3 "$1.log")"
 }
+
+# equator_path FILE T,LON,RANGE_KM...: a camera path over the equator, looking straight down.
+equator_path() {
+  local out=$1 sep="" t lon km
+  shift
+  {
+    printf '{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": ['
+    for key in "$@"; do
+      IFS=, read -r t lon km <<< "$key"
+      printf '%s\n  {"t": %s, "camera": {"lon": %s, "lat": 0, "range_km": %s, "heading": 0, "pitch": 0}}' "$sep" "$t" "$lon" "$km"
+      sep=,
+    done
+    printf ']}\n'
+  } > "$out"
+}

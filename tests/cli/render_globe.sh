@@ -93,21 +93,7 @@ ocast-render globe.json "${base[@]}" --camera 150,0,12000,0,0 --out grazing_full
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --bricks off --out grazing_off.png 2>/dev/null
 # Streaming: flying east, each frame uploads only the bricks it had not drawn, and the middle
 # frame is the still image of its camera byte for byte (what the pool held before does not show).
-# path FILE T,LON,RANGE_KM...: a camera path over the equator, looking straight down.
-path() {
-  local out=$1 sep="" t lon km
-  shift
-  {
-    printf '{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": ['
-    for key in "$@"; do
-      IFS=, read -r t lon km <<< "$key"
-      printf '%s\n  {"t": %s, "camera": {"lon": %s, "lat": 0, "range_km": %s, "heading": 0, "pitch": 0}}' "$sep" "$t" "$lon" "$km"
-      sep=,
-    done
-    printf ']}\n'
-  } > "$out"
-}
-path fly.json 0,140,12000 1,160,12000
+equator_path fly.json 0,140,12000 1,160,12000
 mkdir -p fly
 ocast-render globe.json "${small[@]}" --camera-path fly.json --fps 2 --out fly/f_%d.png 2> fly.err
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --out fly_still.png 2>/dev/null
@@ -120,7 +106,7 @@ assert all(0 < up < n / 4 for n, up in runs[1:]), runs  # measured: 1 of 34, 1 o
 PY
 # Zooming in: the pool grows to what each frame needs (10, 20, then 40 slots), copying what it
 # held, and the frames that reuse copied bricks are the stills of their cameras byte for byte.
-path zoom.json 0,150,40000 0.5,150,26000 1,150,12000
+equator_path zoom.json 0,150,40000 0.5,150,26000 1,150,12000
 mkdir -p zoom
 ocast-render globe.json "${small[@]}" --camera-path zoom.json --fps 2 --out zoom/f_%d.png 2> zoom.err
 ocast-render globe.json "${small[@]}" --camera 150,0,26000,0,0 --out zoom_still.png 2>/dev/null

@@ -44,20 +44,7 @@ echo "its second frame (16 of 34 bricks), against headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["pixels_over"]')" -gt 0 ] || fail "the second frame already had every brick"
 # --camera-path in the window: a scripted run draws frame k at k / fps, as the headless animation
 # does (a zoom from 40,000 to 12,000 km, held at 40,000 for a second; every brick comes at once).
-path() {
-  local out=$1 sep="" t lon km
-  shift
-  {
-    printf '{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": ['
-    for key in "$@"; do
-      IFS=, read -r t lon km <<< "$key"
-      printf '%s\n  {"t": %s, "camera": {"lon": %s, "lat": 0, "range_km": %s, "heading": 0, "pitch": 0}}' "$sep" "$t" "$lon" "$km"
-      sep=,
-    done
-    printf ']}\n'
-  } > "$out"
-}
-path zoom.json 0,150,40000 1,150,40000 2,150,12000
+equator_path zoom.json 0,150,40000 1,150,40000 2,150,12000
 g=(globe.json --width 160 --height 90 --no-legend --proxy shell --max-texture 32)
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --camera-path zoom.json --fps 1 --exit-after 2 --out win_path1.png 2>/dev/null
 mkdir -p zoom
