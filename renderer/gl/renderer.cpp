@@ -358,8 +358,12 @@ void Renderer::update_bricks(int width, int height) {
   bricks_.clear();
   stand_ins_.clear();
   if (want.empty()) return;
-  grow_pool(want.size());
-  const int uploaded = upload_bricks(want, options_.window ? options_.brick_uploads : 0);
+  const int budget = options_.window ? options_.brick_uploads : 0;
+  const std::vector<BrickKey> first = budget > 0 ? parent_bricks(want, budget) : std::vector<BrickKey>{};
+  std::vector<BrickKey> order = first;  // coarse parents first where the budget leaves places missing, then want
+  order.insert(order.end(), want.begin(), want.end());
+  grow_pool(order.size());
+  const int uploaded = upload_bricks(order, budget);
   brick_work_.uploaded = uploaded;
   for (const BrickKey& b : want)
     if (resident_.count(b)) bricks_.push_back(b);
@@ -378,9 +382,10 @@ void Renderer::update_bricks(int width, int height) {
                kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), later.c_str(), ms);
 }
 
-// Uploads the bricks of `want` not in the pool, finest first (want's order), at most `budget`
-// (0: all): resident bricks keep their slots; new ones take free slots, then the least
-// recently drawn, never one of this frame's (want fits the pool). Returns how many it uploaded.
+// Uploads the bricks of `want` not in the pool, in its order (update_bricks: parent_bricks',
+// then the view's, finest first), at most `budget` (0: all): resident bricks keep their slots;
+// new ones take free slots, then the least recently drawn, never one of this frame's (want fits
+// the pool). Returns how many it uploaded.
 int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   for (const BrickKey& b : want)
@@ -414,6 +419,27 @@ void Renderer::write_slot(unsigned pool, int slot, const std::vector<std::uint16
   constexpr int side = kBrick + 2;
   glTextureSubImage3D(pool, 0, (slot % pool_columns_) * side, (slot / pool_columns_) * side, 0, side, side,
                       static_cast<int>(scene_.depths_m.size()), GL_RG, GL_UNSIGNED_SHORT, texels.data());
+}
+
+// Progressive streaming in the window: when more of the view's bricks are missing than one
+// frame's budget uploads, the parents (one level coarser, each over four of them) of the missing
+// ones that are not resident, to upload first: a new view is drawn everywhere from one level
+// coarser within a frame or two (the parents stand in, stand_in_bricks), then refined. None that
+// the whole volume's blocks already match, and none where want and they would overflow the pool.
+std::vector<BrickKey> Renderer::parent_bricks(const std::vector<BrickKey>& want, int budget) const {
+  std::vector<BrickKey> parents;
+  int missing = 0;
+  for (const BrickKey& b : want) {
+    if (resident_.count(b)) continue;
+    ++missing;
+    const BrickKey p{b.level + 1, b.bx >> 1, b.by >> 1};
+    if ((1 << p.level) < grid_.lod() && !resident_.count(p) && !std::binary_search(want.begin(), want.end(), p)) parents.push_back(p);
+  }
+  std::sort(parents.begin(), parents.end());
+  parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
+  const std::size_t capacity = static_cast<std::size_t>(pool_columns_) * pool_rows_max_;
+  if (missing <= budget || want.size() + parents.size() > capacity) return {};
+  return parents;
 }
 
 // Calls f(t) for the page table texel t (one per level-0 brick, px to a row) of each level-0

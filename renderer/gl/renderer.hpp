@@ -150,6 +150,7 @@ class Renderer {
   int upload_bricks(const std::vector<BrickKey>& want, int budget);
   void write_pages();
   std::vector<BrickKey> stand_in_bricks(const std::vector<BrickKey>& want);
+  std::vector<BrickKey> parent_bricks(const std::vector<BrickKey>& want, int budget) const;
   void plan_pool();
   void grow_pool(std::size_t slots);
   void forget_bricks();

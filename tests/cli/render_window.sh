@@ -19,9 +19,12 @@ ocast-render "$S" --view window.view.json --out view_fig.png
 d=$(ocast-test-imgdiff window_fig.png view_fig.png 0)
 echo "window figure vs its saved view headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the saved view does not reproduce the window's figure"
-# Bricks in the window: at most --brick-uploads a frame, the whole volume's blocks where the rest
-# are still missing (nothing kept from earlier frames stands in for them: this is the first
-# view), and once they have all come, the headless image (which waits for them all).
+# Bricks in the window: at most --brick-uploads a frame and, where more are missing than that,
+# first their parents (one level coarser, 11 over the 34 bricks of single cells), which stand in
+# until the cells come; once all have come, the headless image (which waits for them all).
+# Measured, against the still image: rmse 12.95 and 8.61 in the first two frames, 5.01, 0.48,
+# then 0 in the sixth; without the parents the blocks drew there, 20.74 and 19.10, 10.88, 0.51,
+# then 0 in the fifth (the parents cost 11 uploads more).
 LEVITUS="$OCAST_LEVITUS"
 [ -r "$LEVITUS" ] || fail "missing $LEVITUS (tools/install-deps.sh installs ferret-datasets)"
 ocast-pack "$LEVITUS" --var TEMP --region -180,-90,180,90 --depth-max 1000 --out globe.png 2>/dev/null
@@ -31,17 +34,23 @@ g=(globe.json --width 160 --height 90 --no-legend --proxy shell --max-texture 32
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --exit-after 6 --brick-uploads 8 --out win_bricks.png 2> win_bricks.err
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --exit-after 2 --brick-uploads 8 --out win_bricks2.png 2>/dev/null
 ocast-render "${g[@]}" --out still_bricks.png 2>/dev/null
+ocast-render "${g[@]}" --bricks off --out blocks.png 2>/dev/null
 python3 - win_bricks.err <<'PY' || fail "the window's brick uploads: $(grep bricks win_bricks.err)"
 import re, sys
-runs = [int(m) for m in re.findall(r"; (\d+) uploaded", open(sys.argv[1]).read())]
-assert runs == [8, 8, 8, 8, 2], runs  # 34 bricks, 8 a frame
+err = open(sys.argv[1]).read()
+runs = [int(m) for m in re.findall(r"; (\d+) uploaded", err)]
+assert runs == [8, 8, 8, 8, 8, 5], runs  # 34 bricks and 11 parents, 8 a frame
+assert "34 in the next frames, 8 resident of other levels meanwhile" in err, err  # the first frame's 8 parents
 PY
 d=$(ocast-test-imgdiff win_bricks.png still_bricks.png 0)
 echo "the window after its bricks came, against headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window with all its bricks draws another image"
 d=$(ocast-test-imgdiff win_bricks2.png still_bricks.png 16)
-echo "its second frame (16 of 34 bricks), against headless: $d"
+b=$(ocast-test-imgdiff blocks.png still_bricks.png 16)
+echo "its second frame (the 11 parents and 5 of 34 bricks), against headless: $d; the blocks alone: $b"
 [ "$(echo "$d" | json_get /dev/stdin 'd["pixels_over"]')" -gt 0 ] || fail "the second frame already had every brick"
+python3 -c 'import json, sys; d, b = (json.loads(a)["rmse"] for a in sys.argv[1:]); assert d < 0.6 * b, (d, b)' "$d" "$b" \
+  || fail "the parents did not stand in for the bricks still to come"
 # --camera-path in the window: a scripted run draws frame k at k / fps, as the headless animation
 # does (a zoom from 40,000 to 12,000 km, held at 40,000 for a second; every brick comes at once).
 equator_path zoom.json 0,150,40000 1,150,40000 2,150,12000
@@ -53,14 +62,19 @@ d=$(ocast-test-imgdiff win_path1.png zoom/f_1.png 0)
 echo "the window's frame 1 of the path, against the animation's: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window flies the camera path elsewhere"
 cmp -s zoom/f_2.png still_bricks.png || fail "the path's last frame is not the still image of its camera"
-# Bricks still to come stand in: at 12,000 km, 8 of the 34 bricks of single cells come in the
-# first frame there, and the 2 x 2 bricks the window kept from 40,000 km draw most of the rest,
-# not the whole volume's 12 x 12 blocks. Measured: rmse 8.9 against the still image, where the
-# blocks (what drew there before) gave 20.7; --bricks off gives 20.8.
+# Bricks kept from earlier frames stand in too: at 12,000 km, 8 bricks come in the first frame
+# there (6 of the 34 of single cells, 2 parents), and the 2 x 2 bricks the window kept from
+# 40,000 km draw most of the rest (more stand in than that frame uploaded), not the whole
+# volume's 12 x 12 blocks. Measured: rmse 8.6 against the still image, where the blocks (what
+# drew there before this stop) gave 20.7; --bricks off gives 20.8.
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --camera-path zoom.json --fps 1 --exit-after 3 --brick-uploads 8 \
   --out win_zoom.png 2> win_zoom.err
-ocast-render "${g[@]}" --camera 150,0,12000,0,0 --bricks off --out blocks.png 2>/dev/null
-grep -q "26 in the next frames, [1-9][0-9]* resident of other levels meanwhile" win_zoom.err || fail "no bricks stood in: $(grep bricks win_zoom.err)"
+python3 - win_zoom.err <<'PY' || fail "no bricks kept from 40,000 km stood in: $(grep bricks win_zoom.err)"
+import re, sys
+near = [l for l in open(sys.argv[1]) if "as 34 bricks" in l][0]
+up, kept = (int(x) for x in re.search(r"; (\d+) uploaded.* (\d+) resident of other levels meanwhile", near).groups())
+assert kept > up, near
+PY
 d=$(ocast-test-imgdiff win_zoom.png still_bricks.png 16)
 b=$(ocast-test-imgdiff blocks.png still_bricks.png 16)
 echo "the first frame at 12,000 km with 8 of 34 bricks: $d; the blocks alone: $b"
