@@ -45,6 +45,30 @@ Needs needs(const Scene& scene, const CameraFrame& frame, int width, int height,
     for (int x = 0; x < width; x += kEvery) pixels.push_back({x, y});
   for (int x = 0; x < width; ++x) pixels.push_back({x, 0}), pixels.push_back({x, height - 1});
   for (int y = 0; y < height; ++y) pixels.push_back({0, y}), pixels.push_back({width - 1, y});
+  // And every pixel of a 4 x 4 block whose corners' rays do not all meet the shell alike (miss
+  // it, graze it above the deepest layer's sphere, or reach that sphere): near the limb
+  // neighbouring rays cross far-apart cells, and every 4th missed bricks that the rays between
+  // them cross (Levitus capped at 32 from 9,000 km over 80N: 11 pixels of the limb drawn from the
+  // whole volume's 12 x 12 blocks, up to 216 levels off the uncapped image).
+  auto kind = [&](int x, int y) {
+    const dvec3 d = pixel_ray(frame, x + 0.5, y + 0.5, width, height);
+    const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);
+    if (disc < 0 || -b + std::sqrt(disc) <= 0) return 0;
+    const double disc_bottom = b * b - (len - bottom) * (len + bottom);
+    return disc_bottom < 0 || -b - std::sqrt(disc_bottom) <= 0 ? 1 : 2;
+  };
+  std::vector<int> kinds;
+  const int gx = (width - 1) / kEvery + 1, gy = (height - 1) / kEvery + 1;
+  for (int y = 0; y < gy; ++y)
+    for (int x = 0; x < gx; ++x) kinds.push_back(kind(std::min(x * kEvery, width - 1), std::min(y * kEvery, height - 1)));
+  for (int y = 0; y + 1 < gy; ++y)
+    for (int x = 0; x + 1 < gx; ++x) {
+      const int k = kinds[y * gx + x];
+      if (k == kinds[y * gx + x + 1] && k == kinds[(y + 1) * gx + x] && k == kinds[(y + 1) * gx + x + 1]) continue;
+      for (int py = y * kEvery; py < std::min(height, (y + 1) * kEvery); ++py)
+        for (int px = x * kEvery; px < std::min(width, (x + 1) * kEvery); ++px)
+          if (px % kEvery || py % kEvery) pixels.push_back({px, py});
+    }
   for (const auto [x, y] : pixels) {
     const dvec3 d = pixel_ray(frame, x + 0.5, y + 0.5, width, height);
     const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);

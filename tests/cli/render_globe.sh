@@ -9,16 +9,17 @@
 #   on both (measured: the uncapped image exactly; 18.6 dB without bricks).
 # - Round the pole every column is seen: capped at 64 texels (6 x 6 blocks) the view asks for
 #   the bricks all round it, and gives the uncapped image (measured: exactly; 24.0 dB without).
-# - Streaming: a flight east uploads only the bricks new to each frame (1 of 34 in the second);
-#   zooming in, the pool grows (10, 20, 40 slots) and keeps what it held.
+# - Streaming: a flight east uploads only the bricks new to each frame (1 of 37 in the second);
+#   zooming in, the pool grows (20, 20, 40 slots) and keeps what it held.
 # - Transfer-function skipping per brick: the warm pool takes fewer samples, the same picture.
 # - The whole globe against ocast-reference, through the double shell and through the minimal
 #   proxy (Natural Earth 110m, no DEM): the shell's top above the sea at the equator, and the
 #   water the data has beyond the coast file's coast kept by a margin of one data cell.
 # - The data's edge round the pole on NOAA's 2-degree atlas, capped: the uncapped image.
+# - The limb, capped: every pixel near it asks for its bricks, not every 4th.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
-#   single cells (measured: 34 bricks, the uncapped image exactly, 21.8 dB without bricks); a
+#   single cells (measured: 37 bricks, the uncapped image exactly, 21.8 dB without bricks); a
 #   pool of 16 draws that view from 6 of single cells (the nearest) and 10 of 2 x 2 (37.5 dB;
 #   coarsening every brick alike gave 11 of 2 x 2, 29.7 dB): coarser, never a hole.
 source "$(dirname "$0")/lib.sh"
@@ -91,6 +92,15 @@ ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --stats-json graz
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --brick-memory 1 --stats-json tight.json --out tight.png 2>/dev/null
 ocast-render globe.json "${base[@]}" --camera 150,0,12000,0,0 --out grazing_full.png 2>/dev/null
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --bricks off --out grazing_off.png 2>/dev/null
+# The limb: from 9,000 km over 80N (pitch 20) the rays through every 4th pixel missed bricks
+# that the rays between them cross near the limb, whose neighbouring rays part far; those pixels
+# drew from the 12 x 12 blocks (measured: 11 pixels up to 216 levels off the uncapped image).
+# Every pixel of a 4 x 4 block whose corner rays meet the shell differently now asks too.
+ocast-render globe.json --width 320 --height 180 --no-legend --proxy shell --camera -175,80,9000,0,20 --out limb_full.png 2>/dev/null
+ocast-render globe.json --width 320 --height 180 --no-legend --proxy shell --camera -175,80,9000,0,20 --max-texture 32 --out limb.png 2>/dev/null
+d=$(ocast-test-imgdiff limb.png limb_full.png 1)
+echo "the limb capped at 32, against the uncapped image: $d"
+[ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the limb draws from the blocks where bricks are missing: $d"
 # Streaming: flying east, each frame uploads only the bricks it had not drawn, and the middle
 # frame is the still image of its camera byte for byte (what the pool held before does not show).
 equator_path fly.json 0,140,12000 1,160,12000
@@ -102,10 +112,11 @@ python3 - fly.err <<'PY' || fail "streaming: $(grep bricks fly.err)"
 import re, sys
 runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploaded", open(sys.argv[1]).read())]
 assert len(runs) == 3 and runs[0][0] == runs[0][1], runs
-assert all(0 < up < n / 4 for n, up in runs[1:]), runs  # measured: 1 of 34, 1 of 31
+assert all(0 < up < n / 4 for n, up in runs[1:]), runs  # measured: 1 of 37, 1 of 34
 PY
-# Zooming in: the pool grows to what each frame needs (10, 20, then 40 slots), copying what it
-# held, and the frames that reuse copied bricks are the stills of their cameras byte for byte.
+# Zooming in: the pool grows to what the frames need (20 slots for 12 and 19 bricks, then 40 for
+# 37), copying what it held, and the frames that reuse copied bricks are the stills of their
+# cameras byte for byte.
 equator_path zoom.json 0,150,40000 0.5,150,26000 1,150,12000
 mkdir -p zoom
 ocast-render globe.json "${small[@]}" --camera-path zoom.json --fps 2 --out zoom/f_%d.png 2> zoom.err
@@ -115,7 +126,8 @@ cmp -s zoom/f_2.png fly_still.png || fail "frame 2 of the zoom differs from its 
 python3 - zoom.err <<'PY' || fail "the pool's growth: $(grep bricks zoom.err)"
 import re, sys
 runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploaded, pool of (\d+)", open(sys.argv[1]).read())]
-assert len(runs) == 3 and [p for _, _, p in runs] == sorted(set(p for _, _, p in runs)), runs  # it grew each frame
+pools = [p for _, _, p in runs]
+assert len(runs) == 3 and pools == sorted(pools) and pools[-1] > pools[0], runs  # it grew, and never shrank
 assert all(n <= p for n, _, p in runs) and all(up < n for n, up, _ in runs[1:]), runs  # and kept bricks it had
 PY
 # Transfer-function skipping in bricks: per pool slot and layer (32 x 32 cells), not the whole

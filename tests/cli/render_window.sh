@@ -20,11 +20,11 @@ d=$(ocast-test-imgdiff window_fig.png view_fig.png 0)
 echo "window figure vs its saved view headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the saved view does not reproduce the window's figure"
 # Bricks in the window: at most --brick-uploads a frame and, where more are missing than that,
-# first their parents (one level coarser, 11 over the 34 bricks of single cells), which stand in
+# first their parents (one level coarser, 11 over the 37 bricks of single cells), which stand in
 # until the cells come; once all have come, the headless image (which waits for them all).
-# Measured, against the still image: rmse 12.95 and 8.61 in the first two frames, 5.01, 0.48,
-# then 0 in the sixth; without the parents the blocks drew there, 20.74 and 19.10, 10.88, 0.51,
-# then 0 in the fifth (the parents cost 11 uploads more).
+# Measured, against the still image: rmse 12.95 and 8.61 in the first two frames, 8.61, 8.22,
+# 4.41, then 0 in the sixth; before the parents the blocks drew there (34 bricks then, before
+# the limb's rays), 20.74 and 19.10, 10.88, 0.51, then 0 in the fifth.
 LEVITUS="$OCAST_LEVITUS"
 [ -r "$LEVITUS" ] || fail "missing $LEVITUS (tools/install-deps.sh installs ferret-datasets)"
 ocast-pack "$LEVITUS" --var TEMP --region -180,-90,180,90 --depth-max 1000 --out globe.png 2>/dev/null
@@ -39,15 +39,15 @@ python3 - win_bricks.err <<'PY' || fail "the window's brick uploads: $(grep bric
 import re, sys
 err = open(sys.argv[1]).read()
 runs = [int(m) for m in re.findall(r"; (\d+) uploaded", err)]
-assert runs == [8, 8, 8, 8, 8, 5], runs  # 34 bricks and 11 parents, 8 a frame
-assert "34 in the next frames, 8 resident of other levels meanwhile" in err, err  # the first frame's 8 parents
+assert runs == [8, 8, 8, 8, 8, 8], runs  # 37 bricks and 11 parents, 8 a frame
+assert "37 in the next frames, 8 resident of other levels meanwhile" in err, err  # the first frame's 8 parents
 PY
 d=$(ocast-test-imgdiff win_bricks.png still_bricks.png 0)
 echo "the window after its bricks came, against headless: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window with all its bricks draws another image"
 d=$(ocast-test-imgdiff win_bricks2.png still_bricks.png 16)
 b=$(ocast-test-imgdiff blocks.png still_bricks.png 16)
-echo "its second frame (the 11 parents and 5 of 34 bricks), against headless: $d; the blocks alone: $b"
+echo "its second frame (the 11 parents and 5 of 37 bricks), against headless: $d; the blocks alone: $b"
 [ "$(echo "$d" | json_get /dev/stdin 'd["pixels_over"]')" -gt 0 ] || fail "the second frame already had every brick"
 python3 -c 'import json, sys; d, b = (json.loads(a)["rmse"] for a in sys.argv[1:]); assert d < 0.6 * b, (d, b)' "$d" "$b" \
   || fail "the parents did not stand in for the bricks still to come"
@@ -63,7 +63,7 @@ echo "the window's frame 1 of the path, against the animation's: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the window flies the camera path elsewhere"
 cmp -s zoom/f_2.png still_bricks.png || fail "the path's last frame is not the still image of its camera"
 # Bricks kept from earlier frames stand in too: at 12,000 km, 8 bricks come in the first frame
-# there (6 of the 34 of single cells, 2 parents), and the 2 x 2 bricks the window kept from
+# there (6 of the 37 of single cells, 2 parents), and the 2 x 2 bricks the window kept from
 # 40,000 km draw most of the rest (more stand in than that frame uploaded), not the whole
 # volume's 12 x 12 blocks. Measured: rmse 8.6 against the still image, where the blocks (what
 # drew there before this stop) gave 20.7; --bricks off gives 20.8.
@@ -71,13 +71,13 @@ xvfb-run -a -s "-screen 0 640x480x24" ocast-render "${g[@]}" --window --camera-p
   --out win_zoom.png 2> win_zoom.err
 python3 - win_zoom.err <<'PY' || fail "no bricks kept from 40,000 km stood in: $(grep bricks win_zoom.err)"
 import re, sys
-near = [l for l in open(sys.argv[1]) if "as 34 bricks" in l][0]
+near = [l for l in open(sys.argv[1]) if "as 37 bricks" in l][0]
 up, kept = (int(x) for x in re.search(r"; (\d+) uploaded.* (\d+) resident of other levels meanwhile", near).groups())
 assert kept > up, near
 PY
 d=$(ocast-test-imgdiff win_zoom.png still_bricks.png 16)
 b=$(ocast-test-imgdiff blocks.png still_bricks.png 16)
-echo "the first frame at 12,000 km with 8 of 34 bricks: $d; the blocks alone: $b"
+echo "the first frame at 12,000 km with 8 of 37 bricks: $d; the blocks alone: $b"
 python3 -c 'import json, sys; d, b = (json.loads(a)["rmse"] for a in sys.argv[1:]); assert d < 0.6 * b, (d, b)' "$d" "$b" \
   || fail "the bricks kept from 40,000 km did not stand in for those still to come"
 # A bad camera path fails before the window opens (no display needed), naming the file and key.
