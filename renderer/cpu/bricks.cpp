@@ -50,17 +50,25 @@ Needs needs(const Scene& scene, const CameraFrame& frame, int width, int height,
   // neighbouring rays cross far-apart cells, and every 4th missed bricks that the rays between
   // them cross (Levitus capped at 32 from 9,000 km over 80N: 11 pixels of the limb drawn from the
   // whole volume's 12 x 12 blocks, up to 216 levels off the uncapped image).
-  auto kind = [&](int x, int y) {
-    const dvec3 d = pixel_ray(frame, x + 0.5, y + 0.5, width, height);
-    const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);
-    if (disc < 0 || -b + std::sqrt(disc) <= 0) return 0;
+  // How pixel (x, y)'s ray d meets the shell: kind 0 misses it, 1 grazes it above the deepest
+  // layer's sphere, 2 reaches that sphere; in and out where it enters and leaves the surface's
+  // sphere, and (kind 2) bottom_in and bottom_out the deepest layer's.
+  struct Crossing { int kind = 0; dvec3 d; double in = 0, out = 0, bottom_in = 0, bottom_out = 0; };
+  auto cross = [&](int x, int y) {
+    Crossing c;
+    c.d = pixel_ray(frame, x + 0.5, y + 0.5, width, height);
+    const double b = dot(frame.eye, c.d), disc = b * b - (len - R) * (len + R);
+    if (disc < 0 || -b + std::sqrt(disc) <= 0) return c;
+    c.in = std::max(-b - std::sqrt(disc), 0.0), c.out = -b + std::sqrt(disc);
     const double disc_bottom = b * b - (len - bottom) * (len + bottom);
-    return disc_bottom < 0 || -b - std::sqrt(disc_bottom) <= 0 ? 1 : 2;
+    c.kind = disc_bottom < 0 || -b - std::sqrt(disc_bottom) <= 0 ? 1 : 2;
+    if (c.kind == 2) c.bottom_in = -b - std::sqrt(disc_bottom), c.bottom_out = -b + std::sqrt(disc_bottom);
+    return c;
   };
   std::vector<int> kinds;
   const int gx = (width - 1) / kEvery + 1, gy = (height - 1) / kEvery + 1;
   for (int y = 0; y < gy; ++y)
-    for (int x = 0; x < gx; ++x) kinds.push_back(kind(std::min(x * kEvery, width - 1), std::min(y * kEvery, height - 1)));
+    for (int x = 0; x < gx; ++x) kinds.push_back(cross(std::min(x * kEvery, width - 1), std::min(y * kEvery, height - 1)).kind);
   for (int y = 0; y + 1 < gy; ++y)
     for (int x = 0; x + 1 < gx; ++x) {
       const int k = kinds[y * gx + x];
@@ -70,16 +78,11 @@ Needs needs(const Scene& scene, const CameraFrame& frame, int width, int height,
           if (px % kEvery || py % kEvery) pixels.push_back({px, py});
     }
   for (const auto [x, y] : pixels) {
-    const dvec3 d = pixel_ray(frame, x + 0.5, y + 0.5, width, height);
-    const double b = dot(frame.eye, d), disc = b * b - (len - R) * (len + R);
-    if (disc < 0 || -b + std::sqrt(disc) <= 0) continue;
-    const double in = std::max(-b - std::sqrt(disc), 0.0), out_at = -b + std::sqrt(disc), disc_bottom = b * b - (len - bottom) * (len + bottom);
-    if (disc_bottom < 0 || -b - std::sqrt(disc_bottom) <= 0) {
-      along(d, in, out_at);  // through the shell above the deepest layer's sphere
-      continue;
-    }
-    along(d, in, -b - std::sqrt(disc_bottom));
-    if (far_side) along(d, -b + std::sqrt(disc_bottom), out_at);  // out through the shell again beyond
+    const Crossing c = cross(x, y);
+    if (c.kind == 1) along(c.d, c.in, c.out);  // through the shell above the deepest layer's sphere
+    if (c.kind != 2) continue;
+    along(c.d, c.in, c.bottom_in);
+    if (far_side) along(c.d, c.bottom_out, c.out);  // out through the shell again beyond
   }
   return out;
 }
