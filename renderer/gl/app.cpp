@@ -36,6 +36,9 @@ Image figure(Renderer& r, const Scene& scene, Image frame, std::string date = ""
   return compose_figure(std::move(frame), o, legend, scale_note(scene, o, date));
 }
 
+json camera_json(const Camera& cam) { return {cam.lon, cam.lat, cam.range_m / 1000.0, cam.heading, cam.pitch}; }
+json samples_json(const FrameStats& st) { return {{"mean", st.samples_mean}, {"max", st.samples_max}}; }
+
 // The stats document of a still (times: its --frames) or of an animation (frames: one entry per
 // frame, times their draw times; st, cam and the bricks: its last frame's).
 json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx, const FrameStats& st,
@@ -59,10 +62,10 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
       {"preintegrate", o.preintegrate},
       {"exaggeration", o.exaggeration},
       {"L", r.nonlinear_L()},
-      {"camera", {cam.lon, cam.lat, cam.range_m / 1000.0, cam.heading, cam.pitch}},
+      {"camera", camera_json(cam)},
       {"frame_ms", sorted[sorted.size() / 2]},
       {"frame_ms_all", times},
-      {"samples_per_ray", {{"mean", st.samples_mean}, {"max", st.samples_max}}},
+      {"samples_per_ray", samples_json(st)},
       {"covered_pixels", st.covered_pixels},
       {"volume_pixels", st.volume_pixels},
       {"opaque_pixels", st.opaque_pixels},
@@ -97,9 +100,9 @@ json frame_json(std::size_t k, const std::string& label, const Camera& cam, doub
   const Renderer::BrickWork work = r.brick_work();
   return {{"frame", k},
           {"label", label},
-          {"camera", {cam.lon, cam.lat, cam.range_m / 1000.0, cam.heading, cam.pitch}},
+          {"camera", camera_json(cam)},
           {"frame_ms", ms},
-          {"samples_per_ray", {{"mean", st.samples_mean}, {"max", st.samples_max}}},
+          {"samples_per_ray", samples_json(st)},
           {"covered_pixels", st.covered_pixels},
           {"bricks", {{"count", r.bricks().size()}, {"uploaded", work.uploaded}, {"refilled", work.refilled}, {"ms", work.ms}}}};
 }
@@ -173,9 +176,10 @@ void run_animation(Scene& scene, const std::vector<std::size_t>& steps, const Re
         const Camera cam = path ? path->at(static_cast<double>(k) / o.fps) : fixed;
         const double ms = r.draw(cam, w, o.height);
         FrameStats st;
-        Image img = figure(r, scene, r.read_image(st), frame_label(scene, plan, k));
+        const std::string label = frame_label(scene, plan, k);
+        Image img = figure(r, scene, r.read_image(st), label);
         if (!o.stats_json.empty()) {
-          frames.push_back(frame_json(k, frame_label(scene, plan, k), cam, ms, st, r));
+          frames.push_back(frame_json(k, label, cam, ms, st, r));
           times.push_back(ms);
           last = st;
           last_cam = cam;

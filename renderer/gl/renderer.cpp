@@ -359,8 +359,8 @@ void Renderer::update_bricks(int width, int height) {
   stand_ins_.clear();
   if (want.empty()) return;
   const int budget = options_.window ? options_.brick_uploads : 0;
-  const std::vector<BrickKey> first = budget > 0 ? parent_bricks(want, budget) : std::vector<BrickKey>{};
-  std::vector<BrickKey> order = first;  // coarse parents first where the budget leaves places missing, then want
+  // Coarse parents first where the budget leaves places missing, then want.
+  std::vector<BrickKey> order = budget > 0 ? parent_bricks(want, budget) : std::vector<BrickKey>{};
   order.insert(order.end(), want.begin(), want.end());
   grow_pool(order.size());
   const int uploaded = upload_bricks(order, budget);
