@@ -240,6 +240,50 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 }
 #endif
 
+// Where a step from the water lands in a gap (no valid cell round the sample: land or the
+// seabed in the data's own cells), the water ends somewhere in that step, and the trapezoid gave
+// the last sample half of it, an error first order in the step at every coast. With adaptive
+// sampling the step is halved towards the gap up to kEdgeSplits times (each half sampled: the
+// first wet one goes on halving what is left), so the water's end is found to an eighth of the
+// step. Levitus over the North Atlantic without a DEM, the volume alone at 640x360 against sf
+// 64: 60.50 to 64.82 dB at sf 4 and 50.77 to 53.20 at sf 1, for 1.3% and 2.1% more samples and
+// 4% more time a frame at 1280x720 (llvmpipe); with ETOPO5 and Natural Earth 10m, where the
+// DEM ends most of the water, 62.51 to 63.10 and 52.25 to 52.46. (A gap's step to where the ray
+// leaves the box of cells the gap reads, so that no water between two gaps is stepped over, gave
+// another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to 10% more time: not kept.)
+const int kEdgeSplits = 3;
+
+// The last sample's step cut to `segment`: its water and whether the water ends in it follow
+// (with PREINT its front's too).
+void shorten_step(float segment, inout Edge last, inout vec3 front) {
+  last.segment = segment;
+  last.reach = min(last.reach, segment);
+  last.ended = last.reach < segment;
+  last.whole = last.ended;
+#if PREINT
+  front.yz = vec2(last.reach, last.whole ? 1.0 : 0.0);
+#endif
+}
+
+// Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
+// valid cell round it) after one in the water, with halvings left. Then s and behind are this
+// sample's new place and share. split: the halvings so far (x) and where the gap was met (y);
+// a wet sample while splitting is a halving too (its step halves what is left to the gap).
+bool edge_split(bool wet, bool gap, inout float s, inout Edge last, inout vec3 front, inout float behind, inout vec2 split) {
+#if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
+  if (gap && last.wet && split.x < float(kEdgeSplits) && s - last.s > 8.0) {
+    shorten_step(0.5 * (s - last.s), last, front);
+    split = vec2(split.x + 1.0, s);
+    s = last.s + last.segment;
+    behind = 0.5 * last.segment;
+    return true;
+  }
+  if (!wet) split = vec2(0.0, 3e38);
+  else if (split.y < 3e38) split.x += 1.0;
+#endif
+  return false;
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   dvec3 dirD = pixel_ray();
@@ -267,22 +311,20 @@ void main() {
     sStart = float(-b - sqrt(disc));
   }
   float sEnd = tExit - tEntry;
-  float hEntry = float(hEntryD);
-  float bf = float(b);
-  float rEntry = float(rEntryD);
+  float hEntry = float(hEntryD), bf = float(b), rEntry = float(rEntryD);
   vec3 dir = vec3(dirD);
   vec3 entryOrigin = vec3(entryD - u_originEarthD);
 
   vec3 color = vec3(0.0);
   float alpha = 0.0;
-  int samples = 0;
+  int samples = 0, level = 0;
   float previous = -1.0;
-  int level = 0;
   float s = max(sStart, 0.0);
   float lastDepth = 0.0, lastS = -1.0;
   vec3 front = vec3(-1.0, 0.0, 0.0);  // PREINT: the last sample (preint_sample)
   float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
   Edge last = Edge(false, false, false, false, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+  vec2 split = vec2(0.0, 3e38);  // edge_split's: halvings of the step into the present gap, where it was met
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth;
     float r;
@@ -318,10 +360,12 @@ void main() {
     if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, page, s, hEntry, bf, rEntry, hidden);
 #endif
     float segment = min(ds, sEnd - s);
+    if (split.y < 3e38) segment = min(segment, split.x < float(kEdgeSplits) ? 0.5 * (split.y - s) : split.y - s);
 
     float value, bottom;
     bool wet = !hidden && field_sample(ll, depth, k, page, value, bottom);
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
+    if (edge_split(wet, !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);

@@ -116,12 +116,18 @@ assert all(0 < up < n / 4 for n, up in runs[1:]), runs  # measured: 1 of 37, 1 o
 PY
 # Zooming in: the pool grows to what the frames need (20 slots for 12 and 19 bricks, then 40 for
 # 37), copying what it held, and the frames that reuse copied bricks are the stills of their
-# cameras byte for byte.
+# cameras: byte for byte, or within 4 levels on at most 2 pixels. A brick in another slot is read at
+# other float coordinates, and the filter's 8-bit weights can then read a sample within a 512th
+# of a cell of the data's edge as water in one slot and a gap in the other; the halving of the
+# step into a gap (raycast.frag, kEdgeSplits) puts samples there (frame 1: one pixel 3 levels
+# off; a brick copied wrong is off over its whole area).
 equator_path zoom.json 0,150,40000 0.5,150,26000 1,150,12000
 mkdir -p zoom
 ocast-render globe.json "${small[@]}" --camera-path zoom.json --fps 2 --out zoom/f_%d.png 2> zoom.err
 ocast-render globe.json "${small[@]}" --camera 150,0,26000,0,0 --out zoom_still.png 2>/dev/null
-cmp -s zoom/f_1.png zoom_still.png || fail "frame 1 of the zoom (the pool grown, bricks copied) differs from its still image"
+d=$(ocast-test-imgdiff zoom/f_1.png zoom_still.png 0)
+[ "$(echo "$d" | json_get /dev/stdin 'int(d["max"] <= 4 and d["pixels_over"] <= 2)')" = 1 ] ||
+  fail "frame 1 of the zoom (the pool grown, bricks copied) differs from its still image: $d"
 cmp -s zoom/f_2.png fly_still.png || fail "frame 2 of the zoom differs from its still image"
 python3 - zoom.err <<'PY' || fail "the pool's growth: $(grep bricks zoom.err)"
 import re, sys
