@@ -245,12 +245,14 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 // the last sample half of it, an error first order in the step at every coast. With adaptive
 // sampling the step is halved towards the gap up to kEdgeSplits times (each half sampled: the
 // first wet one goes on halving what is left), so the water's end is found to an eighth of the
-// step. Levitus over the North Atlantic without a DEM, the volume alone at 640x360 against sf
-// 64: 60.50 to 64.82 dB at sf 4 and 50.77 to 53.20 at sf 1, for 1.3% and 2.1% more samples and
-// 4% more time a frame at 1280x720 (llvmpipe); with ETOPO5 and Natural Earth 10m, where the
-// DEM ends most of the water, 62.51 to 63.10 and 52.25 to 52.46. (A gap's step to where the ray
-// leaves the box of cells the gap reads, so that no water between two gaps is stepped over, gave
-// another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to 10% more time: not kept.)
+// step; start_split does the same where the water starts after a gap. Levitus over the North
+// Atlantic without a DEM, the volume alone at 640x360 against sf 64: 60.50 to 64.82 dB at sf 4
+// and 50.77 to 53.20 at sf 1 (the water's end), then 66.78 and 54.24 (its start too), for 1.4%
+// and 2.3% more samples and 5 to 7% more time a frame at 1280x720 (llvmpipe); with ETOPO5 and
+// Natural Earth 10m, where the DEM ends most of the water, 62.51 to 63.13 and 52.25 to 52.46.
+// (A gap's step to where the ray leaves the box of cells the gap reads, so that no water between
+// two gaps is stepped over, gave another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to
+// 10% more time: not kept.)
 const int kEdgeSplits = 3;
 
 // The last sample's step cut to `segment`: its water and whether the water ends in it follow
@@ -282,6 +284,37 @@ bool edge_split(bool wet, bool gap, inout float s, inout Edge last, inout vec3 f
   else if (split.y < 3e38) split.x += 1.0;
 #endif
   return false;
+}
+
+// The same into the water: where a sample in the water follows a gap, the water starts
+// somewhere in the step between them, and the sample stood for half of it behind. The step is
+// halved up to kEdgeSplits times between the last gap and the first water found (st.y and st.z;
+// st.x the halvings, st.y < 0 while no search runs, st.z the gap's s meanwhile), each half
+// sampled, and the first water goes on with half the gap it found behind it. True while the ray
+// goes to a probe (s set, nothing composited).
+bool start_split(bool wet, bool gap, inout float s, inout float behind, inout vec3 st) {
+#if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
+  if (st.y < 0.0) {  // no search: one starts at water right after a gap
+    bool starts = wet && st.z >= 0.0 && s - st.z > 8.0;
+    if (starts) st = vec3(1.0, st.z, s), s = 0.5 * (st.y + st.z);
+    else st.z = gap ? s : -1.0;
+    return starts;
+  }
+  if (wet) st.z = s;
+  else st.y = s;
+  if (st.x < float(kEdgeSplits)) {
+    st.x += 1.0;
+    s = 0.5 * (st.y + st.z);
+    return true;
+  }
+  behind = 0.5 * (st.z - st.y);
+  bool again = !wet;  // the last probe was out of the water: on at the first water found
+  s = st.z;
+  st = vec3(0.0, -1.0, -1.0);
+  return again;
+#else
+  return false;
+#endif
 }
 
 void main() {
@@ -319,12 +352,12 @@ void main() {
   float alpha = 0.0;
   int samples = 0, level = 0;
   float previous = -1.0;
-  float s = max(sStart, 0.0);
-  float lastDepth = 0.0, lastS = -1.0;
+  float s = max(sStart, 0.0), lastDepth = 0.0, lastS = -1.0;
   vec3 front = vec3(-1.0, 0.0, 0.0);  // PREINT: the last sample (preint_sample)
   float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
   Edge last = Edge(false, false, false, false, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   vec2 split = vec2(0.0, 3e38);  // edge_split's: halvings of the step into the present gap, where it was met
+  vec3 start = vec3(0.0, -1.0, -1.0);  // start_split's: halvings, the gap and the water it lies between
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth;
     float r;
@@ -365,7 +398,8 @@ void main() {
     float value, bottom;
     bool wet = !hidden && field_sample(ll, depth, k, page, value, bottom);
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
-    if (edge_split(wet, !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0, s, last, front, behind, split)) continue;
+    bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
+    if (start_split(wet, gap, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);

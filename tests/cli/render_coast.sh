@@ -32,9 +32,10 @@ assert abs(proxy["land"]["coast_margin_deg"] - (1 / 12 + 0.25)) < 1e-9, proxy["l
 PY
 
 # Where the data's own cells end the water (no DEM: land and the seabed are the cells Levitus
-# leaves empty), the water's end within a step is found by halving it towards the gap
-# (raycast.frag, kEdgeSplits). North Atlantic 80W-0, 0-60N, 0-5000 m through the shell, the
-# default step, against ocast-reference: measured 64.43 dB; 59.75 with the trapezoid's half step.
+# leaves empty), the water's end and start within a step are found by halving it towards the
+# gap (raycast.frag, edge_split and start_split). North Atlantic 80W-0, 0-60N, 0-5000 m through
+# the shell, the default step, against ocast-reference: measured 66.03 dB; 64.43 with the end
+# alone, 59.75 with the trapezoid's half step at both.
 ocast-depthid "$OCAST_LEVITUS" --var TEMP --depth-max 5000 --out natl_depth.png 2>/dev/null
 ocast-pack "$OCAST_LEVITUS" --var TEMP --region -80,0,0,60 --depth-max 5000 --out natl.png 2>/dev/null
 ocast-manifest natl.png.json natl_depth.png.json --out natl.json 2>/dev/null
@@ -43,5 +44,5 @@ ocast-reference natl.json "${natl[@]}" --out natl_ref.png 2>/dev/null
 ocast-render natl.json "${natl[@]}" --proxy shell --terrain off --globe off --out natl_render.png 2>/dev/null
 d=$(ocast-compare natl_render.png natl_ref.png --json-out natl_cmp.json | head -1)
 echo "North Atlantic (Levitus, no DEM) at the default step against ocast-reference: $d"
-[ "$(json_get natl_cmp.json 'int(d["psnr"] >= 62)')" = 1 ] || fail "the water's end at the data's own coasts: $d"
+[ "$(json_get natl_cmp.json 'int(d["psnr"] >= 65)')" = 1 ] || fail "the water's end and start at the data's own coasts: $d"
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"
