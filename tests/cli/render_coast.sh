@@ -4,6 +4,7 @@
 # then the renderer with the minimal proxy and with the shell against ocast-reference at sf 20.
 # Before the proxy took the data's bilinear reach and a coast margin, the minimal proxy gave
 # 28.8 dB here against the shell's 58.8 (half a cell of water along every coast was outside it).
+# Then the coasts the data draw themselves (no DEM), where a step meets them (below).
 source "$(dirname "$0")/lib.sh"
 EX="$(cd "$(dirname "$0")/../../examples/south-china-sea" && pwd)"
 make -s -C "$EX" OUT="$T/scs" BIN="$OCAST_BIN" RBIN="$OCAST_RENDER_BIN" "$T/scs/scene.json" > make.log 2>&1 || fail "make: $(tail -3 make.log)"
