@@ -119,8 +119,9 @@ PY
 # cameras: byte for byte, or within 4 levels on at most 2 pixels. A brick in another slot is read at
 # other float coordinates, and the filter's 8-bit weights can then read a sample within a 512th
 # of a cell of the data's edge as water in one slot and a gap in the other; the halving of the
-# step into a gap (raycast.frag, kEdgeSplits) puts samples there (frame 1: one pixel 3 levels
-# off; a brick copied wrong is off over its whole area).
+# step into a gap (raycast.frag, kEdgeSplits) puts samples there (frame 1 with the end's
+# halving alone: one pixel 3 levels off; with the start's too, byte for byte again; a brick
+# copied wrong is off over its whole area).
 equator_path zoom.json 0,150,40000 0.5,150,26000 1,150,12000
 mkdir -p zoom
 ocast-render globe.json "${small[@]}" --camera-path zoom.json --fps 2 --out zoom/f_%d.png 2> zoom.err
