@@ -46,4 +46,17 @@ ocast-render natl.json "${natl[@]}" --proxy shell --terrain off --globe off --ou
 d=$(ocast-compare natl_render.png natl_ref.png --json-out natl_cmp.json | head -1)
 echo "North Atlantic (Levitus, no DEM) at the default step against ocast-reference: $d"
 [ "$(json_get natl_cmp.json 'int(d["psnr"] >= 65)')" = 1 ] || fail "the water's end and start at the data's own coasts: $d"
+# The same through the minimal proxy, cut at Natural Earth 110m with no DEM: its bottom must reach
+# the layer below each column's deepest valid one, where the water ends (at that layer itself it
+# cut off the last interval, up to 500 m of Levitus's deep water: 44.94 dB against the shell's
+# 66.03; measured since 65.77).
+NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
+[ -r "$NE110" ] || fail "missing $NE110 (tools/install-deps.sh installs world-atlas)"
+ocast-proxy --land "$NE110" --region -80,0,0,60 --pack natl.png.json --out natl_proxy.ply 2>/dev/null
+ocast-manifest natl.png.json natl_depth.png.json natl_proxy.ply.json --out natl_minimal.json 2>/dev/null
+ocast-render natl_minimal.json "${natl[@]}" --terrain off --globe off --out natl_minimal.png 2>/dev/null
+m=$(ocast-compare natl_minimal.png natl_ref.png --json-out natl_minimal_cmp.json | head -1)
+echo "the same through the minimal proxy (Natural Earth 110m, no DEM): $m"
+[ "$(json_get natl_minimal_cmp.json "int(d['psnr'] >= $(json_get natl_cmp.json 'd["psnr"]') - 1)")" = 1 ] ||
+  fail "the minimal proxy without a DEM loses water the shell draws: $m against the shell's $d"
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"

@@ -718,12 +718,14 @@ void mark_domains(CDT& cdt) {
 }
 
 
-// The pack's grid as the proxy needs it: which top-layer cells hold data, and the depth of each
-// cell's deepest valid layer (-1: none) down to depth_max.
+// The pack's grid as the proxy needs it: which top-layer cells hold data, the depth of each
+// cell's deepest valid layer (-1: none) down to depth_max, and how deep its water reaches without
+// a seabed: the layer below that one, where the renderer's and the reference's interpolation
+// between a valid layer and an empty one ends.
 struct DataGrid {
   RegularAxis lon, lat;
   std::vector<bool> valid_top;
-  std::vector<double> deepest;
+  std::vector<double> deepest, reach;
 };
 
 constexpr double kBytesPerPackCell = 10;  // the atlas image, values and validity (memory model below)
@@ -741,7 +743,7 @@ DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::si
     const PackVolume v = read_pack_volume(d, std::filesystem::path(pack_file).parent_path(), pack_file, 0.0f, t);
     const std::size_t plane = v.lon.count * v.lat.count;
     if (t == 0) {
-      g = DataGrid{v.lon, v.lat, std::vector<bool>(plane, false), std::vector<double>(plane, -1)};
+      g = DataGrid{v.lon, v.lat, std::vector<bool>(plane, false), std::vector<double>(plane, -1), std::vector<double>(plane, -1)};
       if (depth_max < 0) depth_max = v.depths_m.back();
     }
     for (std::size_t k = 0; k < v.depths_m.size(); ++k) {
@@ -750,6 +752,7 @@ DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::si
         if (!v.valid[k * plane + c]) continue;
         if (k == 0) g.valid_top[c] = true;
         g.deepest[c] = std::max(g.deepest[c], v.depths_m[k]);
+        g.reach[c] = std::max(g.reach[c], v.depths_m[std::min(k + 1, v.depths_m.size() - 1)]);
       }
     }
   }
@@ -976,6 +979,9 @@ double deepest_under(const RegularAxis& lon, const RegularAxis& lat, const Regio
 }
 
 // Depth of each top vertex's bottom: the deepest seabed or data under its triangles, in [1, depth_max].
+// Without a DEM the data's water reaches the layer below its deepest valid one (a bottom at that
+// layer cut the last interval off every column: the Levitus globe through Natural Earth 110m at
+// 160x90 against ocast-reference, 57.5 dB, 62.1 with the reach); with one, the seabed ends it.
 std::vector<double> bottom_depths(const Top& top, const std::optional<DataGrid>& pack, const std::optional<Dem>& dem,
                                   const Region& rg, double depth_max) {
   std::vector<double> bottom(top.pts.size(), dem || pack ? 0.0 : depth_max);
@@ -988,7 +994,7 @@ std::vector<double> bottom_depths(const Top& top, const std::optional<DataGrid>&
             }));
       if (pack)
         d = std::max(d, deepest_under(pack->lon, pack->lat, rg, top, t,
-                                      [&](std::size_t j, std::size_t i) { return pack->deepest[j * pack->lon.count + i]; }));
+                                      [&](std::size_t j, std::size_t i) { return (dem ? pack->deepest : pack->reach)[j * pack->lon.count + i]; }));
       for (auto v : t) bottom[v] = std::max(bottom[v], d);
     }
   for (double& b : bottom) b = std::clamp(b, 1.0, depth_max);
