@@ -254,6 +254,7 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 // two gaps is stepped over, gave another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to
 // 10% more time: not kept.)
 const int kEdgeSplits = 3;
+const float kSplitFloor = 8.0;  // render metres: a step no longer is not searched
 
 // The last sample's step cut to `segment`: its water and whether the water ends in it follow
 // (with PREINT its front's too).
@@ -267,13 +268,20 @@ void shorten_step(float segment, inout Edge last, inout vec3 front) {
 #endif
 }
 
+// The step while edge_split halves towards a gap met at split.y: at most half the way there,
+// all of it once the halvings are spent.
+float split_segment(float segment, float s, vec2 split) {
+  if (split.y >= 3e38) return segment;
+  return min(segment, split.x < float(kEdgeSplits) ? 0.5 * (split.y - s) : split.y - s);
+}
+
 // Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
 // valid cell round it) after one in the water, with halvings left. Then s and behind are this
 // sample's new place and share. split: the halvings so far (x) and where the gap was met (y);
 // a wet sample while splitting is a halving too (its step halves what is left to the gap).
 bool edge_split(bool wet, bool gap, inout float s, inout Edge last, inout vec3 front, inout float behind, inout vec2 split) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
-  if (gap && last.wet && split.x < float(kEdgeSplits) && s - last.s > 8.0) {
+  if (gap && last.wet && split.x < float(kEdgeSplits) && s - last.s > kSplitFloor) {
     shorten_step(0.5 * (s - last.s), last, front);
     split = vec2(split.x + 1.0, s);
     s = last.s + last.segment;
@@ -290,17 +298,21 @@ bool edge_split(bool wet, bool gap, inout float s, inout Edge last, inout vec3 f
 // somewhere in the step between them, and the sample stood for half of it behind. The step is
 // halved up to kEdgeSplits times between the last gap and the first water found (st.y and st.z;
 // st.x the halvings, st.y < 0 while no search runs, st.z the gap's s meanwhile), each half
-// sampled, and the first water goes on with half the gap it found behind it. True while the ray
-// goes to a probe (s set, nothing composited).
-bool start_split(bool wet, bool gap, inout float s, inout float behind, inout vec3 st) {
+// sampled, and the first water goes on with half the gap it found behind it. A macrocell the
+// transfer function hides counts as water here: a step from a gap into one can pass over
+// water the function shows (on the banded globe from 12,000 km, 141 m of it over the Sunda
+// shelf between a gap and a hidden macrocell: one pixel 129 levels off, 35 with the search,
+// for 0.4% more samples), and the search finds it. True while the ray goes to a probe (s set,
+// nothing composited).
+bool start_split(bool wet, bool gap, bool hidden, inout float s, inout float behind, inout vec3 st) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
   if (st.y < 0.0) {  // no search: one starts at water right after a gap
-    bool starts = wet && st.z >= 0.0 && s - st.z > 8.0;
+    bool starts = (wet || hidden) && st.z >= 0.0 && s - st.z > kSplitFloor;
     if (starts) st = vec3(1.0, st.z, s), s = 0.5 * (st.y + st.z);
     else st.z = gap ? s : -1.0;
     return starts;
   }
-  if (wet) st.z = s;
+  if (wet || hidden) st.z = s;
   else st.y = s;
   if (st.x < float(kEdgeSplits)) {
     st.x += 1.0;
@@ -392,14 +404,13 @@ void main() {
 #if SKIP
     if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, page, s, hEntry, bf, rEntry, hidden);
 #endif
-    float segment = min(ds, sEnd - s);
-    if (split.y < 3e38) segment = min(segment, split.x < float(kEdgeSplits) ? 0.5 * (split.y - s) : split.y - s);
+    float segment = split_segment(min(ds, sEnd - s), s, split);
 
     float value, bottom;
     bool wet = !hidden && field_sample(ll, depth, k, page, value, bottom);
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
-    if (start_split(wet, gap, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;
+    if (start_split(wet, gap, hidden, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);

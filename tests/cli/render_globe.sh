@@ -64,7 +64,8 @@ base=(--width 160 --height 90 --no-legend --proxy shell)
 #   75 m of water at x100: 32.3 and 19.4 dB; measured since 59.4 and 50.1);
 # - the minimal proxy, cut at Natural Earth 110m's coast with no DEM: the coast margin is one data
 #   cell plus the simplification (1.25 degrees), so the water the 1 degree data has beyond the
-#   file's coast stays in (cut at the coast: 30.0 and 24.2 dB; measured since 55.4 and 49.8).
+#   file's coast stays in (cut at the coast: 30.0 and 24.2 dB; then 55.4 and 49.8; 62.1 and 49.8 since its bottom
+#   reaches where the water ends, below).
 # The reference does not read the proxy: one reference picture serves both.
 NE=/usr/local/share/oceancast/world-atlas/land-110m.json
 [ -r "$NE" ] || fail "missing $NE (tools/install-deps.sh installs world-atlas)"
@@ -72,7 +73,7 @@ ocast-proxy --land "$NE" --region -180,-90,180,90 --depth-max 1000 --pack globe.
 ocast-manifest globe.png.json depth.png.json globe_proxy.ply.json --out globe_minimal.json 2>/dev/null
 [ "$(json_get globe_proxy.ply.json 'int(abs(d["land"]["coast_margin_deg"] - 1.25) < 1e-9)')" = 1 ] ||
   fail "coast margin without a DEM: $(json_get globe_proxy.ply.json 'd["land"]["coast_margin_deg"]')"
-for tf in default,0-1:0.02 warm,0.85-1:1; do
+for tf in default,0-1:0.02 warm,0.85-1:1 band,0.5-0.8:0.3; do
   IFS=, read -r name op <<< "$tf"
   view=(--width 160 --height 90 --no-legend --camera 150,0,12000,0,0 --opacity "$op")
   ocast-reference globe.json "${view[@]}" --out "ref_$name.png" 2>/dev/null
@@ -86,6 +87,17 @@ for tf in default,0-1:0.02 warm,0.85-1:1; do
       fail "the whole globe through the $proxy proxy is far from the reference ($name): $d"
   done
 done
+# The band: one ray stepped from a gap (no valid cell round it) into a macrocell the band hides,
+# over 141 m of in-band water on the Sunda shelf; start_split (raycast.frag) now searches that
+# step as it does one from a gap into the water (measured: 49.91 dB, one pixel 129 levels off;
+# 55.72 and 35 levels since).
+[ "$(json_get vsref_shell_band.json 'int(d["psnr"] >= 53)')" = 1 ] ||
+  fail "the band through the shell misses water between a gap and a hidden macrocell: $(json_get vsref_shell_band.json 'd["psnr"]') dB"
+# The minimal proxy's bottom reaches the layer below each column's deepest valid one, where the
+# water ends without a DEM (at that layer itself: 57.48 dB with the default transfer function,
+# the shell 62.48; measured since 62.11).
+python3 -c "import json; m, s = (json.load(open(f))['psnr'] for f in ('vsref_minimal_default.json', 'vsref_shell_default.json')); assert m >= s - 1.5, (m, s)" ||
+  fail "the globe through the minimal proxy loses water the shell draws (default transfer function)"
 small=("${base[@]}" --max-texture 32)
 ocast-render globe.json "${small[@]}" --camera 150,0,40000,0,0 --stats-json far.json --out far.png 2>/dev/null
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --stats-json grazing.json --out grazing.png 2>/dev/null
