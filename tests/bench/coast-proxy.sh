@@ -6,7 +6,8 @@
 # margin, with --coast-margin 0 (cut at the coast file's coast) and with the shell. For each: PSNR
 # against ocast-reference at 320x180 (64 sub-steps; default settings and sf 20, the volume alone), and at
 # 1280x720 the frame time (median of 5) and samples per ray, and the proxy's volume against the
-# double shell. Not part of CI (about three minutes here); its last results are committed.
+# double shell. Then five scenes without a DEM (below). Not part of CI (about four minutes
+# here); its last results are committed.
 #   tests/bench/coast-proxy.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/coast-proxy.md)
 source "$(dirname "$0")/lib.sh" "$@"
 NE=/usr/local/share/oceancast/world-atlas/land-10m.json
@@ -43,6 +44,35 @@ for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 bar
   done
 done
 table=$(printf '%s\n' "| scene | proxy | PSNR default (dB) | PSNR sf 20 (dB) | 1280x720 ms | samples per ray | volume / double shell |" "|---|---|---:|---:|---:|---:|---:|" "${rows[@]}")
+# Without a DEM the data's own cells end the water, and the minimal proxy's bottom must reach the
+# layer below each column's deepest valid one: five scenes from data we did not make (Levitus and
+# NOAA's monthly atlas, January), across the antimeridian and round the pole, the minimal proxy
+# (Natural Earth, the default margin: one pack cell plus the simplification) against the shell.
+L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
+NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
+nodem=()
+for scene in "fiji $L 175,-25,-175,-10 3000 $NE" "south-indian $L 20,-60,120,0 5000 $NE" "arctic $L -180,60,180,90 1000 $NE110 0,90,3000,0,0" \
+             "arabian $A 45,-5,80,28 1000 $NE110" "north-atlantic $A -80,0,0,60 5000 $NE110"; do
+  read -r name src region depth land camera <<< "$scene"
+  v=$work/nodem-$name && mkdir -p "$v"
+  time=() && [ "$src" = "$A" ] && time=(--time 0)
+  "$T/ocast-pack" "$src" --var TEMP --region "$region" --depth-max "$depth" "${time[@]}" --out "$v/t.png" 2> /dev/null
+  "$T/ocast-depthid" "$src" --var TEMP --depth-max "$depth" --out "$v/d.png" 2> /dev/null
+  "$T/ocast-proxy" --land "$land" --region "$region" --depth-max "$depth" --pack "$v/t.png.json" --out "$v/p.ply" 2> /dev/null
+  "$T/ocast-manifest" "$v/t.png.json" "$v/d.png.json" "$v/p.ply.json" --out "$v/scene.json" > /dev/null 2>&1
+  view=(--width 320 --height 180 --no-legend ${camera:+--camera "$camera"})
+  "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps 64 --out "$v/ref.png" 2> /dev/null
+  for proxy in minimal shell; do
+    r=("$R/ocast-render" "$v/scene.json" --proxy "$proxy" ${camera:+--camera "$camera"} --no-legend)
+    "${r[@]}" --width 320 --height 180 --terrain off --globe off --out "$v/a.png" 2> /dev/null
+    "${r[@]}" --width 1280 --height 720 --frames 5 --stats-json "$v/s.json" --out "$v/c.png" 2> /dev/null
+    ratio=$([ "$proxy" = shell ] && echo 1 || stat "$v/p.ply.json" "round(d['volume_ratio'], 3)")
+    nodem+=("| $name | $(basename "$src") | $region, 0-$depth m | $(basename "$land") | $proxy | $(psnr "$v/a.png" "$v/ref.png") | $(stat "$v/s.json" "round(d['frame_ms'])") | $ratio |")
+  done
+done
+table+=$(printf '\n%s\n' "" "## Without a DEM" "" \
+  "The data's own cells end the water (TEMP; the atlas's January). PSNR against \`ocast-reference\` at 320x180 (64 sub-steps, the volume alone, default settings); frame time the median of 5 frames at 1280x720 with the globe." "" \
+  "| scene | data | region | land | proxy | PSNR default (dB) | 1280x720 ms | volume / double shell |" "|---|---|---|---|---|---:|---:|---:|" "${nodem[@]}")
 echo "$table"
 write_doc coast-proxy "The minimal proxy on real coasts" "$(stat "$v/s.json" "d['gl']")" \
   "\`minimal\`: the proxy at its default coast margin (one DEM pixel plus the simplification); \`margin0\`: \`--coast-margin 0\`; \`shell\`: \`--proxy shell\`. PSNR against \`ocast-reference\` at 320x180 (the volume alone); frame time the median of 5 frames at 1280x720 with terrain and globe." \
