@@ -70,7 +70,7 @@ for scene in "fiji $L 175,-25,-175,-10 3000 $NE" "south-indian $L 20,-60,120,0 5
     nodem+=("| $name | $(basename "$src") | $region, 0-$depth m | $(basename "$land") | $proxy | $(psnr "$v/a.png" "$v/ref.png") | $(stat "$v/s.json" "round(d['frame_ms'])") | $ratio |")
   done
 done
-table+=$(printf '\n%s\n' "" "## Without a DEM" "" \
+table+=$'\n'$(printf '%s\n' "" "## Without a DEM" "" \
   "The data's own cells end the water (TEMP; the atlas's January). PSNR against \`ocast-reference\` at 320x180 (64 sub-steps, the volume alone, default settings); frame time the median of 5 frames at 1280x720 with the globe." "" \
   "| scene | data | region | land | proxy | PSNR default (dB) | 1280x720 ms | volume / double shell |" "|---|---|---|---|---|---:|---:|---:|" "${nodem[@]}")
 echo "$table"
