@@ -14,7 +14,7 @@
 # - Transfer-function skipping per brick: the warm pool takes fewer samples, the same picture.
 # - The whole globe against ocast-reference, through the double shell and through the minimal
 #   proxy (Natural Earth 110m, no DEM): the shell's top above the sea at the equator, and the
-#   water the data has beyond the coast file's coast kept by a margin of one data cell.
+#   water the data has beyond the coast file's coast kept by a margin of 1.5 data cells.
 # - The data's edge round the pole on NOAA's 2-degree atlas, capped: the uncapped image.
 # - The limb, capped: every pixel near it asks for its bricks, not every 4th.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
@@ -62,16 +62,16 @@ base=(--width 160 --height 90 --no-legend --proxy shell)
 # included, through two proxies:
 # - the double shell: its top must stay above the sea at the equator (it dipped 7.6 km under it,
 #   75 m of water at x100: 32.3 and 19.4 dB; measured since 59.4 and 50.1);
-# - the minimal proxy, cut at Natural Earth 110m's coast with no DEM: the coast margin is one data
-#   cell plus the simplification (1.25 degrees), so the water the 1 degree data has beyond the
-#   file's coast stays in (cut at the coast: 30.0 and 24.2 dB; then 55.4 and 49.8; 62.1 and 49.8 since its bottom
-#   reaches where the water ends, below).
+# - the minimal proxy, cut at Natural Earth 110m's coast with no DEM: the coast margin is 1.5 data
+#   cells plus the simplification (1.75 degrees), so the water the 1 degree data has beyond the
+#   file's coast stays in (cut at the coast: 30.0 and 24.2 dB; one cell 55.4 and 49.8, then 62.1
+#   and 49.8 with the bottom where the water ends, below; measured since 62.4 and 49.8).
 # The reference does not read the proxy: one reference picture serves both.
 NE=/usr/local/share/oceancast/world-atlas/land-110m.json
 [ -r "$NE" ] || fail "missing $NE (tools/install-deps.sh installs world-atlas)"
 ocast-proxy --land "$NE" --region -180,-90,180,90 --depth-max 1000 --pack globe.png.json --out globe_proxy.ply 2>/dev/null
 ocast-manifest globe.png.json depth.png.json globe_proxy.ply.json --out globe_minimal.json 2>/dev/null
-[ "$(json_get globe_proxy.ply.json 'int(abs(d["land"]["coast_margin_deg"] - 1.25) < 1e-9)')" = 1 ] ||
+[ "$(json_get globe_proxy.ply.json 'int(abs(d["land"]["coast_margin_deg"] - 1.75) < 1e-9)')" = 1 ] ||
   fail "coast margin without a DEM: $(json_get globe_proxy.ply.json 'd["land"]["coast_margin_deg"]')"
 for tf in default,0-1:0.02 warm,0.85-1:1 band,0.5-0.8:0.3; do
   IFS=, read -r name op <<< "$tf"
@@ -93,11 +93,15 @@ done
 # 55.72 and 35 levels since).
 [ "$(json_get vsref_shell_band.json 'int(d["psnr"] >= 53)')" = 1 ] ||
   fail "the band through the shell misses water between a gap and a hidden macrocell: $(json_get vsref_shell_band.json 'd["psnr"]') dB"
-# The minimal proxy's bottom reaches the layer below each column's deepest valid one, where the
-# water ends without a DEM (at that layer itself: 57.48 dB with the default transfer function,
-# the shell 62.48; measured since 62.11).
-python3 -c "import json; m, s = (json.load(open(f))['psnr'] for f in ('vsref_minimal_default.json', 'vsref_shell_default.json')); assert m >= s - 1.5, (m, s)" ||
-  fail "the globe through the minimal proxy loses water the shell draws (default transfer function)"
+# Through the minimal proxy, within 1.5 dB of the shell: its bottom reaches the layer below each
+# column's deepest valid one, where the water ends without a DEM (at that layer itself: 57.48 dB
+# with the default transfer function, the shell 62.48; 62.11 with the bottom at the water's end),
+# and its margin of 1.5 cells keeps the band's water off New South Wales (one cell: 49.84, the shell 55.72;
+# measured since 62.40 and 55.64).
+for name in default band; do
+  python3 -c "import json, sys; m, s = (json.load(open(f'vsref_{p}_{sys.argv[1]}.json'))['psnr'] for p in ('minimal', 'shell')); assert m >= s - 1.5, (m, s)" "$name" ||
+    fail "the globe through the minimal proxy loses water the shell draws ($name transfer function)"
+done
 small=("${base[@]}" --max-texture 32)
 ocast-render globe.json "${small[@]}" --camera 150,0,40000,0,0 --stats-json far.json --out far.png 2>/dev/null
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --stats-json grazing.json --out grazing.png 2>/dev/null

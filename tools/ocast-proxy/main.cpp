@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--coast-margin", o.coast_margin_deg,
                  "Pull the land back from the sea by this many degrees, so water that the DEM and the data have beyond the "
-                 "coast file's coast stays in the proxy (default: one DEM pixel plus --simplify's tolerance with --dem, else one "
-                 "pack cell plus it with --pack, else 0)")
+                 "coast file's coast stays in the proxy (default: one DEM pixel plus --simplify's tolerance with --dem, else 1.5 "
+                 "pack cells plus it with --pack, else 0)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--land-side", o.land_side,
                  "Which side of open coastlines the land lies on: left (GSHHG, gmt coast -M -W, OpenStreetMap) or right")

@@ -1134,7 +1134,11 @@ json run_proxy(const ProxyOptions& o) {
   double coast_margin = 0;
   if (o.coast_margin_deg) coast_margin = *o.coast_margin_deg;
   else if (dem) coast_margin = std::max(std::fabs(dem->lon.step), std::fabs(dem->lat.step)) + simplify_deg;  // simplifying moves the coast too
-  else if (pack) coast_margin = std::max(std::fabs(pack->lon.step), std::fabs(pack->lat.step)) + simplify_deg;  // no DEM: the data's cells decide
+  // No DEM: the data's cells decide. A cell across the file's coast holds data with its centre
+  // up to half a cell inland, and the renderer draws water a cell beyond a valid centre: 1.5
+  // cells (one cell cut the South Indian Ocean's Levitus water through Natural Earth 10m, 63.76
+  // dB against ocast-reference where the shell gives 65.88; 66.41 with 1.5, the same volume).
+  else if (pack) coast_margin = 1.5 * std::max(std::fabs(pack->lon.step), std::fabs(pack->lat.step)) + simplify_deg;
   erode_land(land, frame, coast_margin);
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
