@@ -95,9 +95,9 @@ done
   fail "the band through the shell misses water between a gap and a hidden macrocell: $(json_get vsref_shell_band.json 'd["psnr"]') dB"
 # Through the minimal proxy, within 1.5 dB of the shell: its bottom reaches the layer below each
 # column's deepest valid one, where the water ends without a DEM (at that layer itself: 57.48 dB
-# with the default transfer function, the shell 62.48; 62.11 with the bottom at the water's end),
-# and its margin of 1.5 cells keeps the band's water off New South Wales (one cell: 49.84, the shell 55.72;
-# measured since 62.40 and 55.64).
+# with the default transfer function, the shell 62.48; 62.11 with the bottom at the water's
+# end), and its margin of 1.5 cells keeps the band's water off New South Wales (one cell: 49.84,
+# the shell 55.72; measured since 62.40 and 55.64).
 for name in default band; do
   python3 -c "import json, sys; m, s = (json.load(open(f'vsref_{p}_{sys.argv[1]}.json'))['psnr'] for p in ('minimal', 'shell')); assert m >= s - 1.5, (m, s)" "$name" ||
     fail "the globe through the minimal proxy loses water the shell draws ($name transfer function)"
