@@ -1098,6 +1098,17 @@ void with_cgal(const std::string& what, F f) {
   }
 }
 
+// --coast-margin's default: one DEM pixel, plus the simplification (it moves the coast too).
+// Without a DEM the data's cells decide: a cell across the file's coast holds data with its
+// centre up to half a cell inland, and the renderer draws water a cell beyond a valid centre, so
+// 1.5 cells (one cell cut the South Indian Ocean's Levitus water through Natural Earth 10m, 63.76
+// dB against ocast-reference where the shell gives 65.88; 66.41 with 1.5, the same volume).
+double default_coast_margin(const std::optional<DataGrid>& pack, const std::optional<Dem>& dem, double simplify_deg) {
+  if (dem) return std::max(std::fabs(dem->lon.step), std::fabs(dem->lat.step)) + simplify_deg;
+  if (pack) return 1.5 * std::max(std::fabs(pack->lon.step), std::fabs(pack->lat.step)) + simplify_deg;
+  return 0;
+}
+
 }  // namespace
 
 json run_proxy(const ProxyOptions& o) {
@@ -1131,14 +1142,7 @@ json run_proxy(const ProxyOptions& o) {
   check_memory(per_byte * static_cast<double>(size_error ? 0 : source_bytes), limit, o.land + ": reading the land");
   const OGRPolygon frame = frame_polygon(b);
   Land land = load_land(o.land, rg, frame, simplify_deg, o.land_side == "right");
-  double coast_margin = 0;
-  if (o.coast_margin_deg) coast_margin = *o.coast_margin_deg;
-  else if (dem) coast_margin = std::max(std::fabs(dem->lon.step), std::fabs(dem->lat.step)) + simplify_deg;  // simplifying moves the coast too
-  // No DEM: the data's cells decide. A cell across the file's coast holds data with its centre
-  // up to half a cell inland, and the renderer draws water a cell beyond a valid centre: 1.5
-  // cells (one cell cut the South Indian Ocean's Levitus water through Natural Earth 10m, 63.76
-  // dB against ocast-reference where the shell gives 65.88; 66.41 with 1.5, the same volume).
-  else if (pack) coast_margin = 1.5 * std::max(std::fabs(pack->lon.step), std::fabs(pack->lat.step)) + simplify_deg;
+  const double coast_margin = o.coast_margin_deg ? *o.coast_margin_deg : default_coast_margin(pack, dem, simplify_deg);
   erode_land(land, frame, coast_margin);
   check_memory(kBytesPerLandVertex * static_cast<double>(land.vertices_kept), limit,
                o.land + ": joining " + std::to_string(land.vertices_kept) + " land vertices in region " + rg.str() +
