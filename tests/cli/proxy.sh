@@ -95,6 +95,12 @@ done
 # Across the antimeridian (Fiji), and a region without land.
 ocast-proxy --land "$NE" --region 175,-25,-175,-10 --depth-max 500 --out fiji.ply
 ocast-test-proxy fiji.ply.json "$NE"
+# The same with Levitus (1 degree, 0-3000 m) and no DEM: the bottom reaches where each column's
+# water ends, a metre above the layer below its deepest valid one (at that layer itself, 14 of
+# 298 data points lay outside the mesh).
+ocast-pack "$OCAST_LEVITUS" --var TEMP --region 175,-25,-175,-10 --depth-max 3000 --out fiji_lev.png 2>/dev/null
+ocast-proxy --land "$NE" --region 175,-25,-175,-10 --pack fiji_lev.png.json --out fiji_lev.ply 2>/dev/null
+ocast-test-proxy fiji_lev.ply.json "$NE" fiji_lev.png.json
 ocast-proxy --land "$L" --region 112,10,116,14 --depth-max 200 --out sea.ply
 ocast-test-proxy sea.ply.json "$L"
 [ "$(json_get sea.ply.json 'd["land"]["polygons"]')" = 0 ] || fail "no land expected"

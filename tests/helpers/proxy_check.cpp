@@ -5,7 +5,8 @@
 // (through OGR) on the source land: no top-triangle centroid on land farther than the tolerance
 // from the coast; without a pack, the footprint area within 1% of (region - land) on the sphere.
 // With a pack: every valid top-layer cell centre in the sea, at depth 0 and at its deepest valid
-// layer, lies inside the mesh (CGAL Side_of_triangle_mesh). It reads the PLY and the pack's
+// layer (without a DEM, a metre above the layer below it, where its water ends), lies inside the
+// mesh (CGAL Side_of_triangle_mesh). It reads the PLY and the pack's
 // PNG itself, not through ocast_format, so that a bug in those readers cannot hide here.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -16,6 +17,7 @@
 #include <ogr_geometry.h>
 #include <ogrsf_frmts.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -248,7 +250,10 @@ void check_top_on_land(const Proxy& p, const Land& land) {
                          " deg) from the coast (farthest on land: " + std::to_string(worst / tol_deg) + " of that)");
 }
 
-// Every valid top-layer cell centre in the sea, at 0 m and at its deepest valid layer, inside the mesh.
+// Every valid top-layer cell centre in the sea, at 0 m and at its deepest valid layer, inside the
+// mesh; without a DEM at the bottom of its water instead: the renderer and ocast-reference carry
+// a valid layer's water down to the empty layer below it (a proxy cut at the deepest valid layer
+// lost that interval: Levitus over the North Atlantic without a DEM, 44.94 dB against 66.03).
 void check_pack_inside(const Proxy& p, const Land& land, const Mesh& mesh, const char* pack_file) {
   json pk = json::parse(std::ifstream(pack_file));
   auto in = OIIO::ImageInput::open((std::filesystem::path(pack_file).parent_path() / pk["texture"]["path"].get<std::string>()).string());
@@ -260,19 +265,23 @@ void check_pack_inside(const Proxy& p, const Land& land, const Mesh& mesh, const
   const double lat0 = pk["grid"]["lat"]["first"], dlat = pk["grid"]["lat"]["step"];
   auto depths = pk["grid"]["depths_m"].get<std::vector<double>>();
   const double dmax = p.d["depth_max_m"];
+  const bool seabed = p.d["sources"].contains("dem");
   CGAL::Side_of_triangle_mesh<Mesh, K> inside(mesh);
   std::size_t tested = 0, outside = 0, skipped_land = 0;
   double shift = std::remainder(lon0 - p.W, 360.0) + p.W - lon0;
   if (lon0 + shift < p.W - 1e-9) shift += 360;
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i) {
-      double deepest = -1;
+      double deepest = -1, water = -1;
       for (std::size_t k = 0; k < depths.size() && depths[k] <= dmax + 1e-9; ++k) {
         std::size_t x = (k % cols) * nx + i, y = (k / cols) * ny + j;
-        if (px[(y * static_cast<std::size_t>(w) + x) * 4 + 3] == 255) deepest = depths[k];
-        else if (k == 0) break;
+        if (px[(y * static_cast<std::size_t>(w) + x) * 4 + 3] == 255) {
+          deepest = depths[k];
+          water = k + 1 < depths.size() ? std::min(depths[k + 1] - 1.0, dmax) : deepest;
+        } else if (k == 0) break;
       }
       if (deepest < 0) continue;
+      if (!seabed) deepest = water;
       const double lon = lon0 + shift + static_cast<double>(i) * dlon, lat = lat0 + static_cast<double>(j) * dlat;
       if (land.on(lon, lat)) {
         ++skipped_land;
@@ -284,7 +293,8 @@ void check_pack_inside(const Proxy& p, const Land& land, const Mesh& mesh, const
         if (++outside <= 5) std::printf("  outside: lon %.4f lat %.4f depth %g m\n", lon, lat, z);
       }
     }
-  check(outside == 0 && tested > 0, std::to_string(tested) + " data points (valid cells in the sea, at 0 m and at their deepest layer): " +
+  check(outside == 0 && tested > 0, std::to_string(tested) + " data points (valid cells in the sea, at 0 m and at their deepest layer" +
+                                        (seabed ? "" : "'s water") + "): " +
                                         std::to_string(outside) + " outside the mesh (" + std::to_string(skipped_land) +
                                         " valid cells on land skipped)");
 }
