@@ -47,7 +47,7 @@ table=$(printf '%s\n' "| scene | proxy | PSNR default (dB) | PSNR sf 20 (dB) | 1
 # Without a DEM the data's own cells end the water, and the minimal proxy's bottom must reach the
 # layer below each column's deepest valid one: five scenes from data we did not make (Levitus and
 # NOAA's monthly atlas, January), across the antimeridian and round the pole, the minimal proxy
-# (Natural Earth, the default margin: one pack cell plus the simplification) against the shell.
+# (Natural Earth, the default margin: 1.5 pack cells plus the simplification) against the shell.
 L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
 NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 nodem=()

@@ -272,16 +272,15 @@ void check_pack_inside(const Proxy& p, const Land& land, const Mesh& mesh, const
   if (lon0 + shift < p.W - 1e-9) shift += 360;
   for (std::size_t j = 0; j < ny; ++j)
     for (std::size_t i = 0; i < nx; ++i) {
-      double deepest = -1, water = -1;
+      long last = -1;  // the deepest valid layer
       for (std::size_t k = 0; k < depths.size() && depths[k] <= dmax + 1e-9; ++k) {
         std::size_t x = (k % cols) * nx + i, y = (k / cols) * ny + j;
-        if (px[(y * static_cast<std::size_t>(w) + x) * 4 + 3] == 255) {
-          deepest = depths[k];
-          water = k + 1 < depths.size() ? std::min(depths[k + 1] - 1.0, dmax) : deepest;
-        } else if (k == 0) break;
+        if (px[(y * static_cast<std::size_t>(w) + x) * 4 + 3] == 255) last = static_cast<long>(k);
+        else if (k == 0) break;
       }
-      if (deepest < 0) continue;
-      if (!seabed) deepest = water;
+      if (last < 0) continue;
+      const std::size_t kd = static_cast<std::size_t>(last);
+      const double deepest = seabed || kd + 1 == depths.size() ? depths[kd] : std::min(depths[kd + 1] - 1.0, dmax);
       const double lon = lon0 + shift + static_cast<double>(i) * dlon, lat = lat0 + static_cast<double>(j) * dlat;
       if (land.on(lon, lat)) {
         ++skipped_land;

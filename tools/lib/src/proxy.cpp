@@ -718,22 +718,23 @@ void mark_domains(CDT& cdt) {
 }
 
 
-// The pack's grid as the proxy needs it: which top-layer cells hold data, the depth of each
-// cell's deepest valid layer (-1: none) down to depth_max, and how deep its water reaches without
-// a seabed: the layer below that one, where the renderer's and the reference's interpolation
-// between a valid layer and an empty one ends.
+// The pack's grid as the proxy needs it: which top-layer cells hold data, and how deep each
+// cell's water reaches (-1: none): its deepest valid layer where a DEM's seabed ends the water,
+// else the layer below that one, where the renderer's and the reference's interpolation between
+// a valid layer and an empty one ends.
 struct DataGrid {
   RegularAxis lon, lat;
   std::vector<bool> valid_top;
-  std::vector<double> deepest, reach;
+  std::vector<double> deepest;
 };
 
 constexpr double kBytesPerPackCell = 10;  // the atlas image, values and validity (memory model below)
 
 // Reads the pack (exit 6 first when its atlas cannot fit in limit); sets depth_max to its
-// deepest layer when unset (< 0). With several time steps, a cell holds data when it does in
-// any step (the union of the steps' footprints), read one step at a time.
-DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::size_t limit) {
+// deepest layer when unset (< 0); seabed: a DEM ends the water (DataGrid::deepest). With several
+// time steps, a cell holds data when it does in any step (the union of the steps' footprints),
+// read one step at a time.
+DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::size_t limit, bool seabed) {
   const json d = load_descriptor(pack_file, "ocast-pack");
   check_memory(kBytesPerPackCell * d["texture"]["width"].get<double>() * d["texture"]["height"].get<double>(), limit,
                pack_file + ": reading the pack's atlas");
@@ -743,7 +744,7 @@ DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::si
     const PackVolume v = read_pack_volume(d, std::filesystem::path(pack_file).parent_path(), pack_file, 0.0f, t);
     const std::size_t plane = v.lon.count * v.lat.count;
     if (t == 0) {
-      g = DataGrid{v.lon, v.lat, std::vector<bool>(plane, false), std::vector<double>(plane, -1), std::vector<double>(plane, -1)};
+      g = DataGrid{v.lon, v.lat, std::vector<bool>(plane, false), std::vector<double>(plane, -1)};
       if (depth_max < 0) depth_max = v.depths_m.back();
     }
     for (std::size_t k = 0; k < v.depths_m.size(); ++k) {
@@ -751,8 +752,7 @@ DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::si
       for (std::size_t c = 0; c < plane; ++c) {
         if (!v.valid[k * plane + c]) continue;
         if (k == 0) g.valid_top[c] = true;
-        g.deepest[c] = std::max(g.deepest[c], v.depths_m[k]);
-        g.reach[c] = std::max(g.reach[c], v.depths_m[std::min(k + 1, v.depths_m.size() - 1)]);
+        g.deepest[c] = std::max(g.deepest[c], v.depths_m[seabed ? k : std::min(k + 1, v.depths_m.size() - 1)]);
       }
     }
   }
@@ -994,7 +994,7 @@ std::vector<double> bottom_depths(const Top& top, const std::optional<DataGrid>&
             }));
       if (pack)
         d = std::max(d, deepest_under(pack->lon, pack->lat, rg, top, t,
-                                      [&](std::size_t j, std::size_t i) { return (dem ? pack->deepest : pack->reach)[j * pack->lon.count + i]; }));
+                                      [&](std::size_t j, std::size_t i) { return pack->deepest[j * pack->lon.count + i]; }));
       for (auto v : t) bottom[v] = std::max(bottom[v], d);
     }
   for (double& b : bottom) b = std::clamp(b, 1.0, depth_max);
@@ -1122,7 +1122,7 @@ json run_proxy(const ProxyOptions& o) {
   double depth_max = o.depth_max.value_or(-1);
   const std::size_t limit = o.memory_limit ? o.memory_limit : default_memory_limit();
   std::optional<DataGrid> pack;
-  if (!o.pack.empty()) pack = read_data_grid(o.pack, depth_max, limit);
+  if (!o.pack.empty()) pack = read_data_grid(o.pack, depth_max, limit, !o.dem.empty());
   std::optional<Dem> dem;
   if (!o.dem.empty()) {
     dem = read_dem(load_descriptor(o.dem, "ocast-dem"), std::filesystem::path(o.dem).parent_path(), o.dem);
