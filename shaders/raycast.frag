@@ -84,8 +84,8 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
 // thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
 // samples inside it. 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
 // cells and where hidden).
-float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, uvec2 page, float s, float hEntry, float b,
-                float rEntry, out bool hidden, out float scale) {
+float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s, float hEntry,
+                float b, float rEntry, out bool hidden, out float scale) {
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
   bool inside = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)));
@@ -115,17 +115,17 @@ float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, uvec2 pag
   vec2 rate = dll * kDegrees / unit;  // cells per render metre
   vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
   float R = float(u_earthRadius);
-  float sz = next_s_at_depth(u_depths[k], s, hEntry, b, rEntry, R);
-  if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(u_depths[k + 1], s, hEntry, b, rEntry, R));
+  float sz = next_s_at_depth(bounds.x, s, hEntry, b, rEntry, R);
+  if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(bounds.y, s, hEntry, b, rEntry, R));
   return min(0.98 * min(t.x, t.y), sz - s);
 }
 
 // The step ds where the macrocells are read: over a hidden one to where the ray leaves it (never
 // less than ds), and with adaptive sampling shortened by the factor of one whose opacity changes.
-float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, uvec2 page, float s, float hEntry, float b,
-                float rEntry, out bool hidden) {
+float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s,
+                float hEntry, float b, float rEntry, out bool hidden) {
   float scale;
-  float jump = skip_jump(positionEarth, r, dir, ll, k, page, s, hEntry, b, rEntry, hidden, scale);
+  float jump = skip_jump(positionEarth, r, dir, ll, k, bounds, page, s, hEntry, b, rEntry, hidden, scale);
 #if SAMPLING == SAMPLING_ADAPTIVE
   return hidden ? max(ds, jump) : max(ds * scale, u_minStep);
 #else
@@ -378,8 +378,9 @@ void main() {
     uvec2 page = brick_page(ll);
     ++samples;
 
-    float interval;
-    int k = layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), interval);
+    vec2 bounds;
+    int k = layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), bounds);
+    float interval = bounds.y - bounds.x;
     float ds;
 #if SAMPLING == SAMPLING_UNIFORM
     ds = u_step;
@@ -402,12 +403,12 @@ void main() {
     // the ray leaves it (never less than the normal step).
     bool hidden = false;
 #if SKIP
-    if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, page, s, hEntry, bf, rEntry, hidden);
+    if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, bounds, page, s, hEntry, bf, rEntry, hidden);
 #endif
     float segment = split_segment(min(ds, sEnd - s), s, split);
 
     float value, bottom;
-    bool wet = !hidden && field_sample(ll, depth, k, page, value, bottom);
+    bool wet = !hidden && field_sample(ll, depth, k, bounds, page, value, bottom);
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
     if (start_split(wet, gap, hidden, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;

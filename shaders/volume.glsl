@@ -24,7 +24,9 @@ layout(binding = 8) uniform sampler3D u_volumeNext;  // the next time step, as u
 uniform float u_tween;                                // 0: u_volume's step .. 1: u_volumeNext's
 #endif
 uniform vec4 u_volumeScale;       // min, span of u_volume's values; the same for u_volumeNext
-layout(binding = 5) uniform sampler1D u_depthid;  // RG32F: layer index, interval to the next layer (m); texel = depth / resolution
+// RGBA32F: the layer L at or above the texel's depth and the depths (m) of L, L + 1 and L + 2
+// (past the last layer, one more of the last interval each); texel = depth / resolution.
+layout(binding = 5) uniform sampler1D u_depthid;
 uniform float u_depthidResolution;
 layout(binding = 6) uniform sampler2D u_dem;      // R32F elevation (m), linear filtering
 uniform vec4 u_demAxes;           // lon first, lon step, lat first, lat step
@@ -81,17 +83,16 @@ float seabed_depth(vec2 ll) {
 #endif
 }
 
-// The layer at or above `depth` (the depth-identification texture, corrected at texel edges)
-// and the interval to the next layer.
-int layer_index(float depth, out float interval) {
-  int n = u_gridSize.z;
+// The layer at or above `depth` and its bounds: its depth and the next layer's (past the last
+// layer, its depth plus the last interval), so the interval is bounds.y - bounds.x. One fetch
+// from the depth-identification texture, moved down a layer where one starts inside the texel.
+int layer_index(float depth, out vec2 bounds) {
   int t = clamp(int(depth / u_depthidResolution), 0, textureSize(u_depthid, 0) - 1);
-  vec2 id = texelFetch(u_depthid, t, 0).rg;
-  int k = clamp(int(id.r + 0.5), 0, n - 1);
-  if (k > 0 && depth < u_depths[k]) --k;
-  if (k + 1 < n && depth >= u_depths[k + 1]) ++k;
-  interval = id.g;
-  return k;
+  vec4 id = texelFetch(u_depthid, t, 0);
+  int k = int(id.r + 0.5);
+  bool next = k + 1 < u_gridSize.z && depth >= id.b;
+  bounds = next ? id.ba : id.gb;
+  return k + int(next);
 }
 
 // One step's value at cell coordinates xy of a texture of `size` cells between layers k and
@@ -137,11 +138,12 @@ bool tween_value(sampler3D now, sampler3D next, vec3 size, vec2 xy, int k, float
 const float kOutside = -3e38;      // field_sample's bottom outside the grid
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
-// (layer_index's, which the caller also needs for its step) and page brick_page(ll); false where
+// and its bounds (layer_index's, which the caller also needs for its step) and page
+// brick_page(ll); false where
 // the sample must not contribute. bottom: water_bottom(ll) inside the grid (negative under
 // land), kOutside outside it; a false return with depth >= bottom > kOutside is a sample in the
 // rock, under land or below the last layer.
-bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out float bottom) {
+bool field_sample(vec2 ll, float depth, int k, vec2 bounds, uvec2 page, out float value, out float bottom) {
   value = 0.0;
   bottom = kOutside;
   // Inside the scene's cells, whatever blocks the volume texture holds (a block's tolerance was
@@ -157,7 +159,7 @@ bool field_sample(vec2 ll, float depth, int k, uvec2 page, out float value, out 
   depth = max(depth, 0.0);
   xy = clamp(xy, vec2(0.0), size - 1.0);
   float w = 0.0;
-  if (k + 1 < u_gridSize.z) w = clamp((depth - u_depths[k]) / (u_depths[k + 1] - u_depths[k]), 0.0, 1.0);
+  if (k + 1 < u_gridSize.z) w = clamp((depth - bounds.x) / (bounds.y - bounds.x), 0.0, 1.0);
 #if BRICKS
   {  // a level-l cell spans 2^l scene cells
     if (page.r > 0u) {

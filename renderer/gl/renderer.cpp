@@ -533,13 +533,25 @@ void Renderer::upload_volume() {
 void Renderer::upload_lookup_tables() {
   const DepthIdTable& did = scene_.depthid;
   const int n = static_cast<int>(did.layer.size());
-  std::vector<float> d(2 * n);
+  // Texel t: the texture's layer L at or above its depth and the depths of layers L, L + 1 and
+  // L + 2, so that a sample reads its layer's bounds in the same fetch (volume.glsl's
+  // layer_index: a uniform array read at a per-sample index cost 6% of llvmpipe's frame each
+  // pair). Past the last layer each bound is one more of the last interval, which the
+  // adaptive step then uses, as the texture's interval below the deepest layer.
+  const std::vector<double>& z = scene_.depths_m;
+  const int nz = static_cast<int>(z.size());
+  const double last = nz > 1 ? z[nz - 1] - z[nz - 2] : 0.0;
+  auto bound = [&](int k) { return static_cast<float>(k < nz ? z[k] : z[nz - 1] + (k - nz + 1) * last); };
+  std::vector<float> d(4 * n);
   for (int t = 0; t < n; ++t) {
-    d[2 * t] = did.layer[t];
-    d[2 * t + 1] = did.interval_m[t];
+    const int layer = static_cast<int>(did.layer[t]);
+    d[4 * t] = did.layer[t];
+    d[4 * t + 1] = bound(layer);
+    d[4 * t + 2] = bound(layer + 1);
+    d[4 * t + 3] = bound(layer + 2);
   }
-  depthid_tex_ = new_texture(GL_TEXTURE_1D, GL_RG32F, n, 1, 1, GL_NEAREST);
-  glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RG, GL_FLOAT, d.data());
+  depthid_tex_ = new_texture(GL_TEXTURE_1D, GL_RGBA32F, n, 1, 1, GL_NEAREST);
+  glTextureSubImage1D(depthid_tex_, 0, 0, n, GL_RGBA, GL_FLOAT, d.data());
   if (scene_.dem) {
     const int w = scene_.dem->lon.size(), h = scene_.dem->lat.size();
     check_texture_fits(GL_TEXTURE_2D, w, h, 1, "the DEM");
