@@ -302,17 +302,21 @@ bool edge_split(bool wet, bool gap, inout float s, inout Edge last, inout vec3 f
 // transfer function hides counts as water here: a step from a gap into one can pass over
 // water the function shows (on the banded globe from 12,000 km, 141 m of it over the Sunda
 // shelf between a gap and a hidden macrocell: one pixel 129 levels off, 35 with the search,
-// for 0.4% more samples), and the search finds it. True while the ray goes to a probe (s set,
+// for 0.4% more samples), and the search finds it. So does rock after a gap, which ends the
+// search where no water lies between (Levitus SALT round Antarctica without a DEM, from 1500 km
+// at pitch 45: rays under the coast cross a deep column's water in the last tens of metres
+// above the last layer, between a gap and the rock below it, and drew the background at sf 4
+// where the reference and sf 8 draw the water). True while the ray goes to a probe (s set,
 // nothing composited).
-bool start_split(bool wet, bool gap, bool hidden, inout float s, inout float behind, inout vec3 st) {
+bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inout float behind, inout vec3 st) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
-  if (st.y < 0.0) {  // no search: one starts at water right after a gap
-    bool starts = (wet || hidden) && st.z >= 0.0 && s - st.z > kSplitFloor;
+  if (st.y < 0.0) {  // no search: one starts at water, rock or a hidden macrocell right after a gap
+    bool starts = (wet || hidden || rock) && st.z >= 0.0 && s - st.z > kSplitFloor;
     if (starts) st = vec3(1.0, st.z, s), s = 0.5 * (st.y + st.z);
     else st.z = gap ? s : -1.0;
     return starts;
   }
-  if (wet || hidden) st.z = s;
+  if (wet || hidden || rock) st.z = s;
   else st.y = s;
   if (st.x < float(kEdgeSplits)) {
     st.x += 1.0;
@@ -327,6 +331,17 @@ bool start_split(bool wet, bool gap, bool hidden, inout float s, inout float beh
 #else
   return false;
 #endif
+}
+
+// A gap's step that would end the ray is halved, up to kEdgeSplits times, to sample the rest of
+// the way to the exit, where water can lie that no sample reached, so that no search began (the
+// same Antarctic rays through the minimal proxy, whose bottom ends them above the rock). Where
+// a probe is wet, start_split searches back to the gap before it.
+float exit_probe(float segment, float ds, float s, float sEnd, bool gap) {
+#if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
+  if (gap && s + segment >= sEnd && segment > max(kSplitFloor, ds / float(1 << kEdgeSplits))) return 0.5 * segment;
+#endif
+  return segment;
 }
 
 void main() {
@@ -380,13 +395,12 @@ void main() {
 
     vec2 bounds;
     int k = layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), bounds);
-    float interval = bounds.y - bounds.x;
     float ds;
 #if SAMPLING == SAMPLING_UNIFORM
     ds = u_step;
 #else
     float cosA = abs(dot(dir, positionEarth / r));
-    ds = u_exaggeration * interval / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2)
+    ds = u_exaggeration * (bounds.y - bounds.x) / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2): D_n / (cos a sf)
 #if SAMPLING == SAMPLING_ADAPTIVE
     // Clamp by the horizontal cell extent along the ray's horizontal component.
     float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
@@ -411,7 +425,7 @@ void main() {
     bool wet = !hidden && field_sample(ll, depth, k, bounds, page, value, bottom);
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
-    if (start_split(wet, gap, hidden, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;
+    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
@@ -437,6 +451,7 @@ void main() {
       preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
 #endif
     }
+    segment = exit_probe(segment, ds, s, sEnd, gap);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }

@@ -59,4 +59,22 @@ m=$(ocast-compare natl_minimal.png natl_ref.png --json-out natl_minimal_cmp.json
 echo "the same through the minimal proxy (Natural Earth 110m, no DEM): $m"
 [ "$(json_get natl_minimal_cmp.json "int(d['psnr'] >= $(json_get natl_cmp.json 'd["psnr"]') - 1)")" = 1 ] ||
   fail "the minimal proxy without a DEM loses water the shell draws: $m against the shell's $d"
+# Round Antarctica (Levitus SALT, 50-90S, 0-2000 m, no DEM), seen from 1500 km over 65S 60E at
+# pitch 45: rays under the coast cross a deep column's water just above the last layer, between
+# a gap and the rock below it (through the shell) or the ray's exit (through the minimal proxy),
+# where no sample lay: the searches from a gap to rock and to the exit (raycast.frag, start_split
+# and exit_probe) find it. Measured against the reference at 160x90: 47.53 and 49.33 dB without
+# them, 53.98 and 56.44 with them.
+ocast-pack "$OCAST_LEVITUS" --var SALT --region -180,-90,180,-50 --depth-max 2000 --out ant.png 2>/dev/null
+ocast-depthid "$OCAST_LEVITUS" --var SALT --depth-max 2000 --out ant_depth.png 2>/dev/null
+ocast-proxy --land "$NE110" --region -180,-90,180,-50 --depth-max 2000 --pack ant.png.json --out ant_proxy.ply 2>/dev/null
+ocast-manifest ant.png.json ant_depth.png.json ant_proxy.ply.json --out ant.json 2>/dev/null
+ant=(--width 160 --height 90 --no-legend --camera 60,-65,1500,0,45)
+ocast-reference ant.json "${ant[@]}" --out ant_ref.png 2>/dev/null
+for proxy in shell minimal; do
+  ocast-render ant.json "${ant[@]}" --proxy $proxy --terrain off --globe off --out ant_$proxy.png 2>/dev/null
+  a=$(ocast-compare ant_$proxy.png ant_ref.png --json-out ant_$proxy.json | head -1)
+  echo "Antarctica (Levitus SALT, no DEM), $proxy proxy, the default step against ocast-reference: $a"
+  [ "$(json_get ant_$proxy.json 'int(d["psnr"] >= 52)')" = 1 ] || fail "water under the Antarctic coast between a gap and the rock or the exit: $a"
+done
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"
