@@ -20,7 +20,17 @@ Camera default_camera(const Scene& scene) {
 
 Mesh shell_mesh(const Scene& s, int n) {
   Mesh m;
-  const double w = s.data.west, e = s.data.east, so = s.data.south, no = s.data.north;
+  const double w = s.data.west, e = s.data.east;
+  // A wall along a parallel is made of chords of its small circle, which bow towards the pole:
+  // at a chord's middle tan(lat') = tan(lat) / cos(dlon / 2). Where the region lies on the
+  // pole's side of a wall (an edge off the equator, on the equator's side of the data), the wall
+  // moves towards the equator until its chords' middles lie on the parallel, so that it cuts
+  // none of the data off (the 50S edge of a band round Antarctica in 64 chords bowed 3.8 km into
+  // it: a band of pixels along that edge up to 4 levels darker than the reference at sf 64).
+  const double half = radians((e - w) / n) / 2;
+  auto equatorwards = [&](double lat) { return degrees(std::atan(std::tan(radians(lat)) * std::cos(half))); };
+  const double so = s.data.south > 0 ? equatorwards(s.data.south) : s.data.south;
+  const double no = s.data.north < 0 ? equatorwards(s.data.north) : s.data.north;
   // Lift the top so that the flat triangles stay above the sphere: the sagitta of the widest cell's
   // diagonal, at the latitude nearest the equator (the equator itself where the region spans it).
   const double nearest = so <= 0 && no >= 0 ? 0.0 : std::min(std::fabs(so), std::fabs(no));

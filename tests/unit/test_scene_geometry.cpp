@@ -32,7 +32,42 @@ double top_clearance_m(double west, double south, double east, double north) {
   return lowest - s.earth_radius_m;
 }
 
+// How far (degrees of latitude) the shell's walls reach into the data's rectangle: over the
+// wall triangles sampled on a barycentric grid, the most a point lies inside the rectangle's
+// lower or upper latitude (0 where none lies inside it).
+double wall_intrusion_deg(double west, double south, double east, double north) {
+  Scene s;
+  s.region = s.data = {west, south, east, north};
+  s.depths_m = {0, 10, 100, 1000};
+  const Mesh m = shell_mesh(s, 64);
+  auto at = [&](std::uint32_t v) { return ecef(m.lon[v], m.lat[v], s.earth_radius_m - m.depth[v]); };
+  double most = 0;
+  for (std::size_t t = 0; t < m.part.size(); ++t) {
+    if (m.part[t] != kWall) continue;
+    const dvec3 a = at(m.indices[3 * t]), b = at(m.indices[3 * t + 1]), c = at(m.indices[3 * t + 2]);
+    const double n = 16;
+    for (double i = 0; i <= n; ++i)
+      for (double j = 0; i + j <= n; ++j) {
+        const dvec3 p = a * (1 - (i + j) / n) + b * (i / n) + c * (j / n);
+        const auto [lon, lat] = lon_lat(p, length(p), west);
+        if (lon > west + 1e-6 && lon < east - 1e-6) most = std::max(most, std::min(lat - south, north - lat));
+      }
+  }
+  return most;
+}
+
 }  // namespace
+
+// A wall along a parallel is a chain of chords, which bow towards the pole. On a region's edge
+// nearer the equator they cut data off unless the wall moves out (measured before it did: the
+// 50S edge of a band round Antarctica 0.034 degrees inside the data, 3.8 km; a band of pixels
+// along it up to 4 levels darker than the reference at sf 64).
+TEST(ShellMesh, WallsAlongParallelsCutNoDataOff) {
+  EXPECT_LE(wall_intrusion_deg(-180, -90, 180, -50), 1e-9);  // round Antarctica
+  EXPECT_LE(wall_intrusion_deg(-180, 30, 180, 90), 1e-9);    // round the North Pole from 30N
+  EXPECT_LE(wall_intrusion_deg(175, -25, 185, -10), 1e-9);   // Fiji, across the antimeridian
+  EXPECT_LE(wall_intrusion_deg(0, -40, 120, 40), 1e-9);      // both edges off the equator
+}
 
 // Measured before the lift took the equator's cells: the whole globe's top sat 7.6 km below the
 // surface at the equator (75 m of water under the default exaggeration of 100).
