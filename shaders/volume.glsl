@@ -85,7 +85,9 @@ float seabed_depth(vec2 ll) {
 
 // The layer at or above `depth` and its bounds: its depth and the next layer's (past the last
 // layer, its depth plus the last interval), so the interval is bounds.y - bounds.x. One fetch
-// from the depth-identification texture, moved down a layer where one starts inside the texel.
+// from the depth-identification texture, whose layer is the one at or above the texel's first
+// depth: the next one where that starts inside the texel. (A depth above the texel's layer
+// only by float rounding takes that layer, at field_sample's clamped weight 0.)
 int layer_index(float depth, out vec2 bounds) {
   int t = clamp(int(depth / u_depthidResolution), 0, textureSize(u_depthid, 0) - 1);
   vec4 id = texelFetch(u_depthid, t, 0);
@@ -139,10 +141,9 @@ const float kOutside = -3e38;      // field_sample's bottom outside the grid
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
 // and its bounds (layer_index's, which the caller also needs for its step) and page
-// brick_page(ll); false where
-// the sample must not contribute. bottom: water_bottom(ll) inside the grid (negative under
-// land), kOutside outside it; a false return with depth >= bottom > kOutside is a sample in the
-// rock, under land or below the last layer.
+// brick_page(ll); false where the sample must not contribute. bottom: water_bottom(ll) inside
+// the grid (negative under land), kOutside outside it; a false return with depth >= bottom >
+// kOutside is a sample in the rock, under land or below the last layer.
 bool field_sample(vec2 ll, float depth, int k, vec2 bounds, uvec2 page, out float value, out float bottom) {
   value = 0.0;
   bottom = kOutside;
