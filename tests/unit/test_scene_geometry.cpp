@@ -13,46 +13,42 @@ using namespace ocast::render;
 
 namespace {
 
-// The smallest distance from the Earth's centre over the shell's top triangles, sampled on a
-// barycentric grid of each, minus the radius of the sea surface (negative: it dips below).
-double top_clearance_m(double west, double south, double east, double north) {
+// Calls f(point) at the points of a barycentric grid (16 steps a side) over each triangle of
+// `part` in the shell of 64 x 64 facets over the rectangle; returns the Earth's radius.
+template <class F>
+double for_shell_points(double west, double south, double east, double north, MeshPart part, F f) {
   Scene s;
   s.region = s.data = {west, south, east, north};
   s.depths_m = {0, 10, 100, 1000};
   const Mesh m = shell_mesh(s, 64);
   auto at = [&](std::uint32_t v) { return ecef(m.lon[v], m.lat[v], s.earth_radius_m - m.depth[v]); };
-  double lowest = std::numeric_limits<double>::max();
   for (std::size_t t = 0; t < m.part.size(); ++t) {
-    if (m.part[t] != kTop) continue;
+    if (m.part[t] != part) continue;
     const dvec3 a = at(m.indices[3 * t]), b = at(m.indices[3 * t + 1]), c = at(m.indices[3 * t + 2]);
     const double n = 16;
     for (double i = 0; i <= n; ++i)
-      for (double j = 0; i + j <= n; ++j) lowest = std::min(lowest, length(a * (1 - (i + j) / n) + b * (i / n) + c * (j / n)));
+      for (double j = 0; i + j <= n; ++j) f(a * (1 - (i + j) / n) + b * (i / n) + c * (j / n));
   }
-  return lowest - s.earth_radius_m;
+  return s.earth_radius_m;
 }
 
-// How far (degrees of latitude) the shell's walls reach into the data's rectangle: over the
-// wall triangles sampled on a barycentric grid, the most a point lies inside the rectangle's
-// lower or upper latitude (0 where none lies inside it).
+// The smallest distance from the Earth's centre over the shell's top triangles, minus the
+// radius of the sea surface (negative: it dips below).
+double top_clearance_m(double west, double south, double east, double north) {
+  double lowest = std::numeric_limits<double>::max();
+  const double R = for_shell_points(west, south, east, north, kTop, [&](const dvec3& p) { lowest = std::min(lowest, length(p)); });
+  return lowest - R;
+}
+
+// How far (degrees of latitude) the shell's walls reach into the data's rectangle: the most a
+// point of a wall triangle lies inside the rectangle's lower or upper latitude (0 where none
+// lies inside it).
 double wall_intrusion_deg(double west, double south, double east, double north) {
-  Scene s;
-  s.region = s.data = {west, south, east, north};
-  s.depths_m = {0, 10, 100, 1000};
-  const Mesh m = shell_mesh(s, 64);
-  auto at = [&](std::uint32_t v) { return ecef(m.lon[v], m.lat[v], s.earth_radius_m - m.depth[v]); };
   double most = 0;
-  for (std::size_t t = 0; t < m.part.size(); ++t) {
-    if (m.part[t] != kWall) continue;
-    const dvec3 a = at(m.indices[3 * t]), b = at(m.indices[3 * t + 1]), c = at(m.indices[3 * t + 2]);
-    const double n = 16;
-    for (double i = 0; i <= n; ++i)
-      for (double j = 0; i + j <= n; ++j) {
-        const dvec3 p = a * (1 - (i + j) / n) + b * (i / n) + c * (j / n);
-        const auto [lon, lat] = lon_lat(p, length(p), west);
-        if (lon > west + 1e-6 && lon < east - 1e-6) most = std::max(most, std::min(lat - south, north - lat));
-      }
-  }
+  for_shell_points(west, south, east, north, kWall, [&](const dvec3& p) {
+    const auto [lon, lat] = lon_lat(p, length(p), west);
+    if (lon > west + 1e-6 && lon < east - 1e-6) most = std::max(most, std::min(lat - south, north - lat));
+  });
   return most;
 }
 
