@@ -725,13 +725,13 @@ void mark_domains(CDT& cdt) {
 struct DataGrid {
   RegularAxis lon, lat;
   std::vector<bool> valid_top;
-  std::vector<double> deepest;
+  std::vector<double> water_end;  // m
 };
 
 constexpr double kBytesPerPackCell = 10;  // the atlas image, values and validity (memory model below)
 
 // Reads the pack (exit 6 first when its atlas cannot fit in limit); sets depth_max to its
-// deepest layer when unset (< 0); seabed: a DEM ends the water (DataGrid::deepest). With several
+// deepest layer when unset (< 0); seabed: a DEM ends the water (DataGrid::water_end). With several
 // time steps, a cell holds data when it does in any step (the union of the steps' footprints),
 // read one step at a time.
 DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::size_t limit, bool seabed) {
@@ -752,7 +752,7 @@ DataGrid read_data_grid(const std::string& pack_file, double& depth_max, std::si
       for (std::size_t c = 0; c < plane; ++c) {
         if (!v.valid[k * plane + c]) continue;
         if (k == 0) g.valid_top[c] = true;
-        g.deepest[c] = std::max(g.deepest[c], v.depths_m[seabed ? k : std::min(k + 1, v.depths_m.size() - 1)]);
+        g.water_end[c] = std::max(g.water_end[c], v.depths_m[seabed ? k : std::min(k + 1, v.depths_m.size() - 1)]);
       }
     }
   }
@@ -994,7 +994,7 @@ std::vector<double> bottom_depths(const Top& top, const std::optional<DataGrid>&
             }));
       if (pack)
         d = std::max(d, deepest_under(pack->lon, pack->lat, rg, top, t,
-                                      [&](std::size_t j, std::size_t i) { return pack->deepest[j * pack->lon.count + i]; }));
+                                      [&](std::size_t j, std::size_t i) { return pack->water_end[j * pack->lon.count + i]; }));
       for (auto v : t) bottom[v] = std::max(bottom[v], d);
     }
   for (double& b : bottom) b = std::clamp(b, 1.0, depth_max);
