@@ -2,7 +2,7 @@
 // The values of the feature defines the host injects (renderer/gl/renderer.cpp,
 // Renderer::build_programs), each as NAME VALUE and tested with #if: SAMPLING and INTERP take
 // the constants below (their C++ enums mirror them), OPACITY_CORRECTION, REFINE, HAS_DEM,
-// TWEEN, SKIP, PREINT, BRICKS and GLOBE are 0 or 1. Outside symbols: none.
+// TWEEN, SKIP, PREINT, TFEDGE, BRICKS and GLOBE are 0 or 1. Outside symbols: none.
 #ifndef OCAST_DEFINES_GLSL
 #define OCAST_DEFINES_GLSL
 

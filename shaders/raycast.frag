@@ -10,12 +10,15 @@
 // SAMPLING_ADAPTIVE shorten the step where its opacity changes over a macrocell's values: the host
 // asks for it where the transfer function is not one constant on [0, 1], and never while tweening);
 // PREINT 0/1 (each segment between two samples from the pre-integrated table; the host then leaves
-// OPACITY_CORRECTION 0, as the segment's length scales it); GLOBE 0/1 (the globe round the region
+// OPACITY_CORRECTION 0, as the segment's length scales it); TFEDGE 0/1 (adaptive only: halve the
+// step where the transfer function's opacity turns about 0 (kShown) or stops being so between two
+// samples, as at a gap; the host asks for it where the function is so somewhere on [0, 1] and not
+// everywhere); GLOBE 0/1 (the globe round the region
 // under the volume, globe_hit); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
 #include "defines.glsl"
-#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP) || !defined(PREINT) || !defined(GLOBE)
-#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION, SKIP, PREINT and GLOBE"
+#if !defined(SAMPLING) || !defined(REFINE) || !defined(OPACITY_CORRECTION) || !defined(SKIP) || !defined(PREINT) || !defined(TFEDGE) || !defined(GLOBE)
+#error "raycast.frag needs SAMPLING, REFINE, OPACITY_CORRECTION, SKIP, PREINT, TFEDGE and GLOBE"
 #endif
 #include "geo.glsl"
 #include "pixel.glsl"
@@ -254,6 +257,9 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 // two gaps is stepped over, gave another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to
 // 10% more time: not kept.)
 const int kEdgeSplits = 3;
+// TFEDGE: an opacity per reference length above this is shown (with OPACITY_CORRECTION the table's
+// |log2(1 - a)|, about 1.44 a): less draws under 1/255 over 1e3 lengths. Renderer::tf_edges's too.
+const float kShown = 1e-6;
 const float kSplitFloor = 8.0;  // render metres: a step no longer is not searched
 
 // The last sample's step cut to `segment`: its water and whether the water ends in it follow
@@ -270,26 +276,42 @@ void shorten_step(float segment, inout Edge last, inout vec3 front) {
 
 // The step while edge_split halves towards a gap met at split.y: at most half the way there,
 // all of it once the halvings are spent.
-float split_segment(float segment, float s, vec2 split) {
+float split_segment(float segment, float s, vec3 split) {
   if (split.y >= 3e38) return segment;
   return min(segment, split.x < float(kEdgeSplits) ? 0.5 * (split.y - s) : split.y - s);
 }
 
 // Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
-// valid cell round it) after one in the water, with halvings left. Then s and behind are this
-// sample's new place and share. split: the halvings so far (x) and where the gap was met (y);
-// a wet sample while splitting is a halving too (its step halves what is left to the gap).
-bool edge_split(bool wet, bool gap, inout float s, inout Edge last, inout vec3 front, inout float behind, inout vec2 split) {
+// valid cell round it) after one in the water, or with TFEDGE water the transfer function hides
+// (opacity kShown or less) after water it shows or the other way round, with halvings left. Then s and behind are this
+// sample's new place and share. split: the halvings so far (x), where the gap or the edge was
+// met (y) and whether the last sample in the water was shown (z); a wet sample while splitting
+// is a halving too (its step halves what is left to the gap), and the one at the edge ends the
+// search. An interval transfer function's edge is the coast's error again: the sample on its
+// shown side stood for half the step, wherever in the step the edge lay (the atlas's January
+// North Atlantic under 0.9-1:1, the shell: 41.95 dB at sf 4 against the reference at 256
+// sub-steps, 16 pixels round a hole in the warm surface water, whose rays each take one
+// sample in a film of warm water a few metres thick).
+bool edge_split(bool wet, bool gap, float v, inout float s, inout Edge last, inout vec3 front, inout float behind,
+                inout vec3 split) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
-  if (gap && last.wet && split.x < float(kEdgeSplits) && s - last.s > kSplitFloor) {
+  float shown = 0.0;
+#if TFEDGE
+  shown = wet && abs(transfer(v).a) > kShown ? 1.0 : 0.0;
+#endif
+  bool edge = gap || (wet && shown != split.z);
+  if (edge && last.wet && split.x < float(kEdgeSplits) && s - last.s > kSplitFloor) {
     shorten_step(0.5 * (s - last.s), last, front);
-    split = vec2(split.x + 1.0, s);
+    split.xy = vec2(split.x + 1.0, s);
     s = last.s + last.segment;
     behind = 0.5 * last.segment;
     return true;
   }
-  if (!wet) split = vec2(0.0, 3e38);
+  // The sample that met the edge, come to again once the halvings are spent, ends the search
+  // (within a render metre: the halved steps are longer than that).
+  if (!wet || s >= split.y - 1.0) split.xy = vec2(0.0, 3e38);
   else if (split.y < 3e38) split.x += 1.0;
+  split.z = shown;
 #endif
   return false;
 }
@@ -383,7 +405,7 @@ void main() {
   vec3 front = vec3(-1.0, 0.0, 0.0);  // PREINT: the last sample (preint_sample)
   float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
   Edge last = Edge(false, false, false, false, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-  vec2 split = vec2(0.0, 3e38);  // edge_split's: halvings of the step into the present gap, where it was met
+  vec3 split = vec3(0.0, 3e38, 0.0);  // edge_split's: halvings into the present gap or edge, where met, shown
   vec3 start = vec3(0.0, -1.0, -1.0);  // start_split's: halvings, the gap and the water it lies between
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth;
@@ -425,10 +447,10 @@ void main() {
     bool wet = !hidden && field_sample(ll, depth, k, bounds, page, value, bottom);
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
-    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, s, last, front, behind, split)) continue;
+    float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
+    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, v, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
-      float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);
       bool whole = water < segment || s + segment >= sEnd;  // this step ends the water
       last = Edge(true, false, water < segment, whole, s, depth - bottom, v, behind, segment, water);

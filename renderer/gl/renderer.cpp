@@ -806,6 +806,16 @@ bool Renderer::skips() const {
   return least == 0.0 || (options_.sampling == Sampling::adaptive && options_.tf_refine > 1 && least != most);
 }
 
+// Whether adaptive sampling searches the transfer function's edges (TFEDGE): where its opacity
+// is about 0 (raycast.frag's kShown) on part of [0, 1] and not on all of it, an interval
+// function's hidden and shown values meet.
+bool Renderer::tf_edges() const {
+  constexpr double kShown = 1e-6;
+  if (options_.sampling != Sampling::adaptive || options_.interp != Interp::seabed) return false;
+  const auto [least, most] = opacity_bounds(opacity(), 0.0, 1.0);
+  return least <= kShown && most > kShown;
+}
+
 // Feature defines as NAME VALUE (shaders/defines.glsl): the enums' values are the shaders' constants.
 void Renderer::build_programs() {
   auto define = [](const char* name, int value) { return std::string(name) + " " + std::to_string(value); };
@@ -816,6 +826,7 @@ void Renderer::build_programs() {
                                             define("PREINT", options_.preintegrate),
                                             define("REFINE", options_.refine), define("HAS_DEM", scene_.dem.has_value()),
                                             define("TWEEN", options_.tween > 0), define("SKIP", skips()),
+                                            define("TFEDGE", tf_edges()),
                                             // A branch never taken still costs on llvmpipe (the old view window's: a
                                             // third of the frame, hycom40 at 1280x720), so bricks are a define.
                                             define("BRICKS", !bricks_.empty() || !stand_ins_.empty()), define("GLOBE", options_.globe)};

@@ -126,6 +126,7 @@ class Renderer {
   void update_transfer_table();
   void update_occupancy();
   bool skips() const;
+  bool tf_edges() const;
 
   const Scene& scene_;
   RenderOptions options_;

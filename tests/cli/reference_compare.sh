@@ -119,14 +119,16 @@ assert g["buffers"] > 160 * 90 * 4 and g["total"] == g["textures"] + g["buffers"
 PY
 # The step follows the transfer function: with the warm pool (an edge at V = 0.9) the
 # macrocells whose values cross the edge take up to 4 times the samples, and the image comes
-# closer to a reference converged for a step in opacity (64 sub-steps); --tf-refine 1 is the
-# step of the layers alone. On the ROMS scene's thin warm sheets at 160x90 (measured: +1.35 dB,
-# 43.62 against 42.27 on 2026-12-18, the same with the step's water cut at the seabed's
-# crossing or not; +3.46 dB for 7.4% more samples when this was written, a change not traced; +1.03 before
-# the reference cut its sub-steps at the seabed); a step factor that was not applied gives
-# equal samples.
+# closer to a reference converged for a step in opacity (256 sub-steps: at 64 the reference is
+# itself 53.83 dB from it here); --tf-refine 1 is the step of the layers alone. On the ROMS
+# scene's thin warm sheets at 160x90, measured 56.66 against 54.72 dB (43.62 against 42.27
+# against 64 sub-steps on 2026-12-18, before the search for the function's edges; +3.46 dB for
+# 7.4% more samples when this was written, a change not traced); a step factor that was not
+# applied gives equal samples. And the edge itself is searched for, as a coast is
+# (raycast.frag, edge_split with TFEDGE): a sample on the shown side of the edge stood for half a
+# step whatever part of it was warm (--tf-refine 1 measured 43.17 dB without the search).
 W="$OCAST_WORK/render_scenes/roms/scene.json"
-ocast-reference "$W" --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out warm_ref.png
+ocast-reference "$W" --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 256 --out warm_ref.png
 for f in 1 4; do
   ocast-render "$W" --width 160 --height 90 --no-legend --terrain off --globe off --opacity 0.9-1:1 --tf-refine $f \
     --out warm_$f.png --stats-json warm_$f.json
@@ -139,11 +141,13 @@ assert one["tf_refine"] == 1 and four["tf_refine"] == 4, (one["tf_refine"], four
 s1, s4 = one["samples_per_ray"]["mean"], four["samples_per_ray"]["mean"]
 assert s1 * 1.02 < s4 < s1 * 4, (s1, s4)
 assert c4["psnr"] >= c1["psnr"] + 0.5, (c4["psnr"], c1["psnr"])
+assert c1["psnr"] >= 52, c1["psnr"]
 print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
 PY
 # Early ray termination leaves less than the output can show: an opaque warm pool converges to the
-# reference as the step shrinks (measured 67.0 dB at sf 4, 71.7 at sf 16; 61.6 and
-# 71.6 before the step's water ended at the seabed's crossing). Terminating at 0.995
+# reference as the step shrinks (measured 69.85 dB at sf 4, 71.74 at sf 16; 67.0 and 71.7
+# before the search for the transfer function's edge, 61.6 and 71.6 before the step's water
+# ended at the seabed's crossing). Terminating at 0.995
 # stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
 # 55.5 dB at sf 4, 53.4 at sf 16.
 ocast-reference "$S" "${view[@]}" --opacity 0.9-1:1 --out pool_ref.png
@@ -151,7 +155,7 @@ compare_sfs pool pool_ref.png "4 16" "$S" "${view[@]}" --opacity 0.9-1:1
 python3 - <<'PY'
 import json
 c4, c16 = (json.load(open(f"poolcmp_{sf}.json"))["psnr"] for sf in (4, 16))
-assert c16 >= 64 and c16 > c4 + 3, (c4, c16)
+assert c16 >= 64 and c16 > c4 + 1, (c4, c16)
 print(f"opaque warm pool: {c4:.2f} dB at sf 4, {c16:.2f} dB at sf 16")
 PY
 # The last sample above the seabed weighs only the water down to it: on the ROMS scene's shallow
@@ -183,6 +187,17 @@ import json
 c1, c4 = (json.load(open(f"natlcmp_{sf}.json"))["psnr"] for sf in (1, 4))
 assert c4 >= 61 and c4 > c1 + 6, (c1, c4)
 print(f"North Atlantic over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
+PY
+# The warm pool over the same real data: with the search for the transfer function's edge
+# (above) measured 56.58 and 67.94 dB at sf 1 and 4 (44.13 and 56.51 without it), for 3.5% and
+# 1.7% more samples; this reference at 64 sub-steps is 74.49 dB from one at 256.
+ocast-reference natl/scene.json --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out natl_warm_ref.png
+compare_sfs natl_warm natl_warm_ref.png "1 4" natl/scene.json --width 160 --height 90 --no-legend --opacity 0.9-1:1
+python3 - <<'PY'
+import json
+c1, c4 = (json.load(open(f"natl_warmcmp_{sf}.json"))["psnr"] for sf in (1, 4))
+assert c1 >= 53 and c4 >= 65, (c1, c4)
+print(f"North Atlantic warm pool over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
 PY
 # A ray that comes out from under land into the sea (through the coast-clipped proxy's walls,
 # where ETOPO5 has land inside Natural Earth's coast) counts the water from where the ground,
