@@ -2,7 +2,7 @@
 # Every shader stage, in every define combination the renderer can ask for (GLOBE 0 in fewer:
 # see below), compiles with glslangValidator (Debian's glslang-tools), expanded exactly as the
 # renderer expands it; every vertex/fragment pair the renderer links (ocast-shader-source
-# --programs) links, which compiles both stages again (raycast.frag's 438 combinations are
+# --programs) links, which compiles both stages again (raycast.frag's 510 combinations are
 # compiled that way only); a stage without its required defines fails with its #error.
 source "$(dirname "$0")/lib.sh"
 command -v glslangValidator >/dev/null || fail "glslangValidator not found (tools/install-deps.sh installs glslang-tools)"
@@ -34,16 +34,18 @@ check background.frag "GLOBE 0"
 check background.frag "GLOBE 1"
 raycast_combos=()
 # SKIP (transfer-function skipping) is never asked for with TWEEN, PREINT (pre-integration) only
-# with OPACITY_CORRECTION 0: 3 x 2^3 x 3 x 6 combinations (TWEEN, SKIP, BRICKS: 000, 001, 010, 011,
-# 100, 101), each with GLOBE 1. GLOBE's code (globe_hit, and the
+# with OPACITY_CORRECTION 0, TFEDGE (the transfer function's edges searched) only with adaptive
+# sampling and the seabed rule (SAMPLING 2, INTERP 0), where it is 0 or 1: 3 x 2^3 x 3 x 6
+# combinations (TWEEN, SKIP, BRICKS: 000, 001, 010, 011, 100, 101), and those 72 again with
+# TFEDGE 1, each with GLOBE 1. GLOBE's code (globe_hit, and the
 # surface it stands in for at the start of main) reads no other define but INTERP's clip after
 # it, so GLOBE 0 is linked with each SAMPLING and INTERP (6 more; all 720 took 200 s, not 84).
-for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do for tw in 0 1; do for sk in 0 1; do for pre in 0 1; do for win in 0 1; do
-  [ "$tw$sk" = 11 ] || [ "$oc$pre" = 11 ] ||
-    raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre|BRICKS $win|GLOBE 1")
-done; done; done; done; done; done; done; done; done
+for s in 0 1 2; do for i in 0 1; do for oc in 0 1; do for r in 0 1; do for dem in 0 1; do for tw in 0 1; do for sk in 0 1; do for pre in 0 1; do for win in 0 1; do for te in 0 1; do
+  [ "$tw$sk" = 11 ] || [ "$oc$pre" = 11 ] || { [ "$te" = 1 ] && [ "$s$i" != 20 ]; } ||
+    raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION $oc|REFINE $r|HAS_DEM $dem|TWEEN $tw|SKIP $sk|PREINT $pre|TFEDGE $te|BRICKS $win|GLOBE 1")
+done; done; done; done; done; done; done; done; done; done
 for s in 0 1 2; do for i in 0 1; do
-  raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION 1|REFINE 1|HAS_DEM 1|TWEEN 0|SKIP 0|PREINT 0|BRICKS 0|GLOBE 0")
+  raycast_combos+=("SAMPLING $s|INTERP $i|OPACITY_CORRECTION 1|REFINE 1|HAS_DEM 1|TWEEN 0|SKIP 0|PREINT 0|TFEDGE 0|BRICKS 0|GLOBE 0")
 done; done
 [ "$n" -eq 6 ] || fail "compiled $n stage/define combinations, expected 6"
 echo "compiled $n stage/define combinations"
@@ -58,7 +60,7 @@ while read -r vert frag; do
     *) link "$vert" "$frag" ;;
   esac
 done <<<"$programs"
-[ "$links" -eq 442 ] || fail "linked $links programs, expected 1 + 1 + 2 + 438 (background.frag: GLOBE 0, 1; raycast.frag: 3 x 2^3 x 3 x 6 define combinations, and 6 with GLOBE 0)"
+[ "$links" -eq 514 ] || fail "linked $links programs, expected 1 + 1 + 2 + 510 (background.frag: GLOBE 0, 1; raycast.frag: 3 x 2^3 x 3 x 6 define combinations, 72 with TFEDGE 1 and 6 with GLOBE 0)"
 echo "linked $links programs"
 
 # A stage without its required define must fail with its #error, or this test could not catch anything.
