@@ -12,8 +12,8 @@
 // PREINT 0/1 (each segment between two samples from the pre-integrated table; the host then leaves
 // OPACITY_CORRECTION 0, as the segment's length scales it); TFEDGE 0/1 (adaptive only: halve the
 // step where the transfer function's opacity turns about 0 (kShown) or stops being so between two
-// samples, as at a gap; the host asks for it where the function is so somewhere on [0, 1] and not
-// everywhere); GLOBE 0/1 (the globe round the region
+// samples, as at a gap, and before the rock or the ray's exit; the host asks for it where the
+// function is so somewhere on [0, 1] and not everywhere); GLOBE 0/1 (the globe round the region
 // under the volume, globe_hit); and volume.glsl's.
 #extension GL_ARB_gpu_shader_fp64 : enable
 #include "defines.glsl"
@@ -282,8 +282,9 @@ float split_segment(float segment, float s, vec3 split) {
 }
 
 // Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
-// valid cell round it) after one in the water, or with TFEDGE water the transfer function hides
-// (opacity kShown or less) after water it shows or the other way round, with halvings left. Then s and behind are this
+// valid cell round it) after one in the water, or with TFEDGE rock after the water (the edge can
+// lie before the seabed or the last layer) or water the transfer function hides (opacity kShown
+// or less) after water it shows or the other way round, with halvings left. Then s and behind are this
 // sample's new place and share. split: the halvings so far (x), where the gap or the edge was
 // met (y) and whether the last sample in the water was shown (z); a wet sample while splitting
 // is a halving too (its step halves what is left to the gap), and the one at the edge ends the
@@ -292,14 +293,15 @@ float split_segment(float segment, float s, vec3 split) {
 // North Atlantic under 0.9-1:1, the shell: 41.95 dB at sf 4 against the reference at 256
 // sub-steps, 16 pixels round a hole in the warm surface water, whose rays each take one
 // sample in a film of warm water a few metres thick).
-bool edge_split(bool wet, bool gap, float v, inout float s, inout Edge last, inout vec3 front, inout float behind,
+bool edge_split(bool wet, bool gap, bool rock, float v, inout float s, inout Edge last, inout vec3 front, inout float behind,
                 inout vec3 split) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
   float shown = 0.0;
+  bool edge = gap;
 #if TFEDGE
   shown = wet && abs(transfer(v).a) > kShown ? 1.0 : 0.0;
+  edge = gap || rock || (wet && shown != split.z);
 #endif
-  bool edge = gap || (wet && shown != split.z);
   if (edge && last.wet && split.x < float(kEdgeSplits) && s - last.s > kSplitFloor) {
     shorten_step(0.5 * (s - last.s), last, front);
     split.xy = vec2(split.x + 1.0, s);
@@ -358,10 +360,21 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 // A gap's step that would end the ray is halved, up to kEdgeSplits times, to sample the rest of
 // the way to the exit, where water can lie that no sample reached, so that no search began (the
 // same Antarctic rays through the minimal proxy, whose bottom ends them above the rock). Where
-// a probe is wet, start_split searches back to the gap before it.
-float exit_probe(float segment, float ds, float s, float sEnd, bool gap) {
+// a probe is wet, start_split searches back to the gap before it. With TFEDGE a wet sample's
+// step that would end the ray is halved too (the last sample's step with it), as the transfer
+// function's edge can lie before the exit: Levitus TEMP over the South Indian Ocean without a
+// DEM under 0-0.3:0.5, the shell, 160x90 at sf 1, 38.58 to 52.86 dB against the reference with
+// this and edge_split's step into the rock, for 0.2% more samples.
+float exit_probe(float segment, float ds, float s, float sEnd, bool gap, bool wet, inout Edge last, inout vec3 front) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
-  if (gap && s + segment >= sEnd && segment > max(kSplitFloor, ds / float(1 << kEdgeSplits))) return 0.5 * segment;
+  bool probe = gap;
+#if TFEDGE
+  probe = probe || (wet && !last.ended);
+#endif
+  if (probe && s + segment >= sEnd && segment > max(kSplitFloor, ds / float(1 << kEdgeSplits))) {
+    if (wet) shorten_step(0.5 * segment, last, front);
+    return 0.5 * segment;
+  }
 #endif
   return segment;
 }
@@ -448,7 +461,7 @@ void main() {
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
     float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
-    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, v, s, last, front, behind, split)) continue;
+    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, rock, v, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);
@@ -473,7 +486,7 @@ void main() {
       preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
 #endif
     }
-    segment = exit_probe(segment, ds, s, sEnd, gap);
+    segment = exit_probe(segment, ds, s, sEnd, gap, wet, last, front);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }

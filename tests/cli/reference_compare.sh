@@ -145,7 +145,7 @@ assert c1["psnr"] >= 52, c1["psnr"]
 print(f"warm pool: --tf-refine 4 {c4['psnr']:.2f} dB at {s4:.1f} samples per ray, 1: {c1['psnr']:.2f} dB at {s1:.1f}")
 PY
 # Early ray termination leaves less than the output can show: an opaque warm pool converges to the
-# reference as the step shrinks (measured 69.85 dB at sf 4, 71.74 at sf 16; 67.0 and 71.7
+# reference as the step shrinks (measured 69.77 dB at sf 4, 71.74 at sf 16; 67.0 and 71.7
 # before the search for the transfer function's edge, 61.6 and 71.6 before the step's water
 # ended at the seabed's crossing). Terminating at 0.995
 # stopped each ray up to 1.3 levels short of what lay behind, and more samples overshot 0.995 less:
@@ -189,8 +189,9 @@ assert c4 >= 61 and c4 > c1 + 6, (c1, c4)
 print(f"North Atlantic over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
 PY
 # The warm pool over the same real data: with the search for the transfer function's edge
-# (above) measured 56.58 and 67.94 dB at sf 1 and 4 (44.13 and 56.51 without it), for 3.5% and
-# 1.7% more samples; this reference at 64 sub-steps is 74.49 dB from one at 256.
+# (above) measured 57.78 and 67.94 dB at sf 1 and 4 (44.13 and 56.51 without it, 56.58 and
+# 67.94 with it between samples only, not before the rock and the exit), for 3.5% and 1.7% more
+# samples; this reference at 64 sub-steps is 74.49 dB from one at 256.
 ocast-reference natl/scene.json --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out natl_warm_ref.png
 compare_sfs natl_warm natl_warm_ref.png "1 4" natl/scene.json --width 160 --height 90 --no-legend --opacity 0.9-1:1
 python3 - <<'PY'
@@ -198,6 +199,23 @@ import json
 c1, c4 = (json.load(open(f"natl_warmcmp_{sf}.json"))["psnr"] for sf in (1, 4))
 assert c1 >= 53 and c4 >= 65, (c1, c4)
 print(f"North Atlantic warm pool over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
+PY
+# An edge of the transfer function can also lie between the last sample in the water and the
+# ray's exit or the rock: Levitus TEMP over the South Indian Ocean (20-120E, 60S-0, 0-5000 m,
+# no DEM, the shell), the cold water shown (0-0.3:0.5), whose rays leave the region's walls or
+# meet the last layer while it turns cold. The step that would end the ray is halved towards the
+# exit, and the one into the rock back towards it, as at a gap (raycast.frag, exit_probe and
+# edge_split with TFEDGE): measured at sf 1 52.86 dB, 38.58 without, for 0.2% more samples.
+ocast-pack "$OCAST_LEVITUS" --var TEMP --region 20,-60,120,0 --depth-max 5000 --out sind.png 2>/dev/null
+ocast-depthid "$OCAST_LEVITUS" --var TEMP --depth-max 5000 --out sind_depth.png 2>/dev/null
+ocast-manifest sind.png.json sind_depth.png.json --out sind.json 2>/dev/null
+ocast-reference sind.json --width 160 --height 90 --no-legend --opacity 0-0.3:0.5 --out sind_ref.png
+compare_sfs sind sind_ref.png 1 sind.json --width 160 --height 90 --no-legend --opacity 0-0.3:0.5 --proxy shell
+python3 - <<'PY'
+import json
+c = json.load(open("sindcmp_1.json"))["psnr"]
+assert c >= 48, c
+print(f"South Indian Ocean's cold water before the exit and the rock, sf 1: {c:.2f} dB")
 PY
 # A ray that comes out from under land into the sea (through the coast-clipped proxy's walls,
 # where ETOPO5 has land inside Natural Earth's coast) counts the water from where the ground,
