@@ -284,11 +284,11 @@ float split_segment(float segment, float s, vec3 split) {
 // Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
 // valid cell round it) after one in the water, or with TFEDGE rock after the water (the edge can
 // lie before the seabed or the last layer) or water the transfer function hides (opacity kShown
-// or less) after water it shows or the other way round, with halvings left. Then s and behind are this
-// sample's new place and share. split: the halvings so far (x), where the gap or the edge was
-// met (y) and whether the last sample in the water was shown (z); a wet sample while splitting
-// is a halving too (its step halves what is left to the gap), and the one at the edge ends the
-// search. An interval transfer function's edge is the coast's error again: the sample on its
+// or less) after water it shows or the other way round, with halvings left. Then s and behind
+// are this sample's new place and share. split: the halvings so far (x), where the gap or the
+// edge was met (y) and whether the last sample in the water was shown (z); a wet sample while
+// splitting is a halving too (its step halves what is left to the gap), and the one at the edge
+// ends the search. An interval transfer function's edge is the coast's error again: the sample on its
 // shown side stood for half the step, wherever in the step the edge lay (the atlas's January
 // North Atlantic under 0.9-1:1, the shell: 41.95 dB at sf 4 against the reference at 256
 // sub-steps, 16 pixels round a hole in the warm surface water, whose rays each take one
