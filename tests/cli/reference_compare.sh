@@ -190,7 +190,7 @@ print(f"North Atlantic over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
 PY
 # The warm pool over the same real data: with the search for the transfer function's edge
 # (above) measured 57.78 and 67.94 dB at sf 1 and 4 (44.13 and 56.51 without it, 56.58 and
-# 67.94 with it between samples only, not before the rock and the exit), for 3.5% and 1.7% more
+# 67.94 with it between samples only, not before the rock and the exit), for 4.1% and 2.0% more
 # samples; this reference at 64 sub-steps is 74.49 dB from one at 256.
 ocast-reference natl/scene.json --width 160 --height 90 --no-legend --opacity 0.9-1:1 --substeps 64 --out natl_warm_ref.png
 compare_sfs natl_warm natl_warm_ref.png "1 4" natl/scene.json --width 160 --height 90 --no-legend --opacity 0.9-1:1
