@@ -100,12 +100,19 @@ int layer_index(float depth, out vec2 bounds) {
 // One step's value at cell coordinates xy of a texture of `size` cells between layers k and
 // k + 1 (weight w of k + 1): one linear-filtered fetch, r / g, the trilinear value over the valid
 // ones of the eight cells around the sample (ocast-reference's Reference::sample); false where
-// none is valid (seabed interpolation). scale: the step's min, span.
+// none is valid (seabed interpolation): where the valid corners' weight is 1e-7 or less, about
+// float's epsilon (the reference's threshold is 1e-9). At 1e-6 a ray running along a cell's
+// reach within 1e-4 cells of its edge saw a gap where the reference has water: Levitus TEMP over
+// the Arctic under 0-0.3:0.5, 320x180, a pixel 115 levels off (57.21 dB), now 2 levels (65.52);
+// Levitus SALT round Antarctica under 0.9-1:1 at sf 64, the shell, 43.24 to 46.18 dB. So near
+// an edge the weight is a few float steps of the texel coordinate, which a brick in another pool
+// slot rounds otherwise: at 1e-8 and below, 6 to 8 limb pixels capped at 32 came up to 4 levels
+// off the uncapped image (cli.render_globe). scale: the step's min, span.
 bool step_value(sampler3D volume, vec3 size, vec2 scale, vec2 xy, int k, float w, out float value) {
   vec2 rg = texture(volume, (vec3(xy, float(k) + w) + 0.5) / size).rg;
   value = scale.x;
 #if INTERP == INTERP_SEABED
-  if (rg.g <= 1e-6) return false;
+  if (rg.g <= 1e-7) return false;
   value += scale.y * min(rg.r / rg.g, 1.0);
 #else
   value += scale.y * rg.r;  // plain weights: a missing cell counts as the minimum

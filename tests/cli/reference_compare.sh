@@ -4,7 +4,7 @@
 # benchmark measures), an image compared with itself is identical, and every JSON document the
 # three programs write validates against its schema; the level of detail and bricks,
 # the GPU memory count, pre-integration, the transfer-function-aware step, early termination and
-# the step at the seabed against the reference.
+# the step at the seabed against the reference, and a ray along a reach's edge.
 source "$(dirname "$0")/lib.sh"
 # compare_sfs NAME REF "SF..." SCENE ARGS...: the volume alone (ocast-render SCENE ARGS) at each
 # sf as NAME_SF.png, compared with REF into NAMEcmp_SF.json.
@@ -229,4 +229,24 @@ import json
 c = json.load(open("natl640cmp_1.json"))["psnr"]
 assert c >= 52.15, c
 print(f"North Atlantic out from under land, 640x360 sf 1: {c:.2f} dB")
+PY
+# A sample is in the water where the valid corners' weight exceeds 1e-7 (volume.glsl's
+# step_value; the reference's threshold is 1e-9): Levitus TEMP over the Arctic (60-90N, 0-1000 m,
+# Natural Earth 110m, from over the pole) under 0-0.3:0.5, where a ray runs along a cell's reach
+# within 1e-4 cells of its edge. At the shader's old 1e-6 one pixel drew the background where the
+# reference has water, 115 levels off (57.21 dB); measured now: 65.52 dB, at most 2 levels off.
+NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
+[ -r "$NE110" ] || fail "missing $NE110 (tools/install-deps.sh installs world-atlas)"
+ocast-pack "$OCAST_LEVITUS" --var TEMP --region -180,60,180,90 --depth-max 1000 --out arc.png 2>/dev/null
+ocast-depthid "$OCAST_LEVITUS" --var TEMP --depth-max 1000 --out arc_depth.png 2>/dev/null
+ocast-proxy --land "$NE110" --region -180,60,180,90 --depth-max 1000 --pack arc.png.json --out arc.ply 2>/dev/null
+ocast-manifest arc.png.json arc_depth.png.json arc.ply.json --out arc.json > /dev/null 2>&1
+arc_view=(--camera 0,90,3000,0,0 --width 320 --height 180 --no-legend --opacity 0-0.3:0.5)
+ocast-reference arc.json "${arc_view[@]}" --substeps 64 --out arc_ref.png
+compare_sfs arc arc_ref.png 4 arc.json "${arc_view[@]}"
+python3 - <<'PY'
+import json
+c = json.load(open("arccmp_4.json"))
+assert c["psnr"] >= 62 and c["max_error"] <= 4 / 255, c
+print(f"Arctic cold water along a reach's edge: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
 PY

@@ -118,12 +118,17 @@ d=$(ocast-test-imgdiff limb.png limb_full.png 1)
 echo "the limb capped at 32, against the uncapped image: $d"
 [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -le 1 ] || fail "the limb draws from the blocks where bricks are missing: $d"
 # Streaming: flying east, each frame uploads only the bricks it had not drawn, and the middle
-# frame is the still image of its camera byte for byte (what the pool held before does not show).
+# frame is the still image of its camera (what the pool held before does not show): byte for
+# byte while a sample was water above a valid weight of 1e-6; at 1e-7 (volume.glsl's step_value)
+# one pixel 1 level off, a sample at a reach's edge read at another slot's float coordinates, as
+# in the zoom below. A brick left over from before would be off over its whole area.
 equator_path fly.json 0,140,12000 1,160,12000
 mkdir -p fly
 ocast-render globe.json "${small[@]}" --camera-path fly.json --fps 2 --out fly/f_%d.png 2> fly.err
 ocast-render globe.json "${small[@]}" --camera 150,0,12000,0,0 --out fly_still.png 2>/dev/null
-cmp -s fly/f_1.png fly_still.png || fail "frame 1 of the flight differs from the still image of its camera"
+d=$(ocast-test-imgdiff fly/f_1.png fly_still.png 0)
+[ "$(echo "$d" | json_get /dev/stdin 'int(d["max"] <= 1 and d["pixels_over"] <= 2)')" = 1 ] ||
+  fail "frame 1 of the flight differs from the still image of its camera: $d"
 python3 - fly.err <<'PY' || fail "streaming: $(grep bricks fly.err)"
 import re, sys
 runs = [tuple(map(int, m)) for m in re.findall(r"as (\d+) bricks .*; (\d+) uploaded", open(sys.argv[1]).read())]
@@ -202,9 +207,12 @@ print(f"bricks across the seam: {b['count']} of single cells, {cw['psnr']:.1f} d
       f"without bricks {o:.1f} dB")
 PY
 # The data's edge in a capped volume: NOAA's 2-degree atlas ends at 89.5N. Capped at 32 texels
-# (blocks of 6 x 6), round the pole, the view draws the uncapped image exactly. While the edge
-# was tested in the texture's blocks, its rounding tolerance was 6 cells' and the water reached
-# about 1 km past the edge: 16 pixels up to 4 levels off.
+# (blocks of 6 x 6), round the pole, the view draws the uncapped image: exactly while a sample
+# was water above a valid weight of 1e-6, one pixel 1 level off at 1e-7 (volume.glsl's
+# step_value: at a reach's edge the weight is a few float steps of the texel coordinate, which
+# the blocks' texture rounds otherwise). While the edge was tested in the texture's blocks, its
+# rounding tolerance was 6 cells' and the water reached about 1 km past the edge: 16 pixels up
+# to 4 levels off.
 ATLAS=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
 ocast-pack "$ATLAS" --var TEMP --time 0 --depth-max 1000 --out atlas.png 2>/dev/null
 ocast-depthid "$ATLAS" --var TEMP --depth-max 1000 --out atlas_depth.png 2>/dev/null
@@ -214,7 +222,8 @@ ocast-render atlas.json "${north[@]}" --out north_full.png 2>/dev/null
 ocast-render atlas.json "${north[@]}" --max-texture 32 --out north_cap.png 2> north_cap.err
 grep -q "drawn as 30 x 15 blocks of 6 x 6" north_cap.err || fail "the atlas capped at 32: $(cat north_cap.err)"
 d=$(ocast-test-imgdiff north_full.png north_cap.png 0)
-[ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -eq 0 ] || fail "the capped atlas round the pole is not the uncapped image: $d"
+[ "$(echo "$d" | json_get /dev/stdin 'int(d["max"] <= 1 and d["pixels_over"] <= 2)')" = 1 ] ||
+  fail "the capped atlas round the pole is not the uncapped image: $d"
 echo "ok: the atlas capped at 32 round the pole is the uncapped image ($d)"
 
 # The globe is the sphere, intersected per pixel (raycast.frag, globe_hit): seen straight down
