@@ -104,7 +104,7 @@ int layer_index(float depth, out vec2 bounds) {
 // float's epsilon (the reference's threshold is 1e-9). At 1e-6 a ray running along a cell's
 // reach within 1e-4 cells of its edge saw a gap where the reference has water: Levitus TEMP over
 // the Arctic under 0-0.3:0.5, 320x180, a pixel 115 levels off (57.21 dB), now 2 levels (65.52);
-// Levitus SALT round Antarctica under 0.9-1:1 at sf 64, the shell, 43.24 to 46.18 dB. So near
+// Levitus SALT round Antarctica under 0.9-1:1 at sf 64, the shell, 43.24 to 46.18 dB. Near such
 // an edge the weight is a few float steps of the texel coordinate, which a brick in another pool
 // slot rounds otherwise: at 1e-8 and below, 6 to 8 limb pixels capped at 32 came up to 4 levels
 // off the uncapped image (cli.render_globe). scale: the step's min, span.
