@@ -80,15 +80,44 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
   return lo > after - 1.0 ? lo : (hi > after - 1.0 ? hi : 3e38);
 }
 
+// Where the ray leaves the box from lo to hi in xy's cells (`unit` degrees a side) between the
+// layer bounds, from the sample at s: across the cells (x, y) from the rates of lon and lat along
+// the ray at the sample, linear, and to the bounds exactly (z); rate: cells per render metre.
+vec3 box_exit(vec3 positionEarth, float r, vec3 dir, vec2 xy, vec2 lo, vec2 hi, vec2 unit, int k, vec2 bounds, float s,
+              float hEntry, float b, float rEntry, out vec2 rate) {
+  float rxy2 = dot(positionEarth.xy, positionEarth.xy);
+  vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
+                  (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
+  rate = dll * kDegrees / unit;
+  vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+  float R = float(u_earthRadius);
+  float sz = next_s_at_depth(bounds.x, s, hEntry, b, rEntry, R);
+  if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(bounds.y, s, hEntry, b, rEntry, R));
+  return vec3(t, sz - s);
+}
+
+// The step from the sample to just past box_exit's nearest face: a thousandth of a cell past a
+// cell's face, a render metre past a layer bound, at least a render metre. (A metre past a
+// face, a sample on Levitus's 1-degree cells read x = 96.00000, the face itself, where the
+// box's far corners weigh nothing; a float cell coordinate near 4,000 rounds to 2.4e-4.)
+float past_exit(vec3 t, vec2 rate) {
+  vec2 cells = t.xy + 1e-3 / max(abs(rate), vec2(1e-20));
+  return max(min(min(cells.x, cells.y), t.z + 1.0), 1.0);
+}
+
 // Where the transfer function hides the macrocell holding the sample (hidden true), the length
 // of the jump to where the ray leaves it: across the cells from the rates of lon and lat along
 // the ray (98% of the way), down or up to the layer interval's bounds exactly, since the depth
 // along the ray is not linear (over a macrocell the Earth's curve moves it by more than the
 // thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
 // samples inside it. 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
-// cells and where hidden).
+// cells and where hidden); `past`, where hidden and a side of the macrocell is nearer than the
+// layer's bound, the step to just past that side (else 3e38: after a step a metre past a bound,
+// a sample a centimetre of depth from it jumped on over the next layer, unsampled, on the globe
+// seen through the Earth under 0.85-1:1, 59.63 to 39.74 dB).
 float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s, float hEntry,
-                float b, float rEntry, out bool hidden, out float scale) {
+                float b, float rEntry, out bool hidden, out float scale, out float past) {
+  past = 0.0;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
   bool inside = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)));
@@ -112,23 +141,24 @@ float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 boun
   hidden = occupancy == 0.0;
   scale = hidden ? 1.0 : occupancy;
   if (!hidden) return 0.0;
-  float rxy2 = dot(positionEarth.xy, positionEarth.xy);
-  vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
-                  (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
-  vec2 rate = dll * kDegrees / unit;  // cells per render metre
-  vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
-  float R = float(u_earthRadius);
-  float sz = next_s_at_depth(bounds.x, s, hEntry, b, rEntry, R);
-  if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(bounds.y, s, hEntry, b, rEntry, R));
-  return min(0.98 * min(t.x, t.y), sz - s);
+  vec2 rate;
+  vec3 t = box_exit(positionEarth, r, dir, xy, lo, hi, unit, k, bounds, s, hEntry, b, rEntry, rate);
+  past = min(t.x, t.y) < t.z ? past_exit(t, rate) : 3e38;
+  return min(0.98 * min(t.x, t.y), t.z);
 }
 
 // The step ds where the macrocells are read: over a hidden one to where the ray leaves it (never
 // less than ds), and with adaptive sampling shortened by the factor of one whose opacity changes.
+// With TFEDGE, the last step out of a hidden one through its side goes just past it, not a whole
+// ds into the next: water where the ray clips the corner of a cell's reach there lay between a
+// hidden sample and a gap (gap_step).
 float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s,
                 float hEntry, float b, float rEntry, out bool hidden) {
-  float scale;
-  float jump = skip_jump(positionEarth, r, dir, ll, k, bounds, page, s, hEntry, b, rEntry, hidden, scale);
+  float scale, past;
+  float jump = skip_jump(positionEarth, r, dir, ll, k, bounds, page, s, hEntry, b, rEntry, hidden, scale, past);
+#if TFEDGE
+  if (hidden) return max(jump, min(ds, past));
+#endif
 #if SAMPLING == SAMPLING_ADAPTIVE
   return hidden ? max(ds, jump) : max(ds * scale, u_minStep);
 #else
@@ -255,7 +285,8 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 // Natural Earth 10m, where the DEM ends most of the water, 62.51 to 63.13 and 52.25 to 52.46.
 // (A gap's step to where the ray leaves the box of cells the gap reads, so that no water between
 // two gaps is stepped over, gave another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to
-// 10% more time: not kept.)
+// 10% more time with every transfer function: not kept then. With interval functions alone,
+// where such water shows most, it is gap_step's.)
 const int kEdgeSplits = 3;
 // TFEDGE: an opacity per reference length above this is shown (with OPACITY_CORRECTION the table's
 // |log2(1 - a)|, about 1.44 a): less draws under 1/255 over 1e3 lengths. Renderer::tf_edges's too.
@@ -357,6 +388,38 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 #endif
 }
 
+// A gap's step, with TFEDGE and SKIP (whose box_exit it takes), goes no further than just past
+// the box of the eight cells the gap read (the volume texture's, or where a brick is drawn its
+// level's), so that a box the ray only clips is sampled; skip_step's last step out of a hidden
+// macrocell through its side likewise. Where a ray clips the corner of a cell's reach the water lay between
+// two gaps (or a hidden sample and a gap) a step apart, from which no search starts: Levitus
+// SALT round Antarctica under 0.9-1:1 (the shell, from 1500 km at pitch 45), a curve of pixels
+// drew the background where the reference has warm water 10 m deep across a reach's corner.
+// Measured at 320x180 against the reference at 64 sub-steps, sf 4: Antarctica 32.19 to 42.36 dB
+// (the minimal proxy 32.68 to 42.61), Levitus TEMP's Arctic under 0.5-0.8:0.3 59.16 to 75.79, the
+// South Indian Ocean under 0-0.3:0.5 56.81 to 65.32 (the shell 61.05 to 64.79), for 0 to 3.1%
+// more samples; 2 to 8% more time a frame under a band and the warm pool on the HYCOM-size scene.
+float gap_step(float segment, bool gap, vec3 positionEarth, float r, vec3 dir, vec2 ll, uvec2 page, int k, vec2 bounds,
+               float s, float hEntry, float b, float rEntry) {
+#if TFEDGE && SKIP
+  if (!gap) return segment;
+  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw, lo = floor(xy), side = vec2(1.0), unit = u_gridAxes.yw;
+#if BRICKS
+  if (page.r > 0u) {  // level l's cells, 2^l scene cells a side, centred where the pool holds them
+    float f = float(1 << int(page.g));
+    xy = scene_cell(ll);
+    lo = (floor(xy / f + 0.5) - 0.5) * f;
+    side = vec2(f);
+    unit = u_sceneAxes.yw;
+  }
+#endif
+  vec2 rate;
+  return min(segment, past_exit(box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate), rate));
+#else
+  return segment;
+#endif
+}
+
 // A gap's step that would end the ray is halved, up to kEdgeSplits times, to sample the rest of
 // the way to the exit, where water can lie that no sample reached, so that no search began (the
 // same Antarctic rays through the minimal proxy, whose bottom ends them above the rock). Where
@@ -413,8 +476,7 @@ void main() {
   vec3 color = vec3(0.0);
   float alpha = 0.0;
   int samples = 0, level = 0;
-  float previous = -1.0;
-  float s = max(sStart, 0.0), lastDepth = 0.0, lastS = -1.0;
+  float s = max(sStart, 0.0), lastDepth = 0.0, lastS = -1.0, previous = -1.0;
   vec3 front = vec3(-1.0, 0.0, 0.0);  // PREINT: the last sample (preint_sample)
   float behind = 0.0;  // half the step before this sample (its share of the trapezoid), 0 at the entry
   Edge last = Edge(false, false, false, false, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
@@ -486,6 +548,7 @@ void main() {
       preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
 #endif
     }
+    segment = gap_step(segment, gap, positionEarth, r, dir, ll, page, k, bounds, s, hEntry, bf, rEntry);
     segment = exit_probe(segment, ds, s, sEnd, gap, wet, last, front);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;

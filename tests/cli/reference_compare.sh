@@ -4,7 +4,7 @@
 # benchmark measures), an image compared with itself is identical, and every JSON document the
 # three programs write validates against its schema; the level of detail and bricks,
 # the GPU memory count, pre-integration, the transfer-function-aware step, early termination and
-# the step at the seabed against the reference, and a ray along a reach's edge.
+# the step at the seabed against the reference, and rays along a reach's edge and across its corner.
 source "$(dirname "$0")/lib.sh"
 # compare_sfs NAME REF "SF..." SCENE ARGS...: the volume alone (ocast-render SCENE ARGS) at each
 # sf as NAME_SF.png, compared with REF into NAMEcmp_SF.json.
@@ -234,7 +234,8 @@ PY
 # step_value; the reference's threshold is 1e-9): Levitus TEMP over the Arctic (60-90N, 0-1000 m,
 # Natural Earth 110m, from over the pole) under 0-0.3:0.5, where a ray runs along a cell's reach
 # within 1e-4 cells of its edge. At the shader's old 1e-6 one pixel drew the background where the
-# reference has water, 115 levels off (57.21 dB); measured now: 65.52 dB, at most 2 levels off.
+# reference has water, 115 levels off (57.21 dB); measured then 65.52 dB, at most 2 levels off,
+# and with the gap's step below 65.50 and 3.
 NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 [ -r "$NE110" ] || fail "missing $NE110 (tools/install-deps.sh installs world-atlas)"
 ocast-pack "$OCAST_LEVITUS" --var TEMP --region -180,60,180,90 --depth-max 1000 --out arc.png 2>/dev/null
@@ -249,4 +250,16 @@ import json
 c = json.load(open("arccmp_4.json"))
 assert c["psnr"] >= 62 and c["max_error"] <= 4 / 255, c
 print(f"Arctic cold water along a reach's edge: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
+PY
+# The same view under a band (0.5-0.8:0.3): the corner pixel's ray clips the corner of a cell's
+# reach between two gaps a step apart, and drew the background, 89 levels off (59.16 dB). A
+# gap's step now ends just past the box of cells it read (raycast.frag, gap_step); measured:
+# 75.79 dB, at most 6 levels off.
+ocast-reference arc.json "${arc_view[@]/0-0.3:0.5/0.5-0.8:0.3}" --substeps 64 --out arc_band_ref.png
+compare_sfs arc_band arc_band_ref.png 4 arc.json "${arc_view[@]/0-0.3:0.5/0.5-0.8:0.3}"
+python3 - <<'PY'
+import json
+c = json.load(open("arc_bandcmp_4.json"))
+assert c["psnr"] >= 70 and c["max_error"] <= 12 / 255, c
+print(f"Arctic band across a reach's corner: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
 PY
