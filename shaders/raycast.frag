@@ -111,8 +111,8 @@ float past_exit(vec3 t, vec2 rate) {
 // along the ray is not linear (over a macrocell the Earth's curve moves it by more than the
 // thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
 // samples inside it. 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
-// cells and where hidden); `past`, where hidden and a side of the macrocell is nearer than the
-// layer's bound, the step to just past that side (else 3e38: after a step a metre past a bound,
+// cells and where hidden); `past`, where hidden and just past a side of the macrocell comes
+// before the layer's bound, the step to there (else 3e38: after a step a metre past a bound,
 // a sample a centimetre of depth from it jumped on over the next layer, unsampled, on the globe
 // seen through the Earth under 0.85-1:1, 59.63 to 39.74 dB).
 float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s, float hEntry,
@@ -143,7 +143,8 @@ float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 boun
   if (!hidden) return 0.0;
   vec2 rate;
   vec3 t = box_exit(positionEarth, r, dir, xy, lo, hi, unit, k, bounds, s, hEntry, b, rEntry, rate);
-  past = min(t.x, t.y) < t.z ? past_exit(t, rate) : 3e38;
+  float side = past_exit(vec3(t.xy, 3e38), rate);
+  past = side < t.z ? side : 3e38;
   return min(0.98 * min(t.x, t.y), t.z);
 }
 
@@ -391,10 +392,11 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 // A gap's step, with TFEDGE and SKIP (whose box_exit it takes), goes no further than just past
 // the box of the eight cells the gap read (the volume texture's, or where a brick is drawn its
 // level's), so that a box the ray only clips is sampled; skip_step's last step out of a hidden
-// macrocell through its side likewise. Where a ray clips the corner of a cell's reach the water lay between
-// two gaps (or a hidden sample and a gap) a step apart, from which no search starts: Levitus
-// SALT round Antarctica under 0.9-1:1 (the shell, from 1500 km at pitch 45), a curve of pixels
-// drew the background where the reference has warm water 10 m deep across a reach's corner.
+// macrocell through its side likewise. Where a ray clips the corner of a cell's reach the water
+// lay between two gaps (or a hidden sample and a gap) a step apart, from which no search
+// starts: Levitus SALT round Antarctica under 0.9-1:1 (the shell, from 1500 km at pitch 45), a
+// curve of pixels drew the background where the reference has warm water 10 m deep across a
+// reach's corner.
 // Measured at 320x180 against the reference at 64 sub-steps, sf 4: Antarctica 32.19 to 42.36 dB
 // (the minimal proxy 32.68 to 42.61), Levitus TEMP's Arctic under 0.5-0.8:0.3 59.16 to 75.79, the
 // South Indian Ocean under 0-0.3:0.5 56.81 to 65.32 (the shell 61.05 to 64.79), for 0 to 3.1%
