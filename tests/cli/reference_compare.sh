@@ -242,24 +242,20 @@ ocast-pack "$OCAST_LEVITUS" --var TEMP --region -180,60,180,90 --depth-max 1000 
 ocast-depthid "$OCAST_LEVITUS" --var TEMP --depth-max 1000 --out arc_depth.png 2>/dev/null
 ocast-proxy --land "$NE110" --region -180,60,180,90 --depth-max 1000 --pack arc.png.json --out arc.ply 2>/dev/null
 ocast-manifest arc.png.json arc_depth.png.json arc.ply.json --out arc.json > /dev/null 2>&1
-arc_view=(--camera 0,90,3000,0,0 --width 320 --height 180 --no-legend --opacity 0-0.3:0.5)
-ocast-reference arc.json "${arc_view[@]}" --substeps 64 --out arc_ref.png
-compare_sfs arc arc_ref.png 4 arc.json "${arc_view[@]}"
-python3 - <<'PY'
-import json
-c = json.load(open("arccmp_4.json"))
-assert c["psnr"] >= 62 and c["max_error"] <= 4 / 255, c
-print(f"Arctic cold water along a reach's edge: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
-PY
 # The same view under a band (0.5-0.8:0.3): the corner pixel's ray clips the corner of a cell's
 # reach between two gaps a step apart, and drew the background, 89 levels off (59.16 dB). A
 # gap's step now ends just past the box of cells it read (raycast.frag, gap_step); measured:
 # 75.79 dB, at most 6 levels off.
-ocast-reference arc.json "${arc_view[@]/0-0.3:0.5/0.5-0.8:0.3}" --substeps 64 --out arc_band_ref.png
-compare_sfs arc_band arc_band_ref.png 4 arc.json "${arc_view[@]/0-0.3:0.5/0.5-0.8:0.3}"
+for tf in cold,0-0.3:0.5 band,0.5-0.8:0.3; do
+  IFS=, read -r name op <<< "$tf"
+  arc_view=(--camera 0,90,3000,0,0 --width 320 --height 180 --no-legend --opacity "$op")
+  ocast-reference arc.json "${arc_view[@]}" --substeps 64 --out "arc_${name}_ref.png"
+  compare_sfs "arc_$name" "arc_${name}_ref.png" 4 arc.json "${arc_view[@]}"
+done
 python3 - <<'PY'
 import json
-c = json.load(open("arc_bandcmp_4.json"))
-assert c["psnr"] >= 70 and c["max_error"] <= 12 / 255, c
-print(f"Arctic band across a reach's corner: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
+for name, what, psnr, levels in (("cold", "cold water along a reach's edge", 62, 4), ("band", "band across a reach's corner", 70, 12)):
+    c = json.load(open(f"arc_{name}cmp_4.json"))
+    assert c["psnr"] >= psnr and c["max_error"] <= levels / 255, (name, c)
+    print(f"Arctic {what}: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
 PY
