@@ -105,54 +105,74 @@ float past_exit(vec3 t, vec2 rate) {
   return max(min(min(cells.x, cells.y), t.z + 1.0), 1.0);
 }
 
+// The occupancy of the macrocell holding ll in layer k (where a brick is drawn, of the brick),
+// 1 outside the cells: a macrocell's bounds hold only the samples inside it. xy: ll in the
+// cells' units (the volume texture's texels, or with a brick the scene's cells from the first
+// one's corner), lo and side the macrocell's lower corner and side in them, unit their size in
+// degrees; neighbours: the bits of its hidden neighbours (with_hidden_neighbours in
+// renderer/cpu/bricks.hpp), none known with a brick.
+float occupancy_at(vec2 ll, int k, uvec2 page, out vec2 xy, out vec2 lo, out float side, out vec2 unit, out uint neighbours) {
+  xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
+  ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
+  lo = vec2(mc.xy * u_macro);
+  side = float(u_macro);
+  unit = u_gridAxes.yw;
+  neighbours = 0u;
+  if (!all(greaterThanEqual(xy, vec2(0.0))) || !all(lessThan(xy, vec2(u_gridSize.xy)))) return 1.0;
+#if BRICKS
+  if (page.r > 0u) {
+    int slot = int(page.r) - 1;
+    xy = scene_coords(ll) + 0.5;
+    lo = vec2(ivec2(scene_cell(ll)) / kBrick * kBrick);
+    side = float(kBrick);
+    unit = u_sceneAxes.yw;
+    return texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
+  }
+#endif
+  vec2 o = texelFetch(u_occupancy, mc, 0).rg;
+  neighbours = uint(round(o.g * 255.0));
+  return o.r;
+}
+
 // Where the transfer function hides the macrocell holding the sample (hidden true), the length
 // of the jump to where the ray leaves it: across the cells from the rates of lon and lat along
 // the ray (98% of the way), down or up to the layer interval's bounds exactly, since the depth
 // along the ray is not linear (over a macrocell the Earth's curve moves it by more than the
-// thinnest layers). Outside the cells nothing is hidden: a macrocell's bounds hold only the
-// samples inside it. 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
-// cells and where hidden); `past`, where hidden and just past a side of the macrocell comes
-// before the layer's bound, the step to there (else 3e38: after a step a metre past a bound,
-// a sample a centimetre of depth from it jumped on over the next layer, unsampled, on the globe
-// seen through the Earth under 0.85-1:1, 59.63 to 39.74 dB).
+// thinnest layers). 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
+// cells and where hidden); `past`, with TFEDGE and hidden, the step to just past the
+// macrocell's side where that comes before the layer's bound and the macrocell beyond is not
+// hidden too, else 3e38. (Past a bound, a sample a centimetre of depth from it jumped on over
+// the next layer, unsampled: the globe seen through the Earth under 0.85-1:1, 59.63 to 39.74
+// dB. In a hidden neighbour a sample would only jump on: the benchmark's grazing view under
+// the warm pool at sf 1/8 took 37% more samples for the same image.)
 float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s, float hEntry,
                 float b, float rEntry, out bool hidden, out float scale, out float past) {
-  past = 0.0;
-  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
-  ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
-  bool inside = all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)));
-  // The cell's bounds in `xy`'s units (the volume texture's texels, or with a brick the scene's
-  // cells from the first one's corner) and the units' size in degrees.
-  vec2 lo = vec2(mc.xy * u_macro), hi = vec2((mc.xy + 1) * u_macro), unit = u_gridAxes.yw;
-  float occupancy = 1.0;
-  if (inside) {
-#if BRICKS
-    if (page.r > 0u) {
-      int slot = int(page.r) - 1;
-      occupancy = texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
-      xy = scene_coords(ll) + 0.5;
-      lo = vec2(ivec2(scene_cell(ll)) / kBrick * kBrick);
-      hi = lo + float(kBrick);
-      unit = u_sceneAxes.yw;
-    } else
-#endif
-      occupancy = texelFetch(u_occupancy, mc, 0).r;
-  }
+  past = 3e38;
+  vec2 xy, lo, unit;
+  float side;
+  uint neighbours;
+  float occupancy = occupancy_at(ll, k, page, xy, lo, side, unit, neighbours);
   hidden = occupancy == 0.0;
   scale = hidden ? 1.0 : occupancy;
   if (!hidden) return 0.0;
   vec2 rate;
-  vec3 t = box_exit(positionEarth, r, dir, xy, lo, hi, unit, k, bounds, s, hEntry, b, rEntry, rate);
-  float side = past_exit(vec3(t.xy, 3e38), rate);
-  past = side < t.z ? side : 3e38;
+  vec3 t = box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate);
+#if TFEDGE
+  float beyond = past_exit(vec3(t.xy, 3e38), rate);
+  if (beyond < t.z) {  // the neighbour just past the side: (dx, dy) in -1..1, bit b as with_hidden_neighbours counts
+    ivec2 d = clamp(ivec2(floor((xy + rate * beyond - lo) / side)), ivec2(-1), ivec2(1));
+    int bit = (d.y + 1) * 3 + d.x + 1;
+    past = bit != 4 && (neighbours >> uint(bit < 4 ? bit : bit - 1) & 1u) != 0u ? 3e38 : beyond;
+  }
+#endif
   return min(0.98 * min(t.x, t.y), t.z);
 }
 
 // The step ds where the macrocells are read: over a hidden one to where the ray leaves it (never
 // less than ds), and with adaptive sampling shortened by the factor of one whose opacity changes.
-// With TFEDGE, the last step out of a hidden one through its side goes just past it, not a whole
-// ds into the next: water where the ray clips the corner of a cell's reach there lay between a
-// hidden sample and a gap (gap_step).
+// With TFEDGE, the last step out of a hidden one through its side into one not hidden goes just
+// past it, not a whole ds into the next: water where the ray clips the corner of a cell's reach
+// there lay between a hidden sample and a gap (gap_step).
 float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s,
                 float hEntry, float b, float rEntry, out bool hidden) {
   float scale, past;

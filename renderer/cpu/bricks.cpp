@@ -163,4 +163,24 @@ std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>&
   return out;
 }
 
+std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occ, int mx, int my, int nz) {
+  std::vector<std::uint8_t> texels(2 * occ.size());
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < my; ++j)
+      for (int i = 0; i < mx; ++i) {
+        const std::size_t at = (static_cast<std::size_t>(k) * my + j) * mx + i;
+        int bits = 0, b = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (dx == 0 && dy == 0) continue;
+            const int x = i + dx, y = j + dy;
+            if (x >= 0 && x < mx && y >= 0 && y < my && occ[(static_cast<std::size_t>(k) * my + y) * mx + x] == 0) bits |= 1 << b;
+            ++b;
+          }
+        texels[2 * at] = occ[at];
+        texels[2 * at + 1] = static_cast<std::uint8_t>(bits);
+      }
+  return texels;
+}
+
 }  // namespace ocast::render

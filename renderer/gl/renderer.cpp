@@ -85,6 +85,7 @@ GLuint make_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum 
 double texel_bytes(GLenum internal) {
   switch (internal) {
     case GL_R8: return 1;
+    case GL_RG8: return 2;
     case GL_RG16: case GL_RG16UI: case GL_RGBA8: case GL_R32F: return 4;
     case GL_RG32F: return 8;
     case GL_RGBA32F: return 16;
@@ -647,9 +648,10 @@ void Renderer::update_occupancy() {
     macro_ranges_ = macrocell_ranges(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size(), trilinear);
   std::vector<std::uint8_t> occ(macro_ranges_.size());
   for (std::size_t m = 0; m < occ.size(); ++m) occ[m] = occupancy(macro_ranges_[m]);
-  if (!occupancy_tex_) occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_R8, mx, my, nz, GL_NEAREST);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of mx bytes
-  glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RED, GL_UNSIGNED_BYTE, occ.data());
+  const std::vector<std::uint8_t> texels = with_hidden_neighbours(occ, mx, my, nz);
+  if (!occupancy_tex_) occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_RG8, mx, my, nz, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 2 mx bytes
+  glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RG, GL_UNSIGNED_BYTE, texels.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
 

@@ -174,3 +174,24 @@ TEST(Bricks, RangesSpanBothLayersAndTheGapsOnlyWhereTrilinearReadsThem) {
   const auto none = brick_ranges(dry, 2, false);
   EXPECT_GT(none[0][0], none[0][1]);
 }
+
+// The occupancy texture's neighbour bits: on a 3 x 3 x 2 grid of macrocells, bit b of (1, 1)
+// is neighbour (dx, dy) = b's of -1..1 row by row, the centre left out: hidden (0) are (0, 0),
+// (2, 0), (0, 2) and (1, 2) in layer 0 (bits 0, 2, 5, 6) and only (2, 1) in layer 1 (bit 4).
+// A corner sees outside the grid as not hidden; each texel keeps its occupancy byte first.
+TEST(Bricks, HiddenNeighbourBitsCountRowByRowWithinTheLayer) {
+  std::vector<std::uint8_t> occ(18, 255);
+  for (int m : {0, 2, 6, 7}) occ[m] = 0;  // layer 0: (i, j) at j * 3 + i
+  occ[9 + 5] = 0;                          // layer 1: (2, 1)
+  occ[4] = 77;
+  const std::vector<std::uint8_t> t = with_hidden_neighbours(occ, 3, 3, 2);
+  ASSERT_EQ(t.size(), 36u);
+  EXPECT_EQ(t[2 * 4], 77);
+  EXPECT_EQ(t[2 * 4 + 1], 0b01100101);
+  EXPECT_EQ(t[2 * (9 + 4) + 1], 0b00010000);
+  // (0, 0): of its three neighbours inside, (1, 0) (bit 4) and (0, 1) (bit 6) are visible, (1, 1) too.
+  EXPECT_EQ(t[1], 0);
+  // (1, 0), itself visible: (0, 0) (bit 3) and (2, 0) (bit 4) hidden; (0..2, 1) visible.
+  EXPECT_EQ(t[2 * 1 + 1], 0b00011000);
+  EXPECT_EQ(t[2 * 0], 0);
+}
