@@ -46,9 +46,10 @@ const float kOpaque = 0.9999;
 uniform vec2 u_cellAngle;         // the scene's |lon step|, |lat step| in radians (x block_side: what draws there)
 uniform vec3 u_background;
 
-// Transfer-function skipping: R8 per macrocell of u_macro x u_macro cells of one layer interval,
-// 0 where the transfer function hides every value it can produce, else the factor (at most 1)
-// its step is scaled by where the opacity changes over those values (Renderer::update_occupancy).
+// Transfer-function skipping: RG8 per macrocell of u_macro x u_macro cells of one layer interval,
+// R 0 where the transfer function hides every value it can produce, else the factor (at most 1)
+// its step is scaled by where the opacity changes over those values (Renderer::update_occupancy),
+// G the bits of its hidden neighbours in the layer (with_hidden_neighbours).
 // Where a brick draws (BRICKS), the same per pool slot and layer at texel (slot % u_poolColumns,
 // slot / u_poolColumns, layer) of u_brickOccupancy, over the kBrick x kBrick scene cells of the
 // page-table texel (a coarse brick's range does not bound the finer ones drawn beside it).
