@@ -107,26 +107,22 @@ float past_exit(vec3 t, vec2 rate) {
 }
 
 // The occupancy of the macrocell holding ll in layer k (where a brick is drawn, of the brick),
-// 1 outside the cells: a macrocell's bounds hold only the samples inside it. xy: ll in the
-// cells' units (the volume texture's texels, or with a brick the scene's cells from the first
-// one's corner), lo and side the macrocell's lower corner and side in them, unit their size in
-// degrees; neighbours: the bits of its hidden neighbours (with_hidden_neighbours in
-// renderer/cpu/bricks.hpp), none known with a brick.
-float occupancy_at(vec2 ll, int k, uvec2 page, out vec2 xy, out vec2 lo, out float side, out vec2 unit, out uint neighbours) {
-  xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
+// 1 outside the cells: a macrocell's bounds hold only the samples inside it. lo and side: the
+// macrocell's lower corner and side in its cells' units (the volume texture's texels, or with a
+// brick the scene's cells from the first one's corner); neighbours: the bits of its hidden
+// neighbours (with_hidden_neighbours in renderer/cpu/bricks.hpp), none known with a brick.
+float occupancy_at(vec2 ll, int k, uvec2 page, out vec2 lo, out float side, out uint neighbours) {
+  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
   lo = vec2(mc.xy * u_macro);
   side = float(u_macro);
-  unit = u_gridAxes.yw;
   neighbours = 0u;
   if (!all(greaterThanEqual(xy, vec2(0.0))) || !all(lessThan(xy, vec2(u_gridSize.xy)))) return 1.0;
 #if BRICKS
   if (page.r > 0u) {
     int slot = int(page.r) - 1;
-    xy = scene_coords(ll) + 0.5;
     lo = vec2(ivec2(scene_cell(ll)) / kBrick * kBrick);
     side = float(kBrick);
-    unit = u_sceneAxes.yw;
     return texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
   }
 #endif
@@ -135,57 +131,21 @@ float occupancy_at(vec2 ll, int k, uvec2 page, out vec2 xy, out vec2 lo, out flo
   return o.r;
 }
 
-// Where the transfer function hides the macrocell holding the sample (hidden true), the length
-// of the jump to where the ray leaves it: across the cells from the rates of lon and lat along
-// the ray (98% of the way), down or up to the layer interval's bounds exactly, since the depth
-// along the ray is not linear (over a macrocell the Earth's curve moves it by more than the
-// thinnest layers). 0 where not hidden; `scale` is the macrocell's step factor (1 outside the
-// cells and where hidden); `past`, with TFEDGE and hidden, the step to just past the
-// macrocell's side where that comes before the layer's bound and the macrocell beyond is not
-// hidden too, else 3e38. (Past a bound, a sample a centimetre of depth from it jumped on over
-// the next layer, unsampled: the globe seen through the Earth under 0.85-1:1, 59.63 to 39.74
-// dB. In a hidden neighbour a sample would only jump on: the benchmark's grazing view under
-// the warm pool at sf 1/8 took 37% more samples for the same image.)
-float skip_jump(vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s, float hEntry,
-                float b, float rEntry, out bool hidden, out float scale, out float past) {
-  past = 3e38;
-  vec2 xy, lo, unit;
+// Where the macrocells are read: hidden where the transfer function hides the sample's, then
+// `macro` its lower corner, side and hidden neighbours' bits (box_step steps over it after the
+// sample); ds, with adaptive sampling shortened by the factor of a macrocell whose opacity
+// changes.
+float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4 macro) {
+  vec2 lo;
   float side;
   uint neighbours;
-  float occupancy = occupancy_at(ll, k, page, xy, lo, side, unit, neighbours);
+  float occupancy = occupancy_at(ll, k, page, lo, side, neighbours);
   hidden = occupancy == 0.0;
-  scale = hidden ? 1.0 : occupancy;
-  if (!hidden) return 0.0;
-  vec2 rate;
-  vec3 t = box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate);
-#if TFEDGE
-  float beyond = past_exit(vec3(t.xy, 3e38), rate);
-  if (beyond < t.z) {  // the neighbour just past the side: (dx, dy) in -1..1, bit b as with_hidden_neighbours counts
-    ivec2 d = clamp(ivec2(floor((xy + rate * beyond - lo) / side)), ivec2(-1), ivec2(1));
-    int bit = (d.y + 1) * 3 + d.x + 1;
-    past = bit != 4 && (neighbours >> uint(bit < 4 ? bit : bit - 1) & 1u) != 0u ? 3e38 : beyond;
-  }
-#endif
-  return min(0.98 * min(t.x, t.y), t.z);
-}
-
-// The step ds where the macrocells are read: over a hidden one to where the ray leaves it (never
-// less than ds), and with adaptive sampling shortened by the factor of one whose opacity changes.
-// With TFEDGE, the last step out of a hidden one through its side into one not hidden goes just
-// past it, not a whole ds into the next: water where the ray clips the corner of a cell's reach
-// there lay between a hidden sample and a gap (gap_step).
-float skip_step(float ds, vec3 positionEarth, float r, vec3 dir, vec2 ll, int k, vec2 bounds, uvec2 page, float s,
-                float hEntry, float b, float rEntry, out bool hidden) {
-  float scale, past;
-  float jump = skip_jump(positionEarth, r, dir, ll, k, bounds, page, s, hEntry, b, rEntry, hidden, scale, past);
-#if TFEDGE
-  if (hidden) return max(jump, min(ds, past));
-#endif
+  macro = vec4(lo, side, float(neighbours));
 #if SAMPLING == SAMPLING_ADAPTIVE
-  return hidden ? max(ds, jump) : max(ds * scale, u_minStep);
-#else
-  return max(ds, jump);
+  if (!hidden) return max(ds * occupancy, u_minStep);
 #endif
+  return ds;
 }
 #endif
 
@@ -308,7 +268,7 @@ void preint_sample(float v, float water, bool whole, float behind, inout vec3 fr
 // (A gap's step to where the ray leaves the box of cells the gap reads, so that no water between
 // two gaps is stepped over, gave another 2.1 and 1.2 dB without the DEM, 0.0 with it, for 8 to
 // 10% more time with every transfer function: not kept then. With interval functions alone,
-// where such water shows most, it is gap_step's.)
+// where such water shows most, it is box_step's.)
 const int kEdgeSplits = 3;
 // TFEDGE: an opacity per reference length above this is shown (with OPACITY_CORRECTION the table's
 // |log2(1 - a)|, about 1.44 a): less draws under 1/255 over 1e3 lengths. Renderer::tf_edges's too.
@@ -410,34 +370,62 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 #endif
 }
 
-// A gap's step, with TFEDGE and SKIP (whose box_exit it takes), goes no further than just past
-// the box of the eight cells the gap read (the volume texture's, or where a brick is drawn its
-// level's), so that a box the ray only clips is sampled; skip_step's last step out of a hidden
-// macrocell through its side likewise. Where a ray clips the corner of a cell's reach the water
-// lay between two gaps (or a hidden sample and a gap) a step apart, from which no search
-// starts: Levitus SALT round Antarctica under 0.9-1:1 (the shell, from 1500 km at pitch 45), a
-// curve of pixels drew the background where the reference has warm water 10 m deep across a
-// reach's corner.
-// Measured at 320x180 against the reference at 64 sub-steps, sf 4: Antarctica 32.19 to 42.36 dB
-// (the minimal proxy 32.68 to 42.61), Levitus TEMP's Arctic under 0.5-0.8:0.3 59.16 to 75.79, the
-// South Indian Ocean under 0-0.3:0.5 56.81 to 65.32 (the shell 61.05 to 64.79), for 0 to 3.1%
-// more samples; 2 to 8% more time a frame under a band and the warm pool on the HYCOM-size scene.
-float gap_step(float segment, bool gap, vec3 positionEarth, float r, vec3 dir, vec2 ll, uvec2 page, int k, vec2 bounds,
-               float s, float hEntry, float b, float rEntry) {
-#if TFEDGE && SKIP
-  if (!gap) return segment;
-  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw, lo = floor(xy), side = vec2(1.0), unit = u_gridAxes.yw;
+// The step from a hidden sample or a gap, from one box_exit, which a SIMD group runs when any of
+// its rays needs it (one call for each cost about 1% more frame time on llvmpipe, within noise):
+// - over a hidden macrocell (skip_scale's `macro`) to where the ray leaves it: across the cells
+//   from the rates of lon and lat along the ray (98% of the way), down or up to the layer
+//   interval's bounds exactly, since the depth along the ray is not linear (over a macrocell the
+//   Earth's curve moves it by more than the thinnest layers); never less than ds. With TFEDGE
+//   the last step through a side, where that comes before the layer's bound, into a macrocell
+//   not hidden too goes just past the side, not a whole ds into the next. (Past a bound, a
+//   sample a centimetre of depth from it jumped on over the next layer, unsampled: the globe
+//   seen through the Earth under 0.85-1:1, 59.63 to 39.74 dB. In a hidden neighbour a sample
+//   would only jump on: the benchmark's grazing view under the warm pool at sf 1/8 took 37%
+//   more samples for the same image.)
+// - with TFEDGE, a gap's no further than just past the box of the eight cells it read (the
+//   volume texture's, or where a brick is drawn its level's), so that a box the ray only clips
+//   is sampled.
+// Where a ray clips the corner of a cell's reach the water lay between two gaps (or a hidden
+// sample and a gap) a step apart, from which no search starts: Levitus SALT round Antarctica
+// under 0.9-1:1 (the shell, from 1500 km at pitch 45), a curve of pixels drew the background
+// where the reference has warm water 10 m deep across a reach's corner. Measured at 320x180
+// against the reference at 64 sub-steps, sf 4: Antarctica 32.19 to 42.36 dB (the minimal proxy
+// 32.68 to 42.61), Levitus TEMP's Arctic under 0.5-0.8:0.3 59.16 to 75.79, the South Indian
+// Ocean under 0-0.3:0.5 56.81 to 65.32 (the shell 61.05 to 64.79), for 0 to 3.1% more samples.
+float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 positionEarth, float r, vec3 dir, vec2 ll,
+               uvec2 page, int k, vec2 bounds, float s, float sEnd, vec3 split, float hEntry, float b, float rEntry) {
+#if SKIP
+#if !TFEDGE
+  gap = false;
+#endif
+  if (!hidden && !gap) return segment;
+  vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw, unit = u_gridAxes.yw;
+  vec2 lo = hidden ? macro.xy : floor(xy);
+  float side = hidden ? macro.z : 1.0;
 #if BRICKS
-  if (page.r > 0u) {  // level l's cells, 2^l scene cells a side, centred where the pool holds them
+  if (page.r > 0u) {  // the brick's cells, or a gap's level l's, 2^l scene cells a side, centred where the pool holds them
     float f = float(1 << int(page.g));
-    xy = scene_cell(ll);
-    lo = (floor(xy / f + 0.5) - 0.5) * f;
-    side = vec2(f);
+    xy = hidden ? scene_coords(ll) + 0.5 : scene_cell(ll);
     unit = u_sceneAxes.yw;
+    if (!hidden) {
+      lo = (floor(xy / f + 0.5) - 0.5) * f;
+      side = f;
+    }
   }
 #endif
   vec2 rate;
-  return min(segment, past_exit(box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate), rate));
+  vec3 t = box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate);
+  if (!hidden) return min(segment, past_exit(t, rate));
+  float jump = min(0.98 * min(t.x, t.y), t.z), past = 3e38;
+#if TFEDGE
+  float beyond = past_exit(vec3(t.xy, 3e38), rate);
+  if (beyond < t.z) {  // the neighbour just past the side: (dx, dy) in -1..1, bit b as with_hidden_neighbours counts
+    ivec2 d = clamp(ivec2(floor((xy + rate * beyond - lo) / side)), ivec2(-1), ivec2(1));
+    int bit = (d.y + 1) * 3 + d.x + 1;
+    past = bit != 4 && (uint(macro.w) >> uint(bit < 4 ? bit : bit - 1) & 1u) != 0u ? 3e38 : beyond;
+  }
+#endif
+  return split_segment(min(max(jump, min(ds, past)), sEnd - s), s, split);
 #else
   return segment;
 #endif
@@ -533,11 +521,11 @@ void main() {
 #endif
     ds = max(ds, u_minStep);
 
-    // In a macrocell the transfer function hides, nothing is sampled: the step goes on to where
-    // the ray leaves it (never less than the normal step).
+    // In a macrocell the transfer function hides nothing is sampled: box_step goes on past it.
     bool hidden = false;
+    vec4 macro = vec4(0.0);
 #if SKIP
-    if (depth >= 0.0) ds = skip_step(ds, positionEarth, r, dir, ll, k, bounds, page, s, hEntry, bf, rEntry, hidden);
+    if (depth >= 0.0) ds = skip_scale(ds, ll, k, page, hidden, macro);
 #endif
     float segment = split_segment(min(ds, sEnd - s), s, split);
 
@@ -571,7 +559,7 @@ void main() {
       preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
 #endif
     }
-    segment = gap_step(segment, gap, positionEarth, r, dir, ll, page, k, bounds, s, hEntry, bf, rEntry);
+    segment = box_step(segment, ds, hidden, gap, macro, positionEarth, r, dir, ll, page, k, bounds, s, sEnd, split, hEntry, bf, rEntry);
     segment = exit_probe(segment, ds, s, sEnd, gap, wet, last, front);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
