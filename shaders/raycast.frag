@@ -296,8 +296,11 @@ float split_segment(float segment, float s, vec3 split) {
 
 // Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
 // valid cell round it) after one in the water, or with TFEDGE rock after the water (the edge can
-// lie before the seabed or the last layer) or water the transfer function hides (opacity kShown
-// or less) after water it shows or the other way round, with halvings left. Then s and behind
+// lie before the seabed or the last layer; main passes a sample past the data's edge as rock
+// too: the shell's wall stands a little outside the data, and round Antarctica under the warm
+// pool rays that left the data's north edge as the water turned warm drew the background, 42.07
+// to 44.38 dB at sf 4) or water the transfer function hides (opacity kShown or less) after
+// water it shows or the other way round, with halvings left. Then s and behind
 // are this sample's new place and share. split: the halvings so far (x), where the gap or the
 // edge was met (y) and whether the last sample in the water was shown (z); a wet sample while
 // splitting is a halving too (its step halves what is left to the gap), and the one at the edge
@@ -534,7 +537,7 @@ void main() {
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
     float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
-    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, rock, v, s, last, front, behind, split)) continue;
+    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, rock || (!hidden && bottom == kOutside), v, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);

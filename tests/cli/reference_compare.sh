@@ -244,7 +244,7 @@ ocast-proxy --land "$NE110" --region -180,60,180,90 --depth-max 1000 --pack arc.
 ocast-manifest arc.png.json arc_depth.png.json arc.ply.json --out arc.json > /dev/null 2>&1
 # The same view under a band (0.5-0.8:0.3): the corner pixel's ray clips the corner of a cell's
 # reach between two gaps a step apart, and drew the background, 89 levels off (59.16 dB). A
-# gap's step now ends just past the box of cells it read (raycast.frag, gap_step); measured:
+# gap's step now ends just past the box of cells it read (raycast.frag, box_step); measured:
 # 75.79 dB, at most 6 levels off.
 for tf in cold,0-0.3:0.5 band,0.5-0.8:0.3; do
   IFS=, read -r name op <<< "$tf"
@@ -258,4 +258,24 @@ for name, what, psnr, levels in (("cold", "cold water along a reach's edge", 62,
     c = json.load(open(f"arc_{name}cmp_4.json"))
     assert c["psnr"] >= psnr and c["max_error"] <= levels / 255, (name, c)
     print(f"Arctic {what}: {c['psnr']:.2f} dB, max {255 * c['max_error']:.1f} levels")
+PY
+# Water the transfer function shows can also lie between the last sample in the water and the
+# first one past the data's edge: Levitus SALT round Antarctica (50-90S, 0-2000 m, no land
+# polygons, the shell, whose wall along 50S stands a little north of the data so as to cut none
+# of it) under the warm pool, from 1500 km over 65S 60E at pitch 45, where rays leave through
+# the data's north edge as the water turns warm. Such a sample searches back as rock does
+# (raycast.frag, edge_split): measured at sf 4 44.38 dB against the reference at 64 sub-steps,
+# 42.07 without, where three pixels were 218 levels off; the minimal proxy, whose wall is the
+# data's edge and ends the ray there, found them before.
+ocast-pack "$OCAST_LEVITUS" --var SALT --region -180,-90,180,-50 --depth-max 2000 --out ant.png 2>/dev/null
+ocast-depthid "$OCAST_LEVITUS" --var SALT --depth-max 2000 --out ant_depth.png 2>/dev/null
+ocast-manifest ant.png.json ant_depth.png.json --out ant.json > /dev/null 2>&1
+ant_view=(--camera 60,-65,1500,0,45 --width 320 --height 180 --no-legend --opacity 0.9-1:1)
+ocast-reference ant.json "${ant_view[@]}" --substeps 64 --out ant_warm_ref.png
+compare_sfs ant_warm ant_warm_ref.png 4 ant.json "${ant_view[@]}" --proxy shell
+python3 - <<'PY'
+import json
+c = json.load(open("ant_warmcmp_4.json"))["psnr"]
+assert c >= 43.5, c
+print(f"Antarctic warm pool leaving the data's north edge, sf 4: {c:.2f} dB")
 PY
