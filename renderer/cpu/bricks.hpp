@@ -71,7 +71,7 @@ std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>&
 // the same layer is hidden (occupancy 0), b counting (dx, dy) in -1..1 row by row from
 // (-1, -1), the macrocell itself left out; neighbours outside the grid count as not hidden.
 // Where the ray caster leaves a hidden macrocell into a hidden one it need not sample just past
-// the side (skip_jump's `past` in raycast.frag, which decodes the bits).
+// the side (box_step in raycast.frag, which decodes the bits).
 std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occupancy, int mx, int my, int nz);
 
 }  // namespace ocast::render
