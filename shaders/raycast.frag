@@ -106,42 +106,33 @@ float past_exit(vec3 t, vec2 rate) {
   return max(min(min(cells.x, cells.y), t.z + 1.0), 1.0);
 }
 
-// The occupancy of the macrocell holding ll in layer k (where a brick is drawn, of the brick),
-// 1 outside the cells: a macrocell's bounds hold only the samples inside it. lo and side: the
-// macrocell's lower corner and side in its cells' units (the volume texture's texels, or with a
-// brick the scene's cells from the first one's corner); neighbours: the bits of its hidden
-// neighbours (with_hidden_neighbours in renderer/cpu/bricks.hpp), none known with a brick.
-float occupancy_at(vec2 ll, int k, uvec2 page, out vec2 lo, out float side, out uint neighbours) {
+// Where the macrocells are read: the occupancy of the macrocell holding the sample in layer k
+// (where a brick is drawn, of the brick), 1 outside the cells, as a macrocell's bounds hold only
+// the samples inside it. hidden where it is 0, and then box_step steps over it after the sample;
+// `macro` its lower corner and side in its cells' units (the volume texture's texels, or with a
+// brick the scene's cells from the first one's corner) and the bits of its hidden neighbours
+// (with_hidden_neighbours in renderer/cpu/bricks.hpp; none known with a brick). Returns ds, with
+// adaptive sampling shortened by the factor of a macrocell whose opacity changes.
+float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4 macro) {
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
-  lo = vec2(mc.xy * u_macro);
-  side = float(u_macro);
-  neighbours = 0u;
-  if (!all(greaterThanEqual(xy, vec2(0.0))) || !all(lessThan(xy, vec2(u_gridSize.xy)))) return 1.0;
+  macro = vec4(vec2(mc.xy * u_macro), float(u_macro), 0.0);
+  float occupancy = 1.0;
+  if (all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)))) {
 #if BRICKS
-  if (page.r > 0u) {
-    int slot = int(page.r) - 1;
-    lo = vec2(ivec2(scene_cell(ll)) / kBrick * kBrick);
-    side = float(kBrick);
-    return texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
-  }
+    if (page.r > 0u) {
+      int slot = int(page.r) - 1;
+      macro.xyz = vec3(vec2(ivec2(scene_cell(ll)) / kBrick * kBrick), float(kBrick));
+      occupancy = texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
+    } else
 #endif
-  vec2 o = texelFetch(u_occupancy, mc, 0).rg;
-  neighbours = uint(round(o.g * 255.0));
-  return o.r;
-}
-
-// Where the macrocells are read: hidden where the transfer function hides the sample's, then
-// `macro` its lower corner, side and hidden neighbours' bits (box_step steps over it after the
-// sample); ds, with adaptive sampling shortened by the factor of a macrocell whose opacity
-// changes.
-float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4 macro) {
-  vec2 lo;
-  float side;
-  uint neighbours;
-  float occupancy = occupancy_at(ll, k, page, lo, side, neighbours);
+    {
+      vec2 o = texelFetch(u_occupancy, mc, 0).rg;
+      occupancy = o.r;
+      macro.w = round(o.g * 255.0);
+    }
+  }
   hidden = occupancy == 0.0;
-  macro = vec4(lo, side, float(neighbours));
 #if SAMPLING == SAMPLING_ADAPTIVE
   if (!hidden) return max(ds * occupancy, u_minStep);
 #endif
