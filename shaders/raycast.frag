@@ -64,6 +64,29 @@ layout(binding = 13) uniform sampler3D u_brickOccupancy;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_aux;  // samples, volume opacity, debug depth, debug s
 
+// The rates of lon and lat (degrees per render metre) along the ray at an Earth-centred point.
+vec2 lon_lat_rate(vec3 positionEarth, float r, vec3 dir) {
+  float rxy2 = dot(positionEarth.xy, positionEarth.xy);
+  vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
+                  (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
+  return dll * kDegrees;
+}
+
+// How far the ray goes on from (lon, lat) before it leaves the scene's cells (a cell's half
+// beyond the outer centres), linear from the rates at the point; not across a scene that goes
+// all the way round, whose seam is no edge. The last sample's step keeps the water to the ray's
+// exit, and that can lie past the data's edge: the shell's walls along parallels stand a little
+// outside it, so that their chords cut none of it. Round Antarctica (the shell's 50S wall up
+// to 3.8 km north of the data) the rays leaving through the data's edge drew the strip as
+// water: at 160x90, 22 pixels 3 to 5 levels brighter than the reference. finish_ray ends the
+// last step here, once a ray: none, 56.01 to 56.48 dB, no frame time measurable.
+float data_reach(vec3 positionEarth, float r, vec3 dir, vec2 ll) {
+  vec2 cell = scene_coords(ll), rate = lon_lat_rate(positionEarth, r, dir) / u_sceneAxes.yw;
+  vec2 t = mix((-0.5 - cell) / min(rate, -1e-20), (vec2(u_sceneSize) - 0.5 - cell) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+  if (abs(u_sceneAxes.y) * float(u_sceneSize.x) >= 359.999) t.x = 3e38;
+  return max(min(t.x, t.y), 0.0);
+}
+
 #if SKIP
 // The first s from `after` on where the ray reaches true depth d (m, below the surface), or 3e38:
 // |P_e + s dir| = R - K d, that is s^2 + 2 b s + c = 0 with c = (K d - h_e)(|P_e| + R - K d), in
@@ -86,10 +109,7 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
 // the ray at the sample, linear, and to the bounds exactly (z); rate: cells per render metre.
 vec3 box_exit(vec3 positionEarth, float r, vec3 dir, vec2 xy, vec2 lo, vec2 hi, vec2 unit, int k, vec2 bounds, float s,
               float hEntry, float b, float rEntry, out vec2 rate) {
-  float rxy2 = dot(positionEarth.xy, positionEarth.xy);
-  vec2 dll = vec2((positionEarth.x * dir.y - positionEarth.y * dir.x) / rxy2,
-                  (dir.z - positionEarth.z * dot(positionEarth, dir) / (r * r)) / sqrt(rxy2));
-  rate = dll * kDegrees / unit;
+  rate = lon_lat_rate(positionEarth, r, dir) / unit;
   vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
   float R = float(u_earthRadius);
   float sz = next_s_at_depth(bounds.x, s, hEntry, b, rEntry, R);
@@ -165,7 +185,8 @@ float water_length(float segment, float depth, float bottom, vec3 dir, vec3 posi
 // sum is second order in the step. A whole step ahead is first order and drew every scene
 // brighter than ocast-reference by an error that shrank only as 1/sf (Yellow/Bohai: +0.26 of an
 // 8-bit level on average at sf 4, +0.053 at sf 20). A step that ends the water (the seabed, the
-// last layer, the ray's exit: `whole`) keeps all of it, as nothing after it stands for it.
+// last layer, the ray's exit, at most the data's edge (data_reach): `whole`) keeps all of it, as
+// nothing after it stands for it.
 float trapezoid_length(float behind, float water, bool whole) {
   return behind + (whole ? water : 0.5 * water);
 }
@@ -286,12 +307,13 @@ float split_segment(float segment, float s, vec3 split) {
 }
 
 // Whether the ray goes back to the middle of the last step, from this sample at s: a gap (no
-// valid cell round it) after one in the water, or with TFEDGE rock after the water (the edge can
-// lie before the seabed or the last layer; main passes a sample past the data's edge as rock
-// too: the shell's wall stands a little outside the data, and round Antarctica under the warm
-// pool rays that left the data's north edge as the water turned warm drew the background, 42.07
-// to 44.38 dB at sf 4) or water the transfer function hides (opacity kShown or less) after
-// water it shows or the other way round, with halvings left. Then s and behind
+// valid cell round it; main passes a sample past the data's edge as one too, as the shell's
+// wall stands a little outside the data: round Antarctica under the warm pool rays that left
+// the data's north edge as the water turned warm drew the background, 42.07 to 44.38 dB at sf
+// 4, and with the default function the water there ended half a step short, at 160x90 19
+// pixels 3 to 5 levels darker than the reference, 55.68 to 56.01 dB) after one in the water, or with TFEDGE rock after the water (the edge can lie before
+// the seabed or the last layer) or water the transfer function hides (opacity kShown or less)
+// after water it shows or the other way round, with halvings left. Then s and behind
 // are this sample's new place and share. split: the halvings so far (x), where the gap or the
 // edge was met (y) and whether the last sample in the water was shown (z); a wet sample while
 // splitting is a halving too (its step halves what is left to the gap), and the one at the edge
@@ -447,6 +469,25 @@ float exit_probe(float segment, float ds, float s, float sEnd, bool gap, bool we
   return segment;
 }
 
+// Composites what the loop left: the last sample, whose step reached the ray's exit (or the
+// samples ran out), with its water ended at the data's edge where the exit lies past it
+// (data_reach), or with PREINT the segment from it.
+void finish_ray(Edge last, vec3 front, vec3 entryOrigin, vec3 dir, float hEntry, float b, float rEntry, inout vec3 color,
+                inout float alpha) {
+  if (last.wet) {
+    vec3 positionEarth;
+    float r;
+    ray_depth(last.s, entryOrigin, dir, hEntry, b, rEntry, positionEarth, r);
+    last.reach = min(last.reach, data_reach(positionEarth, r, dir, lon_lat(positionEarth, u_west)));
+    front.y = min(front.y, last.reach);
+  }
+#if PREINT
+  if (alpha <= kOpaque) preint_sample(-1.0, 0.0, false, 0.0, front, color, alpha);
+#else
+  if (last.wet) composite_point(last.v, trapezoid_length(last.behind, last.reach, last.whole) / u_dsRef, color, alpha);
+#endif
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   dvec3 dirD = pixel_ray();
@@ -528,7 +569,7 @@ void main() {
     bool rock = !wet && !hidden && bottom > kOutside && depth >= bottom;  // in the rock or under land
     bool gap = !wet && !hidden && !rock && bottom > kOutside && depth >= 0.0;
     float v = clamp((value - u_valueRange.x) / (u_valueRange.y - u_valueRange.x), 0.0, 1.0);
-    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap, rock || (!hidden && bottom == kOutside), v, s, last, front, behind, split)) continue;
+    if (start_split(wet, gap, hidden, rock, s, behind, start) || edge_split(wet, gap || (!hidden && bottom == kOutside), rock, v, s, last, front, behind, split)) continue;
     if (!settle(wet, rock, s, depth - bottom, last, behind, front, color, alpha)) break;  // early ray termination
     if (wet) {
       float water = water_length(segment, depth, bottom, dir, positionEarth, r);
@@ -558,11 +599,7 @@ void main() {
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }
-#if PREINT
-  if (alpha <= kOpaque) preint_sample(-1.0, 0.0, false, 0.0, front, color, alpha);
-#else
-  if (last.wet) composite_point(last.v, trapezoid_length(last.behind, last.reach, last.whole) / u_dsRef, color, alpha);
-#endif
+  finish_ray(last, front, entryOrigin, dir, hEntry, bf, rEntry, color, alpha);
   out_color = vec4(color + (1.0 - alpha) * under, 1.0);
   // The depth computed for the last contributing sample and its s, for the precision check.
   out_aux = vec4(float(samples), alpha, lastDepth, lastS);

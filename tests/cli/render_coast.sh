@@ -77,4 +77,20 @@ for proxy in shell minimal; do
   echo "Antarctica (Levitus SALT, no DEM), $proxy proxy, the default step against ocast-reference: $a"
   [ "$(json_get ant_$proxy.json 'int(d["psnr"] >= 52)')" = 1 ] || fail "water under the Antarctic coast between a gap and the rock or the exit: $a"
 done
+# The image's top rows are rays that leave through the data's north edge (50S) some 130 m down.
+# The shell's wall there stands a little north of the data, so a sample past the edge ended no
+# water (19 pixels of those rows 3 to 5 levels darker than the reference) and the last sample's
+# step, which kept all the water to the ray's exit, counted the strip outside the data as water
+# (22 pixels 3 to 5 levels brighter), where the minimal proxy's wall is the edge and has none.
+# Now a sample past the edge ends the water as a gap does (raycast.frag, edge_split) and the
+# last step ends at the data's edge (data_reach): none.
+PYTHONPATH="$OCAST_TESTS/cli" python3 - ant_shell.png ant_ref.png <<'PY' || fail "the shell counts water past the data's north edge"
+import sys
+from png import read_png
+w, h, ch, a = read_png(sys.argv[1])
+_, _, cr, b = read_png(sys.argv[2])
+off = sum(1 for y in range(20) for x in range(w) if max(abs(a[y][x * ch + i] - b[y][x * cr + i]) for i in range(3)) > 2)
+print(f"Antarctica through the shell, rays leaving the data's north edge: {off} pixels more than 2 levels off")
+sys.exit(off > 4)
+PY
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"
