@@ -25,6 +25,16 @@
 #include "volume.glsl"
 #include "transfer.glsl"
 
+// A gap's step ends just past the box of the eight cells it read (box_step), so that water across
+// the corner of a cell's reach between two gaps is sampled: with the transfer function's edges,
+// and with adaptive sampling where no DEM ends the water (where one does, such corners lie under
+// the seabed: Levitus with ETOPO5 over the North Atlantic 0.004 dB, the benchmark's hycom40 the
+// same image byte for byte, for 6 to 10% more frame time on llvmpipe, which runs the box's code
+// at every sample; without one, Levitus SALT round Antarctica with the default function 57.08 to
+// 62.99 dB at sf 4 through the shell, 58.08 to 63.41 through the minimal proxy, for 12 to 16%
+// more, where sf 8 without it gives 62.38 for twice the samples).
+#define GAP_BOX (TFEDGE || (SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED && !HAS_DEM))
+
 layout(binding = 0) uniform sampler2D u_entry;         // R32F distance from the eye, 3e38 = none
 layout(binding = 1) uniform sampler2D u_exit;          // R32F, -3e38 = none
 
@@ -87,7 +97,7 @@ float data_reach(vec3 positionEarth, float r, vec3 dir, vec2 ll) {
   return max(min(t.x, t.y), 0.0);
 }
 
-#if SKIP
+#if SKIP || GAP_BOX
 // The first s from `after` on where the ray reaches true depth d (m, below the surface), or 3e38:
 // |P_e + s dir| = R - K d, that is s^2 + 2 b s + c = 0 with c = (K d - h_e)(|P_e| + R - K d), in
 // the form without cancellation (h_e, b and |P_e| as in main).
@@ -125,7 +135,9 @@ float past_exit(vec3 t, vec2 rate) {
   vec2 cells = t.xy + 1e-3 / max(abs(rate), vec2(1e-20));
   return max(min(min(cells.x, cells.y), t.z + 1.0), 1.0);
 }
+#endif
 
+#if SKIP
 // Where the macrocells are read: the occupancy of the macrocell holding the sample in layer k
 // (where a brick is drawn, of the brick), 1 outside the cells, as a macrocell's bounds hold only
 // the samples inside it. hidden where it is 0, and then box_step steps over it after the sample;
@@ -398,7 +410,7 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 //   seen through the Earth under 0.85-1:1, 59.63 to 39.74 dB. In a hidden neighbour a sample
 //   would only jump on: the benchmark's grazing view under the warm pool at sf 1/8 took 37%
 //   more samples for the same image.)
-// - with TFEDGE, a gap's no further than just past the box of the eight cells it read (the
+// - with GAP_BOX, a gap's no further than just past the box of the eight cells it read (the
 //   volume texture's, or where a brick is drawn its level's), so that a box the ray only clips
 //   is sampled.
 // Where a ray clips the corner of a cell's reach the water lay between two gaps (or a hidden
@@ -410,8 +422,8 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 // Ocean under 0-0.3:0.5 56.81 to 65.32 (the shell 61.05 to 64.79), for 0 to 3.1% more samples.
 float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 positionEarth, float r, vec3 dir, vec2 ll,
                uvec2 page, int k, vec2 bounds, float s, float sEnd, vec3 split, float hEntry, float b, float rEntry) {
-#if SKIP
-#if !TFEDGE
+#if SKIP || GAP_BOX
+#if !GAP_BOX
   gap = false;
 #endif
   if (!hidden && !gap) return segment;

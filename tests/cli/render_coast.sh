@@ -93,4 +93,15 @@ off = sum(1 for y in range(20) for x in range(w) if max(abs(a[y][x * ch + i] - b
 print(f"Antarctica through the shell, rays leaving the data's north edge: {off} pixels more than 2 levels off")
 sys.exit(off > 4)
 PY
+# Under the coast a ray can also cross the corner of a valid cell's reach between two gaps a step
+# apart, from which no search starts: traced, water at 1,441-1,498 m between a gap outside the
+# reach and one below the 1,500 m layer. Without a DEM a gap's step ends just past the box of
+# cells it read (raycast.frag, GAP_BOX): against the reference at 64 sub-steps 58.34 and 59.19 dB
+# without it (shell, minimal), 63.58 and 64.16 with it.
+ocast-reference ant.json "${ant[@]}" --substeps 64 --out ant_ref64.png 2>/dev/null
+for proxy in shell minimal; do
+  a=$(ocast-compare ant_$proxy.png ant_ref64.png --json-out ant64_$proxy.json | head -1)
+  echo "Antarctica, $proxy proxy, against 64 sub-steps: $a"
+  [ "$(json_get ant64_$proxy.json 'int(d["psnr"] >= 61)')" = 1 ] || fail "water across a reach's corner between two gaps: $a"
+done
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"
