@@ -29,10 +29,10 @@
 // the corner of a cell's reach between two gaps is sampled: with the transfer function's edges,
 // and with adaptive sampling where no DEM ends the water (where one does, such corners lie under
 // the seabed: Levitus with ETOPO5 over the North Atlantic 0.004 dB, the benchmark's hycom40 the
-// same image byte for byte, for 6 to 10% more frame time on llvmpipe, which runs the box's code
-// at every sample; without one, Levitus SALT round Antarctica with the default function 57.08 to
-// 62.99 dB at sf 4 through the shell, 58.08 to 63.41 through the minimal proxy, for 12 to 16%
-// more, where sf 8 without it gives 62.38 for twice the samples).
+// same image byte for byte, for 6 to 11% more frame time on llvmpipe, which runs the box's code
+// at every sample; without one, Levitus SALT round Antarctica with the default function 57.07 to
+// 62.96 dB at sf 4 through the shell, 58.08 to 63.41 through the minimal proxy, for 11 to 17%
+// more, where sf 8 without it gives 62.35 for twice the samples).
 #define GAP_BOX (TFEDGE || (SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED && !HAS_DEM))
 
 layout(binding = 0) uniform sampler2D u_entry;         // R32F distance from the eye, 3e38 = none
@@ -82,9 +82,12 @@ vec2 lon_lat_rate(vec3 positionEarth, float r, vec3 dir) {
   return dll * kDegrees;
 }
 
-// How far the ray goes on from (lon, lat) before it leaves the scene's cells (a cell's half
-// beyond the outer centres), linear from the rates at the point; not across a scene that goes
-// all the way round, whose seam is no edge. The last sample's step keeps the water to the ray's
+// How far the ray goes on from (lon, lat) before it leaves the scene's cells as field_sample
+// bounds them (a cell's half beyond the outer centres and its thousandth: a sample it finds wet
+// never has less than no water ahead), linear from the rates at the point; not across a scene
+// that goes all the way round, whose seam is no edge. (At the half exactly, the reference's
+// edge, 2 pixels of the benchmark's hycom10 went 2-4 levels dark, 75.82 to 75.45 dB: rays
+// grazing the data's west edge, whose float position lies 9e-4 cells west of the reference's.) The last sample's step keeps the water to the ray's
 // exit, and that can lie past the data's edge: the shell's walls along parallels stand a little
 // outside it, so that their chords cut none of it. Round Antarctica (the shell's 50S wall up
 // to 3.8 km north of the data) the rays leaving through the data's edge drew the strip as
@@ -92,7 +95,8 @@ vec2 lon_lat_rate(vec3 positionEarth, float r, vec3 dir) {
 // last step here, once a ray: none, 56.01 to 56.48 dB, no frame time measurable.
 float data_reach(vec3 positionEarth, float r, vec3 dir, vec2 ll) {
   vec2 cell = scene_coords(ll), rate = lon_lat_rate(positionEarth, r, dir) / u_sceneAxes.yw;
-  vec2 t = mix((-0.5 - cell) / min(rate, -1e-20), (vec2(u_sceneSize) - 0.5 - cell) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+  vec2 t = mix((-0.501 - cell) / min(rate, -1e-20), (vec2(u_sceneSize) - 0.499 - cell) / max(rate, 1e-20),
+               greaterThan(rate, vec2(0.0)));
   if (abs(u_sceneAxes.y) * float(u_sceneSize.x) >= 359.999) t.x = 3e38;
   return max(min(t.x, t.y), 0.0);
 }
@@ -323,10 +327,11 @@ float split_segment(float segment, float s, vec3 split) {
 // wall stands a little outside the data: round Antarctica under the warm pool rays that left
 // the data's north edge as the water turned warm drew the background, 42.07 to 44.38 dB at sf
 // 4, and with the default function the water there ended half a step short, at 160x90 19
-// pixels 3 to 5 levels darker than the reference, 55.68 to 56.01 dB) after one in the water, or with TFEDGE rock after the water (the edge can lie before
-// the seabed or the last layer) or water the transfer function hides (opacity kShown or less)
-// after water it shows or the other way round, with halvings left. Then s and behind
-// are this sample's new place and share. split: the halvings so far (x), where the gap or the
+// pixels 3 to 5 levels darker than the reference, 55.68 to 56.01 dB) after one in the water,
+// or with TFEDGE rock after the water (the edge can lie before the seabed or the last layer)
+// or water the transfer function hides (opacity kShown or less) after water it shows or the
+// other way round, with halvings left. Then s and behind are this sample's new place and
+// share. split: the halvings so far (x), where the gap or the
 // edge was met (y) and whether the last sample in the water was shown (z); a wet sample while
 // splitting is a halving too (its step halves what is left to the gap), and the one at the edge
 // ends the search. An interval transfer function's edge is the coast's error again: the sample on its

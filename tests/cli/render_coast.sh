@@ -96,8 +96,8 @@ PY
 # Under the coast a ray can also cross the corner of a valid cell's reach between two gaps a step
 # apart, from which no search starts: traced, water at 1,441-1,498 m between a gap outside the
 # reach and one below the 1,500 m layer. Without a DEM a gap's step ends just past the box of
-# cells it read (raycast.frag, GAP_BOX): against the reference at 64 sub-steps 58.34 and 59.19 dB
-# without it (shell, minimal), 63.58 and 64.16 with it.
+# cells it read (raycast.frag, GAP_BOX): against the reference at 64 sub-steps 58.31 and 59.19 dB
+# without it (shell, minimal), 63.48 and 64.16 with it.
 ocast-reference ant.json "${ant[@]}" --substeps 64 --out ant_ref64.png 2>/dev/null
 for proxy in shell minimal; do
   a=$(ocast-compare ant_$proxy.png ant_ref64.png --json-out ant64_$proxy.json | head -1)
