@@ -85,14 +85,15 @@ vec2 lon_lat_rate(vec3 positionEarth, float r, vec3 dir) {
 // How far the ray goes on from (lon, lat) before it leaves the scene's cells as field_sample
 // bounds them (a cell's half beyond the outer centres and its thousandth: a sample it finds wet
 // never has less than no water ahead), linear from the rates at the point; not across a scene
-// that goes all the way round, whose seam is no edge. (At the half exactly, the reference's
-// edge, 2 pixels of the benchmark's hycom10 went 2-4 levels dark, 75.82 to 75.45 dB: rays
-// grazing the data's west edge, whose float position lies 9e-4 cells west of the reference's.) The last sample's step keeps the water to the ray's
-// exit, and that can lie past the data's edge: the shell's walls along parallels stand a little
-// outside it, so that their chords cut none of it. Round Antarctica (the shell's 50S wall up
-// to 3.8 km north of the data) the rays leaving through the data's edge drew the strip as
-// water: at 160x90, 22 pixels 3 to 5 levels brighter than the reference. finish_ray ends the
-// last step here, once a ray: none, 56.01 to 56.48 dB, no frame time measurable.
+// that goes all the way round, whose seam is no edge. The last sample's step keeps the water to
+// the ray's exit, and that can lie past the data's edge: the shell's walls along parallels
+// stand a little outside it, so that their chords cut none of it. Round Antarctica (the
+// shell's 50S wall up to 3.8 km north of the data) the rays leaving through the data's edge
+// drew the strip as water: at 160x90, 22 pixels 3 to 5 levels brighter than the reference.
+// finish_ray ends the last step here, once a ray: none, 56.01 to 56.48 dB, no frame time
+// measurable. (At the half exactly, the reference's edge, 2 pixels of the benchmark's hycom10
+// went 2-4 levels dark, 75.82 to 75.45 dB: rays grazing the data's west edge, whose float
+// position lies 9e-4 cells west of the reference's.)
 float data_reach(vec3 positionEarth, float r, vec3 dir, vec2 ll) {
   vec2 cell = scene_coords(ll), rate = lon_lat_rate(positionEarth, r, dir) / u_sceneAxes.yw;
   vec2 t = mix((-0.501 - cell) / min(rate, -1e-20), (vec2(u_sceneSize) - 0.499 - cell) / max(rate, 1e-20),
