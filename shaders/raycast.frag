@@ -82,6 +82,12 @@ vec2 lon_lat_rate(vec3 positionEarth, float r, vec3 dir) {
   return dll * kDegrees;
 }
 
+// How far the ray goes from xy at `rate` (per render metre) before it leaves the box from lo to
+// hi, along each axis.
+vec2 axis_exits(vec2 xy, vec2 lo, vec2 hi, vec2 rate) {
+  return mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+}
+
 // How far the ray goes on from (lon, lat) before it leaves the scene's cells as field_sample
 // bounds them (a cell's half beyond the outer centres and its thousandth: a sample it finds wet
 // never has less than no water ahead), linear from the rates at the point; not across a scene
@@ -96,8 +102,7 @@ vec2 lon_lat_rate(vec3 positionEarth, float r, vec3 dir) {
 // position lies 9e-4 cells west of the reference's.)
 float data_reach(vec3 positionEarth, float r, vec3 dir, vec2 ll) {
   vec2 cell = scene_coords(ll), rate = lon_lat_rate(positionEarth, r, dir) / u_sceneAxes.yw;
-  vec2 t = mix((-0.501 - cell) / min(rate, -1e-20), (vec2(u_sceneSize) - 0.499 - cell) / max(rate, 1e-20),
-               greaterThan(rate, vec2(0.0)));
+  vec2 t = axis_exits(cell, vec2(kSceneLo), vec2(u_sceneSize) + kSceneHi, rate);
   if (abs(u_sceneAxes.y) * float(u_sceneSize.x) >= 359.999) t.x = 3e38;
   return max(min(t.x, t.y), 0.0);
 }
@@ -125,7 +130,7 @@ float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry,
 vec3 box_exit(vec3 positionEarth, float r, vec3 dir, vec2 xy, vec2 lo, vec2 hi, vec2 unit, int k, vec2 bounds, float s,
               float hEntry, float b, float rEntry, out vec2 rate) {
   rate = lon_lat_rate(positionEarth, r, dir) / unit;
-  vec2 t = mix((lo - xy) / min(rate, -1e-20), (hi - xy) / max(rate, 1e-20), greaterThan(rate, vec2(0.0)));
+  vec2 t = axis_exits(xy, lo, hi, rate);
   float R = float(u_earthRadius);
   float sz = next_s_at_depth(bounds.x, s, hEntry, b, rEntry, R);
   if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(bounds.y, s, hEntry, b, rEntry, R));

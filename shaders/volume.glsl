@@ -145,6 +145,9 @@ bool tween_value(sampler3D now, sampler3D next, vec3 size, vec2 xy, int k, float
 #endif
 
 const float kOutside = -3e38;      // field_sample's bottom outside the grid
+// Where field_sample takes the scene's cells to end, in scene cell coordinates: a cell's half
+// beyond the first centre and the last, and a thousandth (kSceneLo, u_sceneSize + kSceneHi).
+const float kSceneLo = -0.501, kSceneHi = -0.499;
 
 // Field value at (lon, lat, depth), with k the layer at or above the depth clamped to the layers
 // and its bounds (layer_index's, which the caller also needs for its step) and page
@@ -159,7 +162,7 @@ bool field_sample(vec2 ll, float depth, int k, vec2 bounds, uvec2 page, out floa
   // on the atlas's 2-degree globe capped at 32 texels, 15 pixels up to 4 levels off the uncapped
   // image). Tolerances absorb the rounding of samples taken exactly on the proxy's walls and top.
   vec2 cell = scene_coords(ll);
-  if (any(lessThan(cell, vec2(-0.501))) || any(greaterThan(cell, vec2(u_sceneSize) - 0.499))) return false;
+  if (any(lessThan(cell, vec2(kSceneLo))) || any(greaterThan(cell, vec2(u_sceneSize) + kSceneHi))) return false;
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   vec2 size = vec2(u_gridSize.xy);
   bottom = water_bottom(ll);
