@@ -420,7 +420,12 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 //   sample a centimetre of depth from it jumped on over the next layer, unsampled: the globe
 //   seen through the Earth under 0.85-1:1, 59.63 to 39.74 dB. In a hidden neighbour a sample
 //   would only jump on: the benchmark's grazing view under the warm pool at sf 1/8 took 37%
-//   more samples for the same image.)
+//   more samples for the same image.) Where the bound follows the side by less than
+//   past_exit's thousandth of a cell, halfway between them: a ray nearly along the side
+//   crosses the neighbour in less (Levitus SALT round Antarctica under 0.9-1:1 from 1500 km at
+//   pitch 45, the side 20 m of depth above the last layer's bound: 2 pixels drew the
+//   background where the reference has the warm pool; at 320x180, the shell 43.88 to 47.08
+//   dB and the minimal proxy 41.88 to 43.62 against 1024 sub-steps, for no more samples).
 // - with GAP_BOX, a gap's no further than just past the box of the eight cells it read (the
 //   volume texture's, or where a brick is drawn its level's), so that a box the ray only clips
 //   is sampled.
@@ -455,9 +460,10 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 
   vec2 rate;
   vec3 t = box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate);
   if (!hidden) return min(segment, past_exit(t, rate));
-  float jump = min(0.98 * min(t.x, t.y), t.z), past = 3e38;
+  float face = min(t.x, t.y), jump = min(0.98 * face, t.z), past = 3e38;
 #if TFEDGE
   float beyond = past_exit(vec3(t.xy, 3e38), rate);
+  if (t.z - face > 2.0) beyond = min(beyond, 0.5 * (face + t.z));  // a slab thinner than the thousandth: halfway
   if (beyond < t.z) {  // the neighbour just past the side: (dx, dy) in -1..1, bit b as with_hidden_neighbours counts
     ivec2 d = clamp(ivec2(floor((xy + rate * beyond - lo) / side)), ivec2(-1), ivec2(1));
     int bit = (d.y + 1) * 3 + d.x + 1;
