@@ -266,7 +266,11 @@ PY
 # the data's north edge as the water turns warm. Such a sample searches back as rock does
 # (raycast.frag, edge_split): measured at sf 4 44.38 dB against the reference at 64 sub-steps,
 # 42.07 without, where three pixels were 218 levels off; the minimal proxy, whose wall is the
-# data's edge and ends the ray there, found them before.
+# data's edge and ends the ray there, found them before. In the same view a ray nearly along a
+# hidden macrocell's side meets warm water beyond it 20 m of depth above the last layer's
+# bound: the step just past the side stops halfway to the bound (box_step), where the
+# thousandth of a cell past it carried it past the bound and two pixels drew the background
+# (measured: 44.53 dB before, 48.55 since).
 ocast-pack "$OCAST_LEVITUS" --var SALT --region -180,-90,180,-50 --depth-max 2000 --out ant.png 2>/dev/null
 ocast-depthid "$OCAST_LEVITUS" --var SALT --depth-max 2000 --out ant_depth.png 2>/dev/null
 ocast-manifest ant.png.json ant_depth.png.json --out ant.json > /dev/null 2>&1
@@ -276,6 +280,6 @@ compare_sfs ant_warm ant_warm_ref.png 4 ant.json "${ant_view[@]}" --proxy shell
 python3 - <<'PY'
 import json
 c = json.load(open("ant_warmcmp_4.json"))["psnr"]
-assert c >= 43.5, c
-print(f"Antarctic warm pool leaving the data's north edge, sf 4: {c:.2f} dB")
+assert c >= 47, c
+print(f"Antarctic warm pool leaving the data's north edge and along a hidden side, sf 4: {c:.2f} dB")
 PY

@@ -104,14 +104,4 @@ for proxy in shell minimal; do
   echo "Antarctica, $proxy proxy, against 64 sub-steps: $a"
   [ "$(json_get ant64_$proxy.json 'int(d["psnr"] >= 61)')" = 1 ] || fail "water across a reach's corner between two gaps: $a"
 done
-# Under the band 0.9-1:1 at 320x180, a ray nearly along a hidden macrocell's side meets the
-# warm water beyond it 20 m of depth above the last layer's bound: the step just past the side
-# stops halfway to the bound (raycast.frag, box_step), or it went past the bound and two pixels
-# drew the background (measured: 44.38 dB through the shell without it, 48.34 with it).
-ant_band=(--width 320 --height 180 --no-legend --camera 60,-65,1500,0,45 --opacity 0.9-1:1)
-ocast-reference ant.json "${ant_band[@]}" --substeps 64 --out ant_band_ref.png 2>/dev/null
-ocast-render ant.json "${ant_band[@]}" --proxy shell --terrain off --globe off --out ant_band.png 2>/dev/null
-a=$(ocast-compare ant_band.png ant_band_ref.png --json-out ant_band.json | head -1)
-echo "Antarctica under 0.9-1:1, shell proxy, against 64 sub-steps: $a"
-[ "$(json_get ant_band.json 'int(d["psnr"] >= 47)')" = 1 ] || fail "a hidden macrocell's side just above the last layer's bound: $a"
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"
