@@ -483,12 +483,17 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 
 // step that would end the ray is halved too (the last sample's step with it), as the transfer
 // function's edge can lie before the exit: Levitus TEMP over the South Indian Ocean without a
 // DEM under 0-0.3:0.5, the shell, 160x90 at sf 1, 38.58 to 52.86 dB against the reference with
-// this and edge_split's step into the rock, for 0.2% more samples.
+// this and edge_split's step into the rock, for 0.2% more samples. So is one whose water ends
+// in that step, at the bottom: no sample follows in the rock for edge_split to search back
+// from. The World Ocean Atlas without a DEM under 0-0.3:0.5, the water turning cold in the last
+// metres above the 1000 m layer, 320x180 at sf 4 against 256 sub-steps: the Arabian Sea 50.39
+// to 58.45 dB (minimal proxy) and 50.28 to 60.29 (shell), the North Atlantic 51.97 to 63.61 and
+// 59.51 to 63.41, for 0.6 to 1.2% more samples (the benchmark's scenes at sf 4: 0.004%).
 float exit_probe(float segment, float ds, float s, float sEnd, bool gap, bool wet, inout Edge last, inout vec3 front) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
   bool probe = gap;
 #if TFEDGE
-  probe = probe || (wet && !last.ended);
+  probe = probe || wet;
 #endif
   if (probe && s + segment >= sEnd && segment > max(kSplitFloor, ds / float(1 << kEdgeSplits))) {
     if (wet) shorten_step(0.5 * segment, last, front);

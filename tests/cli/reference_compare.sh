@@ -217,6 +217,26 @@ c = json.load(open("sindcmp_1.json"))["psnr"]
 assert c >= 48, c
 print(f"South Indian Ocean's cold water before the exit and the rock, sf 1: {c:.2f} dB")
 PY
+# Where the water ends at the last layer in the step that ends the ray, no sample follows in the
+# rock for edge_split to search back from, so exit_probe halves that step too: the World Ocean
+# Atlas subset's January over the Arabian Sea (45-80E, 5S-28N, 0-1000 m, no DEM, Natural Earth
+# 110m) under 0-0.3:0.5, where rays turn cold in the last metres above the 1000 m layer.
+# Measured at sf 4 through the minimal proxy against 64 sub-steps: 50.19 dB without, 56.80 with
+# (against 256 sub-steps 50.39 and 58.45), for 1% more samples.
+ATLAS=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
+ocast-pack "$ATLAS" --var TEMP --time 0 --region 45,-5,80,28 --depth-max 1000 --out arab.png 2>/dev/null
+ocast-depthid "$ATLAS" --var TEMP --depth-max 1000 --out arab_depth.png 2>/dev/null
+ocast-proxy --land /usr/local/share/oceancast/world-atlas/land-110m.json --region 45,-5,80,28 --depth-max 1000 --pack arab.png.json --out arab.ply 2>/dev/null
+ocast-manifest arab.png.json arab_depth.png.json arab.ply.json --out arab.json > /dev/null 2>&1
+arab_view=(--width 320 --height 180 --no-legend --opacity 0-0.3:0.5)
+ocast-reference arab.json "${arab_view[@]}" --substeps 64 --out arab_ref.png
+compare_sfs arab arab_ref.png 4 arab.json "${arab_view[@]}" --proxy minimal
+python3 - <<'PY'
+import json
+c = json.load(open("arabcmp_4.json"))["psnr"]
+assert c >= 55, c
+print(f"Arabian Sea's cold water in the last step before the last layer, sf 4: {c:.2f} dB")
+PY
 # A ray that comes out from under land into the sea (through the coast-clipped proxy's walls,
 # where ETOPO5 has land inside Natural Earth's coast) counts the water from where the ground,
 # linear between its two samples, meets the ray, as it does out of the rock: measured at
