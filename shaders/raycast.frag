@@ -476,19 +476,47 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 
 #endif
 }
 
+// Whether the ray's exit (at sEnd) lies in the water: with a DEM, where the seabed there lies
+// below the ray (the ray leaves through a wall or the top, not at the shell's bottom, whose
+// last layer ends the water). Then a sample in the rock whose step reaches the exit is probed
+// as a gap's (exit_probe). Once a ray, before the loop: in it, llvmpipe ran the DEM fetch and
+// the lon/lat at every sample, 22% more frame time on the benchmark's scene at 1280x720; here
+// the frame took 11-13% less than before it (the same image; not traced).
+bool water_at_exit(float sEnd, vec3 entryOrigin, vec3 dir, float hEntry, float b, float rEntry) {
+#if HAS_DEM
+  vec3 positionEarth;
+  float r;
+  float depth = ray_depth(sEnd, entryOrigin, dir, hEntry, b, rEntry, positionEarth, r);
+  return depth < water_bottom(lon_lat(positionEarth, u_west));
+#else
+  return false;
+#endif
+}
+
 // A gap's step that would end the ray is halved, up to kEdgeSplits times, to sample the rest of
 // the way to the exit, where water can lie that no sample reached, so that no search began (the
 // same Antarctic rays through the minimal proxy, whose bottom ends them above the rock). Where
-// a probe is wet, start_split searches back to the gap before it. With TFEDGE a wet sample's
-// step that would end the ray is halved too (the last sample's step with it), as the transfer
-// function's edge can lie before the exit: Levitus TEMP over the South Indian Ocean without a
-// DEM under 0-0.3:0.5, the shell, 160x90 at sf 1, 38.58 to 52.86 dB against the reference with
-// this and edge_split's step into the rock, for 0.2% more samples. So is one whose water ends
-// in that step, at the bottom: no sample follows in the rock for edge_split to search back
-// from. The World Ocean Atlas without a DEM under 0-0.3:0.5, the water turning cold in the last
-// metres above the 1000 m layer, 320x180 at sf 4 against 256 sub-steps: the Arabian Sea 50.39
-// to 58.45 dB (minimal proxy) and 50.28 to 60.29 (shell), the North Atlantic 51.97 to 63.61 and
-// 59.51 to 63.41, for 0.6 to 1.2% more samples (the benchmark's scenes at sf 4: 0.004%).
+// a probe is wet, start_split searches back to the gap before it.
+// - So is a step from the rock where there is water at the exit (water_at_exit): Levitus with
+//   ETOPO5 over the North Atlantic, the volume alone under 0-0.3:0.5, rays come out of the rock
+//   under Cuba's coast into deep water in the last step before the data's west edge (320x180,
+//   sf 4, against 256 sub-steps: 48.77 to 51.06 dB through the minimal proxy and 49.65 to
+//   51.69 through the shell; the default function against 64 sub-steps 62.58 to 62.69 and
+//   62.80 to 62.86; the samples per ray the same to 0.01%). A wet probe there counts its water
+//   from where the seabed meets the ray (settle). Every step from the rock that ends the ray,
+//   probed, drew the same there for 0.3 to 5% more samples on the benchmark's scenes at sf 4
+//   (rays that end in the rock at the shell's bottom): the default function's adaptive/uniform
+//   at 45 dB went from 0.67-0.81 to 0.76-0.85.
+// - With TFEDGE a wet sample's step that would end the ray is halved too (the last sample's
+//   step with it), as the transfer function's edge can lie before the exit: Levitus TEMP over
+//   the South Indian Ocean without a DEM under 0-0.3:0.5, the shell, 160x90 at sf 1, 38.58 to
+//   52.86 dB against the reference with this and edge_split's step into the rock, for 0.2% more
+//   samples. So is one whose water ends in that step, at the bottom: no sample follows in the
+//   rock for edge_split to search back from. The World Ocean Atlas without a DEM under
+//   0-0.3:0.5, the water turning cold in the last metres above the 1000 m layer, 320x180 at
+//   sf 4 against 256 sub-steps: the Arabian Sea 50.39 to 58.45 dB (minimal proxy) and 50.28 to
+//   60.29 (shell), the North Atlantic 51.97 to 63.61 and 59.51 to 63.41, for 0.6 to 1.2% more
+//   samples (the benchmark's scenes at sf 4: 0.004%).
 float exit_probe(float segment, float ds, float s, float sEnd, bool gap, bool wet, inout Edge last, inout vec3 front) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
   bool probe = gap;
@@ -562,6 +590,7 @@ void main() {
   Edge last = Edge(false, false, false, false, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   vec3 split = vec3(0.0, 3e38, 0.0);  // edge_split's: halvings into the present gap or edge, where met, shown
   vec3 start = vec3(0.0, -1.0, -1.0);  // start_split's: halvings, the gap and the water it lies between
+  bool exitWater = water_at_exit(sEnd, entryOrigin, dir, hEntry, bf, rEntry);
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth;
     float r;
@@ -629,7 +658,7 @@ void main() {
 #endif
     }
     segment = box_step(segment, ds, hidden, gap, macro, positionEarth, r, dir, ll, page, k, bounds, s, sEnd, split, hEntry, bf, rEntry);
-    segment = exit_probe(segment, ds, s, sEnd, gap, wet, last, front);
+    segment = exit_probe(segment, ds, s, sEnd, gap || (rock && exitWater), wet, last, front);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }

@@ -200,6 +200,18 @@ c1, c4 = (json.load(open(f"natl_warmcmp_{sf}.json"))["psnr"] for sf in (1, 4))
 assert c1 >= 53 and c4 >= 65, (c1, c4)
 print(f"North Atlantic warm pool over the seabed: {c4:.2f} dB at sf 4, {c1:.2f} at sf 1")
 PY
+# Rays can come out of the rock into water in the step that would end them (under Cuba's coast,
+# into deep cold water just before 80W): that step is halved towards the exit, as a gap's is
+# (raycast.frag, exit_probe). Measured under 0-0.3:0.5 through the shell at sf 4 against 64
+# sub-steps: 55.52 dB without, 60.92 with.
+ocast-reference natl/scene.json --width 160 --height 90 --no-legend --opacity 0-0.3:0.5 --substeps 64 --out natl_cold_ref.png
+compare_sfs natl_cold natl_cold_ref.png 4 natl/scene.json --width 160 --height 90 --no-legend --opacity 0-0.3:0.5 --proxy shell
+python3 - <<'PY'
+import json
+c = json.load(open("natl_coldcmp_4.json"))["psnr"]
+assert c >= 58.5, c
+print(f"North Atlantic cold water out of the rock before the exit, sf 4: {c:.2f} dB")
+PY
 # An edge of the transfer function can also lie between the last sample in the water and the
 # ray's exit or the rock: Levitus TEMP over the South Indian Ocean (20-120E, 60S-0, 0-5000 m,
 # no DEM, the shell), the cold water shown (0-0.3:0.5), whose rays leave the region's walls or
