@@ -236,9 +236,11 @@ PY
 # Measured at sf 4 through the minimal proxy against 64 sub-steps: 50.19 dB without, 56.80 with
 # (against 256 sub-steps 50.39 and 58.45), for 1% more samples.
 ATLAS=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
+NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
+[ -r "$NE110" ] || fail "missing $NE110 (tools/install-deps.sh installs world-atlas)"
 ocast-pack "$ATLAS" --var TEMP --time 0 --region 45,-5,80,28 --depth-max 1000 --out arab.png 2>/dev/null
 ocast-depthid "$ATLAS" --var TEMP --depth-max 1000 --out arab_depth.png 2>/dev/null
-ocast-proxy --land /usr/local/share/oceancast/world-atlas/land-110m.json --region 45,-5,80,28 --depth-max 1000 --pack arab.png.json --out arab.ply 2>/dev/null
+ocast-proxy --land "$NE110" --region 45,-5,80,28 --depth-max 1000 --pack arab.png.json --out arab.ply 2>/dev/null
 ocast-manifest arab.png.json arab_depth.png.json arab.ply.json --out arab.json > /dev/null 2>&1
 arab_view=(--width 320 --height 180 --no-legend --opacity 0-0.3:0.5)
 ocast-reference arab.json "${arab_view[@]}" --substeps 64 --out arab_ref.png
@@ -268,8 +270,6 @@ PY
 # within 1e-4 cells of its edge. At the shader's old 1e-6 one pixel drew the background where the
 # reference has water, 115 levels off (57.21 dB); measured then 65.52 dB, at most 2 levels off,
 # and with the gap's step below 65.50 and 3.
-NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
-[ -r "$NE110" ] || fail "missing $NE110 (tools/install-deps.sh installs world-atlas)"
 ocast-pack "$OCAST_LEVITUS" --var TEMP --region -180,60,180,90 --depth-max 1000 --out arc.png 2>/dev/null
 ocast-depthid "$OCAST_LEVITUS" --var TEMP --depth-max 1000 --out arc_depth.png 2>/dev/null
 ocast-proxy --land "$NE110" --region -180,60,180,90 --depth-max 1000 --pack arc.png.json --out arc.ply 2>/dev/null
@@ -302,7 +302,7 @@ PY
 # hidden macrocell's side meets warm water beyond it 20 m of depth above the last layer's
 # bound: the step just past the side stops halfway to the bound (box_step), where the
 # thousandth of a cell past it carried it past the bound and two pixels drew the background
-# (measured: 44.53 dB before, 48.55 since).
+# (measured: 44.38 dB before, 48.34 since).
 ocast-pack "$OCAST_LEVITUS" --var SALT --region -180,-90,180,-50 --depth-max 2000 --out ant.png 2>/dev/null
 ocast-depthid "$OCAST_LEVITUS" --var SALT --depth-max 2000 --out ant_depth.png 2>/dev/null
 ocast-manifest ant.png.json ant_depth.png.json --out ant.json > /dev/null 2>&1
