@@ -517,9 +517,9 @@ bool water_at_exit(float sEnd, vec3 entryOrigin, vec3 dir, float hEntry, float b
 //   sf 4 against 256 sub-steps: the Arabian Sea 50.39 to 58.45 dB (minimal proxy) and 50.28 to
 //   60.29 (shell), the North Atlantic 51.97 to 63.61 and 59.51 to 63.41, for 0.6 to 1.2% more
 //   samples (the benchmark's scenes at sf 4: 0.004%).
-float exit_probe(float segment, float ds, float s, float sEnd, bool gap, bool wet, inout Edge last, inout vec3 front) {
+float exit_probe(float segment, float ds, float s, float sEnd, bool dry, bool wet, inout Edge last, inout vec3 front) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
-  bool probe = gap;
+  bool probe = dry;  // a gap, or the rock with water at the exit (main)
 #if TFEDGE
   probe = probe || wet;
 #endif
