@@ -54,12 +54,8 @@ nodem=()
 for scene in "fiji $L 175,-25,-175,-10 3000 $NE" "south-indian $L 20,-60,120,0 5000 $NE" "arctic $L -180,60,180,90 1000 $NE110 0,90,3000,0,0" \
              "arabian $A 45,-5,80,28 1000 $NE110" "north-atlantic $A -80,0,0,60 5000 $NE110"; do
   read -r name src region depth land camera <<< "$scene"
-  v=$work/nodem-$name && mkdir -p "$v"
-  time=() && [ "$src" = "$A" ] && time=(--time 0)
-  "$T/ocast-pack" "$src" --var TEMP --region "$region" --depth-max "$depth" "${time[@]}" --out "$v/t.png" 2> /dev/null
-  "$T/ocast-depthid" "$src" --var TEMP --depth-max "$depth" --out "$v/d.png" 2> /dev/null
-  "$T/ocast-proxy" --land "$land" --region "$region" --depth-max "$depth" --pack "$v/t.png.json" --out "$v/p.ply" 2> /dev/null
-  "$T/ocast-manifest" "$v/t.png.json" "$v/d.png.json" "$v/p.ply.json" --out "$v/scene.json" > /dev/null 2>&1
+  v=$work/nodem-$name
+  nodem_scene "$v" "$src" TEMP "$region" "$depth" "$land"
   view=(--width 320 --height 180 --no-legend ${camera:+--camera "$camera"})
   "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps 64 --out "$v/ref.png" 2> /dev/null
   for proxy in minimal shell; do

@@ -26,3 +26,16 @@ write_doc() {
     echo "$5"
   } > "$here/docs/bench/$1.md"
 }
+
+# nodem_scene DIR DATA VAR REGION DEPTH LAND: DIR/scene.json, DATA's VAR (the monthly atlas's
+# January) over REGION (west,south,east,north) from 0 to DEPTH m, the proxy from LAND, no DEM
+# (ocast-pack t.png, ocast-depthid d.png, ocast-proxy p.ply, ocast-manifest).
+nodem_scene() {
+  local time=()
+  [ "$(basename "$2")" = ocean_atlas_subset.nc ] && time=(--time 0)
+  mkdir -p "$1"
+  "$T/ocast-pack" "$2" --var "$3" --region "$4" --depth-max "$5" "${time[@]}" --out "$1/t.png" 2> /dev/null
+  "$T/ocast-depthid" "$2" --var "$3" --depth-max "$5" --out "$1/d.png" 2> /dev/null
+  "$T/ocast-proxy" --land "$6" --region "$4" --depth-max "$5" --pack "$1/t.png.json" --out "$1/p.ply" 2> /dev/null
+  "$T/ocast-manifest" "$1/t.png.json" "$1/d.png.json" "$1/p.ply.json" --out "$1/scene.json" > /dev/null 2>&1
+}

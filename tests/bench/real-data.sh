@@ -4,18 +4,21 @@
 # monthly World Ocean Atlas, January; one with ETOPO5; Natural Earth land), across the
 # antimeridian, over the North Pole and all the way round Antarctica, under four transfer
 # functions (the default and three intervals), through both proxies, drawn at sf 1, 2, 4 and 8
-# (the volume alone, 320x180) and compared with ocast-reference at 64 sub-steps. The per-sample
+# (the volume alone, 320x180) and compared with ocast-reference at 256 sub-steps (at 64, Fiji
+# under 0.5-0.8:0.3 is 65.95 dB from 256, and the renderer at sf 16 and 64 was 71.0 and 71.8 dB
+# from 256, 66.1 from 64: the table measured the reference). The per-sample
 # cost is ocast-bench's (docs/bench/summary.md); samples per ray are this table's cost. This is
 # the sweep that found the ray caster's misses at edges (docs/where-methods-fail.md) and what the
 # default sf 4 buys over sf 1 and 2 on real data. For the interval functions, the reference
 # against itself with the function's edges moved by 1e-4 of the value range: the PSNR a change in
-# the fourth decimal of V makes, to read the renderer's against. Not part of CI (about 12 minutes here); its
+# the fourth decimal of V makes, to read the renderer's against. Not part of CI (about 20 minutes here); its
 # last results are committed.
 #   tests/bench/real-data.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/real-data.md)
 source "$(dirname "$0")/lib.sh" "$@"
 L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
 NE=/usr/local/share/oceancast/world-atlas/land-10m.json NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 sfs=(1 2 4 8)
+substeps=256
 tfs=(default 0.9-1:1 0.5-0.8:0.3 0-0.3:0.5)
 cat > "$work/natl.mk" <<EOF
 HERE := $here/examples/south-china-sea
@@ -31,30 +34,26 @@ for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE" "south-indian $L TEMP 20,-
              "north-atlantic $A TEMP -80,0,0,60 5000 $NE110" "north-atlantic-etopo5 etopo5 TEMP -80,0,0,60 5000 $NE" \
              "antarctica $L SALT -180,-90,180,-50 2000 $NE110 60,-65,1500,0,45"; do
   read -r name src var region depth land camera <<< "$scene"
-  v=$work/$name && mkdir -p "$v"
+  v=$work/$name
   echo "$name ..." >&2
   if [ "$src" = etopo5 ]; then
-    make -s -f "$work/natl.mk" OUT="$v" BIN="$T" RBIN="$R" "$v/scene.json" > /dev/null
+    mkdir -p "$v" && make -s -f "$work/natl.mk" OUT="$v" BIN="$T" RBIN="$R" "$v/scene.json" > /dev/null
     data="Levitus, ETOPO5"
   else
-    time=() && [ "$src" = "$A" ] && time=(--time 0)
-    "$T/ocast-pack" "$src" --var "$var" --region "$region" --depth-max "$depth" "${time[@]}" --out "$v/t.png" 2> /dev/null
-    "$T/ocast-depthid" "$src" --var "$var" --depth-max "$depth" --out "$v/d.png" 2> /dev/null
-    "$T/ocast-proxy" --land "$land" --region "$region" --depth-max "$depth" --pack "$v/t.png.json" --out "$v/p.ply" 2> /dev/null
-    "$T/ocast-manifest" "$v/t.png.json" "$v/d.png.json" "$v/p.ply.json" --out "$v/scene.json" > /dev/null 2>&1
+    nodem_scene "$v" "$src" "$var" "$region" "$depth" "$land"
     data=$([ "$src" = "$A" ] && echo "World Ocean Atlas, January" || echo Levitus)
   fi
   for tf in "${tfs[@]}"; do
     view=(--width 320 --height 180 --no-legend ${camera:+--camera "$camera"})
     [ "$tf" = default ] || view+=(--opacity "$tf")
-    "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps 64 --out "$v/ref.png" 2> /dev/null
+    "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps "$substeps" --out "$v/ref.png" 2> /dev/null
     # The reference's own conditioning under an interval function: the same with its inner edges
     # 1e-4 of the value range higher. Where the renderer's PSNR passes this, what is left lies on
     # rays that run along an edge's isovalue, within float rounding of it.
     floor=-
     if [ "$tf" != default ]; then
       moved=$(python3 -c "import re, sys; print(re.sub(r'[0-9.]+', lambda m: m[0] if float(m[0]) in (0, 1) else f'{float(m[0]) + 1e-4:g}', sys.argv[1].split(':')[0]) + ':' + sys.argv[1].split(':')[1])" "$tf")
-      "$R/ocast-reference" "$v/scene.json" "${view[@]/#$tf/$moved}" --substeps 64 --out "$v/moved.png" 2> /dev/null
+      "$R/ocast-reference" "$v/scene.json" "${view[@]/#$tf/$moved}" --substeps "$substeps" --out "$v/moved.png" 2> /dev/null
       "$T/ocast-compare" "$v/moved.png" "$v/ref.png" --json-out "$v/c.json" > /dev/null
       floor=$(stat "$v/c.json" "'inf' if d['psnr'] > 900 else round(d['psnr'], 2)")
     fi
@@ -95,5 +94,5 @@ for sf in "${sfs[@]}"; do header+=" sf $sf: dB / samples per ray |"; rule+="---:
 table=$(printf '%s\n' "$summary" "" "$header" "$rule" "${rows[@]}")
 echo "$table"
 write_doc real-data "Accuracy against samples on real data" "$(stat "$v/s.json" "d['gl']")" \
-  "PSNR of \`ocast-render\` (adaptive sampling at each sf, the volume alone: \`--terrain off --globe off\`, 320x180) against \`ocast-reference\` at 64 sub-steps, and the mean samples per ray. Scenes from \`ocast-pack\`, \`ocast-depthid\`, \`ocast-proxy\` (Natural Earth land, default coast margin) and \`ocast-manifest\`; the ETOPO5 one from \`examples/levitus.mk\`. The Arctic seen from over the pole (\`--camera 0,90,3000,0,0\`), Antarctica from 1500 km at pitch 45 (\`--camera 60,-65,1500,0,45\`), the others from the default camera. inf: the same image as the reference (the Arctic under 0.9-1:1 and Antarctica under the two lower bands draw nothing: the function hides every value there); the summary leaves those out. The moved reference: \`ocast-reference\` with the interval function's inner edges 1e-4 higher (0.9-1:1 as 0.9001-1:1), against the reference: where the renderer passes it, its error is less than what a change in V's fourth decimal makes (rays that run along an edge's isovalue, where float32 against double decides a pixel)." \
+  "PSNR of \`ocast-render\` (adaptive sampling at each sf, the volume alone: \`--terrain off --globe off\`, 320x180) against \`ocast-reference\` at $substeps sub-steps, and the mean samples per ray. Scenes from \`ocast-pack\`, \`ocast-depthid\`, \`ocast-proxy\` (Natural Earth land, default coast margin) and \`ocast-manifest\`; the ETOPO5 one from \`examples/levitus.mk\`. The Arctic seen from over the pole (\`--camera 0,90,3000,0,0\`), Antarctica from 1500 km at pitch 45 (\`--camera 60,-65,1500,0,45\`), the others from the default camera. inf: the same image as the reference (the Arctic under 0.9-1:1 and Antarctica under the two lower bands draw nothing: the function hides every value there); the summary leaves those out. The moved reference: \`ocast-reference\` with the interval function's inner edges 1e-4 higher (0.9-1:1 as 0.9001-1:1), against the reference: where the renderer passes it, its error is less than what a change in V's fourth decimal makes (rays that run along an edge's isovalue, where float32 against double decides a pixel)." \
   "$table"
