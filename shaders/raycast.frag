@@ -517,13 +517,24 @@ bool water_at_exit(float sEnd, vec3 entryOrigin, vec3 dir, float hEntry, float b
 //   sf 4 against 256 sub-steps: the Arabian Sea 50.39 to 58.45 dB (minimal proxy) and 50.28 to
 //   60.29 (shell), the North Atlantic 51.97 to 63.61 and 59.51 to 63.41, for 0.6 to 1.2% more
 //   samples (the benchmark's scenes at sf 4: 0.004%).
-float exit_probe(float segment, float ds, float s, float sEnd, bool dry, bool wet, inout Edge last, inout vec3 front) {
+// The halvings stop at an eighth of the first probed step or of ds, whichever is shorter (`stop`,
+// -1 until a probe starts, then set once a ray). At an eighth of ds alone, a last step already
+// shorter than that was never probed: Levitus SALT round Antarctica under 0.9-1:1 from 1500 km
+// at pitch 45, through the minimal proxy, whose wall along 50S is the data's edge, rays whose
+// last step of 1.6 km (ds over 13 km) held the warm water in its last 0.9 km drew the
+// background (320x180, sf 4, against 256 sub-steps 43.30 to 44.97 dB, the shell's 46.51 the
+// same; the ROMS benchmark scene's warm pool at the default camera 61.79 to 63.58; the other
+// 54 A/B images within 0.06 dB, their samples up to 1% more).
+float exit_probe(float segment, float ds, float s, float sEnd, bool dry, bool wet, inout Edge last, inout vec3 front,
+                 inout float stop) {
 #if SAMPLING == SAMPLING_ADAPTIVE && INTERP == INTERP_SEABED
   bool probe = dry;  // a gap, or the rock with water at the exit (main)
 #if TFEDGE
   probe = probe || wet;
 #endif
-  if (probe && s + segment >= sEnd && segment > max(kSplitFloor, ds / float(1 << kEdgeSplits))) {
+  bool last_step = probe && s + segment >= sEnd;
+  if (last_step && stop < 0.0) stop = max(kSplitFloor, min(ds, segment) / float(1 << kEdgeSplits));
+  if (last_step && segment > stop) {
     if (wet) shorten_step(0.5 * segment, last, front);
     return 0.5 * segment;
   }
@@ -591,6 +602,7 @@ void main() {
   vec3 split = vec3(0.0, 3e38, 0.0);  // edge_split's: halvings into the present gap or edge, where met, shown
   vec3 start = vec3(0.0, -1.0, -1.0);  // start_split's: halvings, the gap and the water it lies between
   bool exitWater = water_at_exit(sEnd, entryOrigin, dir, hEntry, bf, rEntry);
+  float probeStop = -1.0;  // exit_probe's
   while (s < sEnd && samples < u_maxSamples) {
     vec3 positionEarth;
     float r;
@@ -658,7 +670,7 @@ void main() {
 #endif
     }
     segment = box_step(segment, ds, hidden, gap, macro, positionEarth, r, dir, ll, page, k, bounds, s, sEnd, split, hEntry, bf, rEntry);
-    segment = exit_probe(segment, ds, s, sEnd, gap || (rock && exitWater), wet, last, front);
+    segment = exit_probe(segment, ds, s, sEnd, gap || (rock && exitWater), wet, last, front, probeStop);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;
   }

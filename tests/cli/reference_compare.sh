@@ -315,3 +315,17 @@ c = json.load(open("ant_warmcmp_4.json"))["psnr"]
 assert c >= 47, c
 print(f"Antarctic warm pool leaving the data's north edge and along a hidden side, sf 4: {c:.2f} dB")
 PY
+# The same view through the minimal proxy (Natural Earth 110m land; the reference draws no proxy),
+# whose wall along 50S is the data's edge: rays whose last step, already shorter than an eighth
+# of ds, held the warm water in its last 0.9 km drew the background until the exit's probe halved
+# from that step rather than from ds (raycast.frag, exit_probe; measured 44.32 dB before, 46.88
+# since).
+ocast-proxy --land "$NE110" --region -180,-90,180,-50 --depth-max 2000 --pack ant.png.json --out ant_proxy.ply 2>/dev/null
+ocast-manifest ant.png.json ant_depth.png.json ant_proxy.ply.json --out ant_minimal.json > /dev/null 2>&1
+compare_sfs ant_minimal ant_warm_ref.png 4 ant_minimal.json "${ant_view[@]}" --proxy minimal
+python3 - <<'PY'
+import json
+c = json.load(open("ant_minimalcmp_4.json"))["psnr"]
+assert c >= 46, c
+print(f"Antarctic warm pool through the minimal proxy, the last step probed, sf 4: {c:.2f} dB")
+PY
