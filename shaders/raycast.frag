@@ -532,9 +532,9 @@ float exit_probe(float segment, float ds, float s, float sEnd, bool dry, bool we
 #if TFEDGE
   probe = probe || wet;
 #endif
-  bool last_step = probe && s + segment >= sEnd;
-  if (last_step && stop < 0.0) stop = max(kSplitFloor, min(ds, segment) / float(1 << kEdgeSplits));
-  if (last_step && segment > stop) {
+  bool ends = probe && s + segment >= sEnd;  // a step to probe that would end the ray
+  if (ends && stop < 0.0) stop = max(kSplitFloor, min(ds, segment) / float(1 << kEdgeSplits));
+  if (ends && segment > stop) {
     if (wet) shorten_step(0.5 * segment, last, front);
     return 0.5 * segment;
   }
