@@ -11,19 +11,12 @@
 #   tests/bench/coast-proxy.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/coast-proxy.md)
 source "$(dirname "$0")/lib.sh" "$@"
 NE=/usr/local/share/oceancast/world-atlas/land-10m.json
-cat > "$work/barents.mk" <<EOF
-HERE := $here/examples/south-china-sea
-REGION := 10,66,60,82
-DEPTH := 500
-include $here/examples/levitus.mk
-all: \$(OUT)/scene.json
-EOF
 psnr() { "$T/ocast-compare" "$1" "$2" --json-out "$work/cmp.json" > /dev/null && stat "$work/cmp.json" "round(d['psnr'], 2)"; }
 rows=()
 for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 barents:10,66,60,82; do
   name=${scene%%:*} region=${scene#*:} out=$work/$name
-  if [ "$name" = barents ]; then mk=(-f "$work/barents.mk"); else mk=(-C "$here/examples/$name"); fi
-  make -s "${mk[@]}" OUT="$out" BIN="$T" RBIN="$R" "$out/scene.json" > /dev/null
+  if [ "$name" = barents ]; then levitus_scene "$out" "$region" 500
+  else make -s -C "$here/examples/$name" OUT="$out" BIN="$T" RBIN="$R" "$out/scene.json" > /dev/null; fi
   "$R/ocast-reference" "$out/scene.json" --width 320 --height 180 --no-legend --substeps 64 --out "$work/ref.png" 2> /dev/null
   for variant in minimal margin0 shell; do
     v=$work/$name-$variant

@@ -39,3 +39,10 @@ nodem_scene() {
   "$T/ocast-proxy" --land "$6" --region "$4" --depth-max "$5" --pack "$1/t.png.json" --out "$1/p.ply" 2> /dev/null
   "$T/ocast-manifest" "$1/t.png.json" "$1/d.png.json" "$1/p.ply.json" --out "$1/scene.json" > /dev/null 2>&1
 }
+
+# levitus_scene DIR REGION DEPTH: DIR/scene.json, Levitus (TEMP and SALT) with ETOPO5 and the
+# Natural Earth 10m proxy over REGION from 0 to DEPTH m, by examples/levitus.mk's rules.
+levitus_scene() {
+  make -s -f "$here/examples/levitus.mk" HERE="$here/examples/south-china-sea" REGION="$2" DEPTH="$3" OUT="$1" \
+    BIN="$T" RBIN="$R" "$1/scene.json" > /dev/null
+}

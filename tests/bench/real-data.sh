@@ -20,13 +20,6 @@ NE=/usr/local/share/oceancast/world-atlas/land-10m.json NE110=/usr/local/share/o
 sfs=(1 2 4 8)
 substeps=256
 tfs=(default 0.9-1:1 0.5-0.8:0.3 0-0.3:0.5)
-cat > "$work/natl.mk" <<EOF
-HERE := $here/examples/south-china-sea
-REGION := -80,0,0,60
-DEPTH := 5000
-include $here/examples/levitus.mk
-all: \$(OUT)/scene.json
-EOF
 rows=()
 # name data variable region depth land [camera]; "etopo5" as data: Levitus with ETOPO5 (levitus.mk).
 for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE" "south-indian $L TEMP 20,-60,120,0 5000 $NE" \
@@ -37,7 +30,7 @@ for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE" "south-indian $L TEMP 20,-
   v=$work/$name
   echo "$name ..." >&2
   if [ "$src" = etopo5 ]; then
-    mkdir -p "$v" && make -s -f "$work/natl.mk" OUT="$v" BIN="$T" RBIN="$R" "$v/scene.json" > /dev/null
+    levitus_scene "$v" "$region" "$depth"
     data="Levitus, ETOPO5"
   else
     nodem_scene "$v" "$src" "$var" "$region" "$depth" "$land"
