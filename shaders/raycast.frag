@@ -60,9 +60,11 @@ uniform vec3 u_background;
 // R 0 where the transfer function hides every value it can produce, else the factor (at most 1)
 // its step is scaled by where the opacity changes over those values (Renderer::update_occupancy),
 // G the bits of its hidden neighbours in the layer (with_hidden_neighbours).
-// Where a brick draws (BRICKS), the same per pool slot and layer at texel (slot % u_poolColumns,
-// slot / u_poolColumns, layer) of u_brickOccupancy, over the kBrick x kBrick scene cells of the
-// page-table texel (a coarse brick's range does not bound the finer ones drawn beside it).
+// Where a brick draws (BRICKS), the same per pool slot, layer and macrocell (mx, my) of the
+// brick's kBrickMacros x kBrickMacros at texel ((slot % u_poolColumns) kBrickMacros + mx,
+// (slot / u_poolColumns) kBrickMacros + my, layer) of u_brickOccupancy, its box never wider than
+// the page-table texel's kBrick x kBrick scene cells (a coarse brick's range does not bound the
+// finer ones drawn beside it).
 #if SKIP
 layout(binding = 9) uniform sampler3D u_occupancy;
 uniform int u_macro;
@@ -153,8 +155,9 @@ float past_exit(vec3 t, vec2 rate) {
 // the samples inside it. hidden where it is 0, and then box_step steps over it after the sample;
 // `macro` its lower corner and side in its cells' units (the volume texture's texels, or with a
 // brick the scene's cells from the first one's corner) and the bits of its hidden neighbours
-// (with_hidden_neighbours in renderer/cpu/bricks.hpp; none known with a brick). Returns ds, with
-// adaptive sampling shortened by the factor of a macrocell whose opacity changes.
+// (with_hidden_neighbours in renderer/cpu/bricks.hpp; with a brick only those in its page texel,
+// brick_occupancy_texels). Returns ds, with adaptive sampling shortened by the factor of a
+// macrocell whose opacity changes.
 float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4 macro) {
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
@@ -162,10 +165,15 @@ float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4
   float occupancy = 1.0;
   if (all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)))) {
 #if BRICKS
-    if (page.r > 0u) {
-      int slot = int(page.r) - 1;
-      macro.xyz = vec3(vec2(ivec2(scene_cell(ll)) / kBrick * kBrick), float(kBrick));
-      occupancy = texelFetch(u_brickOccupancy, ivec3(slot % u_poolColumns, slot / u_poolColumns, k), 0).r;
+    if (page.r > 0u) {  // the brick's macrocell, within the page texel (the texel itself from level 2 on)
+      int slot = int(page.r) - 1, level = int(page.g);
+      vec2 p = scene_cell(ll);
+      float side = float(min(kBrickMacro << level, kBrick));
+      ivec2 m = clamp(ivec2(p / float(1 << level)) % kBrick / kBrickMacro, ivec2(0), ivec2(kBrickMacros - 1));
+      macro.xyz = vec3(floor(p / side) * side, side);
+      vec2 o = texelFetch(u_brickOccupancy, ivec3(ivec2(slot % u_poolColumns, slot / u_poolColumns) * kBrickMacros + m, k), 0).rg;
+      occupancy = o.r;
+      macro.w = round(o.g * 255.0);
     } else
 #endif
     {

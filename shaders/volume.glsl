@@ -39,6 +39,7 @@ uniform ivec3 u_gridSize;         // lon count, lat count, layers
 // level l's cells from bx kBrick - 1 to bx kBrick + kBrick at texel (s % u_poolColumns,
 // s / u_poolColumns) x (kBrick + 2).
 const int kBrick = 32;            // render::kBrick
+const int kBrickMacro = 8, kBrickMacros = kBrick / kBrickMacro;  // render::kBrickMacro(s): skipping's macrocells in a brick
 layout(binding = 11) uniform sampler3D u_pool;
 layout(binding = 12) uniform usampler2D u_pages;
 #if TWEEN

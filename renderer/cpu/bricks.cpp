@@ -146,24 +146,44 @@ std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const
 }
 
 std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>& texels, int nz, bool trilinear) {
-  const std::size_t layer = static_cast<std::size_t>(kBrick + 2) * (kBrick + 2);
-  std::vector<std::array<float, 2>> per_layer(nz, {2.0f, -1.0f});
+  constexpr int side = kBrick + 2, n = kBrickMacros;
+  const std::size_t layer = static_cast<std::size_t>(side) * side;
+  std::vector<std::array<float, 2>> per_layer(static_cast<std::size_t>(nz) * n * n, {2.0f, -1.0f});
+  // Macrocell m (along an axis) filters from its cells m kBrickMacro .. m kBrickMacro + 7 and
+  // the one on each side: texels m kBrickMacro .. m kBrickMacro + kBrickMacro + 1 (texel t is
+  // cell t - 1), so a texel on a boundary counts for both.
+  auto macros_of = [](int t, int (&m)[2]) {
+    m[0] = std::min(t / kBrickMacro, n - 1);
+    m[1] = std::max(0, std::min((t - 2) / kBrickMacro, n - 1));
+  };
   for (int k = 0; k < nz; ++k)
-    for (std::size_t t = 0; t < layer; ++t) {
-      const std::size_t at = 2 * (k * layer + t);
-      if (texels[at + 1] == 0 && !trilinear) continue;
-      const float value = texels[at + 1] ? texels[at] / 65535.0f : 0.0f;
-      per_layer[k] = {std::min(per_layer[k][0], value), std::max(per_layer[k][1], value)};
+    for (int y = 0; y < side; ++y) {
+      int my[2];
+      macros_of(y, my);
+      for (int x = 0; x < side; ++x) {
+        const std::size_t at = 2 * (k * layer + static_cast<std::size_t>(y) * side + x);
+        if (texels[at + 1] == 0 && !trilinear) continue;
+        const float value = texels[at + 1] ? texels[at] / 65535.0f : 0.0f;
+        int mx[2];
+        macros_of(x, mx);
+        for (int j = my[1]; j <= my[0]; ++j)
+          for (int i = mx[1]; i <= mx[0]; ++i) {
+            std::array<float, 2>& r = per_layer[(static_cast<std::size_t>(k) * n + j) * n + i];
+            r = {std::min(r[0], value), std::max(r[1], value)};
+          }
+      }
     }
-  std::vector<std::array<float, 2>> out(nz);
-  for (int k = 0; k < nz; ++k) {  // a sample between k and k + 1 reads both
-    const std::array<float, 2> below = per_layer[std::min(k + 1, nz - 1)];
-    out[k] = {std::min(per_layer[k][0], below[0]), std::max(per_layer[k][1], below[1])};
-  }
+  std::vector<std::array<float, 2>> out(per_layer.size());
+  for (int k = 0; k < nz; ++k)  // a sample between k and k + 1 reads both
+    for (int m = 0; m < n * n; ++m) {
+      const std::array<float, 2> here = per_layer[static_cast<std::size_t>(k) * n * n + m];
+      const std::array<float, 2> below = per_layer[static_cast<std::size_t>(std::min(k + 1, nz - 1)) * n * n + m];
+      out[static_cast<std::size_t>(k) * n * n + m] = {std::min(here[0], below[0]), std::max(here[1], below[1])};
+    }
   return out;
 }
 
-std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occ, int mx, int my, int nz) {
+std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occ, int mx, int my, int nz, int group) {
   std::vector<std::uint8_t> texels(2 * occ.size());
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < my; ++j)
@@ -174,13 +194,18 @@ std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>
           for (int dx = -1; dx <= 1; ++dx) {
             if (dx == 0 && dy == 0) continue;
             const int x = i + dx, y = j + dy;
-            if (x >= 0 && x < mx && y >= 0 && y < my && occ[(static_cast<std::size_t>(k) * my + y) * mx + x] == 0) bits |= 1 << b;
+            const bool apart = group > 0 && (x / group != i / group || y / group != j / group);
+            if (x >= 0 && x < mx && y >= 0 && y < my && !apart && occ[(static_cast<std::size_t>(k) * my + y) * mx + x] == 0) bits |= 1 << b;
             ++b;
           }
         texels[2 * at] = occ[at];
         texels[2 * at + 1] = static_cast<std::uint8_t>(bits);
       }
   return texels;
+}
+
+std::vector<std::uint8_t> brick_occupancy_texels(const std::vector<std::uint8_t>& occupancy, int nz, int level) {
+  return with_hidden_neighbours(occupancy, kBrickMacros, kBrickMacros, nz, std::max(kBrickMacros >> level, 1));
 }
 
 }  // namespace ocast::render

@@ -17,6 +17,11 @@
 namespace ocast::render {
 
 inline constexpr int kBrick = 32;  // cells a side; a brick's texels have one more on each side (the filter's border)
+// Transfer-function skipping's macrocells in a brick: kBrickMacros x kBrickMacros of
+// kBrickMacro x kBrickMacro of its cells, as fine as the whole volume's (kMacro in
+// renderer/gl/renderer.cpp).
+inline constexpr int kBrickMacro = 8;
+inline constexpr int kBrickMacros = kBrick / kBrickMacro;
 
 struct BrickKey {
   int level = 0, bx = 0, by = 0;  // block side 2^level; covers that level's cells [bx kBrick, bx kBrick + kBrick) x ...
@@ -59,11 +64,13 @@ std::array<std::uint16_t, 2> block_texel(const Variable& v, int nx, int ny, int 
 // its block's valid cells, valid where any is; past the grid's edge the edge block again.
 std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const BrickKey& b);
 
-// Per layer k of a brick's texels (brick_texels, nz layers), the range of the normalized values a
-// sample between layers k and k + 1 can take from it: its valid texels' min and max over both
-// layers, and 0 too where `trilinear` reads a missing texel as the minimum; min > max with
-// nothing valid. Transfer-function skipping reads it per pool slot (Renderer::update_occupancy),
-// finer than the whole volume's macrocells.
+// Per layer k of a brick's texels (brick_texels, nz layers) and per macrocell (mx, my) of its
+// kBrickMacros x kBrickMacros, at (k kBrickMacros + my) kBrickMacros + mx, the range of the
+// normalized values a sample in it between layers k and k + 1 can take: the min and max of the
+// valid texels it filters from (its cells and the ring of one cell round them, which the brick's
+// border holds at its edges) over both layers, and 0 too where `trilinear` reads a missing texel
+// as the minimum; min > max with nothing valid. Transfer-function skipping reads them per pool
+// slot (Renderer::update_occupancy).
 std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>& texels, int nz, bool trilinear);
 
 // The occupancy texture's texels (Renderer::update_occupancy): per macrocell of an mx x my x nz
@@ -71,7 +78,16 @@ std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>&
 // the same layer is hidden (occupancy 0), b counting (dx, dy) in -1..1 row by row from
 // (-1, -1), the macrocell itself left out; neighbours outside the grid count as not hidden.
 // Where the ray caster leaves a hidden macrocell into a hidden one it need not sample just past
-// the side (box_step in raycast.frag, which decodes the bits).
-std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occupancy, int mx, int my, int nz);
+// the side (box_step in raycast.frag, which decodes the bits). group > 0: only neighbours in the
+// same group x group block of macrocells count (a brick's that lie in one page-table texel,
+// brick_occupancy_texels); the others count as not hidden.
+std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occupancy, int mx, int my, int nz, int group = 0);
+
+// A pool slot's occupancy texels: with_hidden_neighbours over its brick's kBrickMacros x
+// kBrickMacros x nz macrocells, where a level-l brick's neighbours count only inside one
+// page-table texel (kBrick scene cells a side: kBrickMacros >> l macrocells, none from level 2
+// on, where the ray caster's box is the texel itself), as the page table may draw the texel
+// beside it from another brick.
+std::vector<std::uint8_t> brick_occupancy_texels(const std::vector<std::uint8_t>& occupancy, int nz, int level);
 
 }  // namespace ocast::render

@@ -262,23 +262,26 @@ void Renderer::plan_pool() {
   pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
 }
 
-// Transfer-function skipping in bricks: per pool slot and layer, the occupancy byte of its brick's
-// values (slot_ranges_), at texel (slot % pool_columns_, slot / pool_columns_, layer) of an R8
-// texture as large as the pool can grow (a byte per slot and layer). Only the slots whose ranges
-// or transfer function changed since the last frame that skipped are written.
+// Transfer-function skipping in bricks: per pool slot, layer and macrocell of the brick
+// (kBrickMacros x kBrickMacros), the occupancy byte of its values (slot_ranges_) and its hidden
+// neighbours' bits (brick_occupancy_texels), at texel (slot % pool_columns_ x kBrickMacros + mx,
+// slot / pool_columns_ x kBrickMacros + my, layer) of an RG8 texture as large as the pool can grow.
+// Only the slots whose ranges or transfer function changed since the last frame that skipped
+// are written.
 void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all) {
-  const int nz = static_cast<int>(scene_.depths_m.size());
+  const int nz = static_cast<int>(scene_.depths_m.size()), n = kBrickMacros;
   if (!brick_occupancy_tex_) {
-    brick_occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_R8, pool_columns_, pool_rows_max_, nz, GL_NEAREST);
+    brick_occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_RG8, pool_columns_ * n, pool_rows_max_ * n, nz, GL_NEAREST);
     all = true;
   }
-  std::vector<std::uint8_t> column(nz);
+  std::vector<std::uint8_t> occ(static_cast<std::size_t>(n) * n * nz);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (std::size_t slot = 0; slot < slot_ranges_.size(); ++slot) {
     if (slot_ranges_[slot].empty() || (!all && !slot_stale_[slot])) continue;
-    for (int k = 0; k < nz; ++k) column[k] = occupancy(slot_ranges_[slot][k]);
-    glTextureSubImage3D(brick_occupancy_tex_, 0, static_cast<int>(slot) % pool_columns_, static_cast<int>(slot) / pool_columns_, 0, 1, 1,
-                        nz, GL_RED, GL_UNSIGNED_BYTE, column.data());
+    for (std::size_t m = 0; m < occ.size(); ++m) occ[m] = occupancy(slot_ranges_[slot][m]);
+    const std::vector<std::uint8_t> texels = brick_occupancy_texels(occ, nz, slot_brick_[slot]->level);
+    glTextureSubImage3D(brick_occupancy_tex_, 0, static_cast<int>(slot) % pool_columns_ * n, static_cast<int>(slot) / pool_columns_ * n, 0,
+                        n, n, nz, GL_RG, GL_UNSIGNED_BYTE, texels.data());
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   slot_stale_.assign(slot_ranges_.size(), 0);

@@ -2,9 +2,10 @@
 # ocast-reference and ocast-compare as programs: the reference image of the HYCOM scene and the
 # renderer's volume-only image of the same view agree (default settings >= 40 dB, as the
 # benchmark measures), an image compared with itself is identical, and every JSON document the
-# three programs write validates against its schema; the level of detail and bricks,
-# the GPU memory count, pre-integration, the transfer-function-aware step, early termination and
-# the step at the seabed against the reference, and rays along a reach's edge and across its corner.
+# three programs write validates against its schema; the level of detail and bricks, skipping
+# in bricks, the GPU memory count, pre-integration, the transfer-function-aware step, early
+# termination and the step at the seabed against the reference, and rays along a reach's edge
+# and across its corner.
 source "$(dirname "$0")/lib.sh"
 # compare_sfs NAME REF "SF..." SCENE ARGS...: the volume alone (ocast-render SCENE ARGS) at each
 # sf as NAME_SF.png, compared with REF into NAMEcmp_SF.json.
@@ -76,6 +77,22 @@ assert "bricks" not in off["volume_texture"], off["volume_texture"]
 assert cw["psnr"] >= 80 and co["psnr"] <= 70, (cw["psnr"], co["psnr"])
 assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_bytes"], (win["gpu_bytes"], off["gpu_bytes"])
 print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
+PY
+# Skipping in bricks: per macrocell of 8 x 8 of a brick's cells, as fine as the whole volume's,
+# with its hidden neighbours inside the page texel. From 600 km under 0.5-0.8:0.3, 17 bricks of
+# single cells: 85.75 samples per ray against the uncapped volume's 84.76 and 73.6 dB from its
+# image (measured); with one occupancy per brick and layer, 105.63 and 66.6 dB.
+mid=(--camera 110,10,600,20,45 --width 160 --height 90 --no-legend --terrain off --globe off --opacity 0.5-0.8:0.3)
+ocast-render "$S" "${mid[@]}" --out mid_full.png --stats-json mid_full.json
+ocast-render "$S" "${mid[@]}" --max-texture 64 --out mid_win.png --stats-json mid_win.json 2> /dev/null
+ocast-compare mid_win.png mid_full.png --json-out mid_cmp.json > /dev/null
+python3 - <<'PY'
+import json
+full, win, c = (json.load(open(f)) for f in ("mid_full.json", "mid_win.json", "mid_cmp.json"))
+assert win["volume_texture"]["bricks"]["levels"][0]["block"] == 1, win["volume_texture"]
+f, w = full["samples_per_ray"]["mean"], win["samples_per_ray"]["mean"]
+assert w <= 1.03 * f and c["psnr"] >= 70, (w, f, c["psnr"])
+print(f"skipping in bricks: {w:.2f} samples per ray against {f:.2f} uncapped, {c['psnr']:.1f} dB from its image")
 PY
 # Pre-integration: at sf 1 (few samples) segments coloured from the integral functions come
 # closer to the reference than point samples, with the same samples per ray (measured: +1.90 dB;

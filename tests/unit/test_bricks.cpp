@@ -149,30 +149,52 @@ TEST(Bricks, APoolTooSmallGetsCoarserBricksNotFewerPlaces) {
 }
 
 // Skipping's ranges: brick (0, 1, 0) holds cells 31..64 x 0..32 (row -1 clamped), layer 0 values
-// i + 1000 j and layer 1 those + 1e6, with gaps. A sample between layers 0 and 1 reads both, so
-// layer 0's range spans both layers; the last layer's is its own. Trilinear reads a gap as the
-// minimum, 0.
-TEST(Bricks, RangesSpanBothLayersAndTheGapsOnlyWhereTrilinearReadsThem) {
+// i + 1000 j and layer 1 those + 1e6, with gaps. Per macrocell of 8 x 8 of its cells, the cells
+// it filters from, its own and the ring round them: macrocell (0, 0) cells 31..40 x 0..8, (1, 0)
+// 39..48 x 0..8, (3, 3) 55..64 x 23..32. A sample between layers 0 and 1 reads both, so layer 0's
+// range spans both layers; the last layer's is its own. Trilinear reads a gap as the minimum, 0.
+TEST(Bricks, RangesPerMacrocellSpanTheirFilterRingBothLayersAndTheGapsOnlyWhereTrilinearReadsThem) {
   const Scene s = grid_scene(70, 40);
   const Variable& v = s.variables[0];
   const std::vector<std::uint16_t> rg = brick_texels(v, 70, 40, {0, 1, 0});
   auto norm = [&](double value) { return (value - v.tex_min) / (v.tex_max - v.tex_min); };
   const double q = 1.0 / 65535;  // one 16-bit step
-  // The least valid cell is (31, 0) ((31 + 0) % 7 = 3): 31; the most (64, 32) (96 % 7 = 5): 32064.
+  constexpr int n = kBrickMacros;
+  // (0, 0): the least valid cell (31, 0) ((31 + 0) % 7 = 3), the most (40, 8) in layer 1.
   const auto seabed = brick_ranges(rg, 2, false);
-  ASSERT_EQ(seabed.size(), 2u);
+  ASSERT_EQ(seabed.size(), 2u * n * n);
   EXPECT_NEAR(seabed[0][0], norm(31), q);
-  EXPECT_NEAR(seabed[0][1], norm(1e6 + 32064), q);
-  EXPECT_NEAR(seabed[1][0], norm(1e6 + 31), q);
-  EXPECT_NEAR(seabed[1][1], norm(1e6 + 32064), q);
+  EXPECT_NEAR(seabed[0][1], norm(1e6 + 8040), q);
+  EXPECT_NEAR(seabed[n * n][0], norm(1e6 + 31), q);
+  EXPECT_NEAR(seabed[n * n][1], norm(1e6 + 8040), q);
+  // (1, 0) starts at cell 39, the ring's, which (0, 0) ends with beside 40; (48, 8) is a gap.
+  EXPECT_NEAR(seabed[1][0], norm(39), q);
+  EXPECT_NEAR(seabed[1][1], norm(1e6 + 8047), q);
+  // (3, 3): (55, 23) (78 % 7 = 1) to (64, 32) (96 % 7 = 5).
+  EXPECT_NEAR(seabed[3 * n + 3][0], norm(23055), q);
+  EXPECT_NEAR(seabed[3 * n + 3][1], norm(1e6 + 32064), q);
   const auto trilinear = brick_ranges(rg, 2, true);
   EXPECT_EQ(trilinear[0][0], 0.0f);
-  EXPECT_EQ(trilinear[1][0], 0.0f);
-  EXPECT_NEAR(trilinear[1][1], seabed[1][1], q);
+  EXPECT_EQ(trilinear[n * n][0], 0.0f);
+  EXPECT_NEAR(trilinear[n * n][1], seabed[n * n][1], q);
   // No water at all: an empty range (min > max), which the occupancy reads as hidden.
   std::vector<std::uint16_t> dry(rg.size(), 0);
   const auto none = brick_ranges(dry, 2, false);
   EXPECT_GT(none[0][0], none[0][1]);
+}
+
+// A brick's neighbour bits count only the macrocells in the same page-table texel: all 16 of a
+// level-0 brick, 2 x 2 of a level-1 brick's, none from level 2 on (its box is the texel). Every
+// macrocell hidden, one layer: (1, 1) sees its 8 at level 0, at level 1 (0, 0), (1, 0) and
+// (0, 1) (bits 0, 1, 3), and (2, 2) at level 1 (3, 2), (2, 3) and (3, 3) (bits 4, 6, 7).
+TEST(Bricks, BrickNeighbourBitsStayInsideThePageTexel) {
+  const std::vector<std::uint8_t> hidden(kBrickMacros * kBrickMacros, 0);
+  auto bits = [&](int level, int i, int j) { return brick_occupancy_texels(hidden, 1, level)[2 * (j * kBrickMacros + i) + 1]; };
+  EXPECT_EQ(bits(0, 1, 1), 0xff);
+  EXPECT_EQ(bits(1, 1, 1), 0b00001011);
+  EXPECT_EQ(bits(1, 2, 2), 0b11010000);
+  EXPECT_EQ(bits(2, 1, 1), 0);
+  EXPECT_EQ(bits(3, 2, 2), 0);
 }
 
 // The occupancy texture's neighbour bits: on a 3 x 3 x 2 grid of macrocells, bit b of (1, 1)
