@@ -110,32 +110,37 @@ float data_reach(vec3 positionEarth, float r, vec3 dir, vec2 ll) {
 }
 
 #if SKIP || GAP_BOX
-// The first s from `after` on where the ray reaches true depth d (m, below the surface), or 3e38:
-// |P_e + s dir| = R - K d, that is s^2 + 2 b s + c = 0 with c = (K d - h_e)(|P_e| + R - K d), in
-// the form without cancellation (h_e, b and |P_e| as in main).
-float next_s_at_depth(float d, float after, float hEntry, float b, float rEntry, float R) {
+// The two s where the ray is at true depth d (m, below the surface), nearer first, or 3e38 for
+// both where it never gets that deep: |P_e + s dir| = R - K d, that is s^2 + 2 b s + c = 0 with
+// c = (K d - h_e)(|P_e| + R - K d), in the form without cancellation (h_e, b and |P_e| as in
+// main). Depth rises up to s = -b, where the ray passes nearest the centre, and falls after it.
+vec2 depth_crossings(float d, float hEntry, float b, float rEntry, float R) {
   float hd = u_exaggeration * d;
   float c = (hd - hEntry) * (rEntry + R - hd);
   float disc = b * b - c;
-  if (disc < 0.0) return 3e38;
+  if (disc < 0.0) return vec2(3e38);
   float q = -b + (b < 0.0 ? sqrt(disc) : -sqrt(disc));  // -b +- sqrt, the larger in size
   float s1 = q, s2 = q != 0.0 ? c / q : 0.0;
-  float lo = min(s1, s2), hi = max(s1, s2);
-  // A root within a render metre before `after` is the bound the sample sits on (rounding): it
-  // counts, so that the ray is not sent on to the far root through the layers beyond.
-  return lo > after - 1.0 ? lo : (hi > after - 1.0 ? hi : 3e38);
+  return vec2(min(s1, s2), max(s1, s2));
 }
 
 // Where the ray leaves the box from lo to hi in xy's cells (`unit` degrees a side) between the
 // layer bounds, from the sample at s: across the cells (x, y) from the rates of lon and lat along
 // the ray at the sample, linear, and to the bounds exactly (z); rate: cells per render metre.
+// The sample lies between the bounds (layer_index's k), so the ray leaves through the top where
+// it rises back through it (the later crossing, now at the latest: no crossing at all is the
+// sample's rounding) and through the bottom only while it sinks (before s = -b) towards it. Told
+// apart by the crossings' order, not by where they lie against s: at s of 1e7 render metres (a
+// ray through the Earth to the shell's far side) a float root is metres off, and a root that fell
+// more than the metre once allowed behind a sample rising through the last layer's top sent the
+// ray on as if it never left that layer, across a hidden box whose layers above held water.
 vec3 box_exit(vec3 positionEarth, float r, vec3 dir, vec2 xy, vec2 lo, vec2 hi, vec2 unit, int k, vec2 bounds, float s,
               float hEntry, float b, float rEntry, out vec2 rate) {
   rate = lon_lat_rate(positionEarth, r, dir) / unit;
   vec2 t = axis_exits(xy, lo, hi, rate);
   float R = float(u_earthRadius);
-  float sz = next_s_at_depth(bounds.x, s, hEntry, b, rEntry, R);
-  if (k + 1 < u_gridSize.z) sz = min(sz, next_s_at_depth(bounds.y, s, hEntry, b, rEntry, R));
+  float top = depth_crossings(bounds.x, hEntry, b, rEntry, R).y, sz = top < 3e38 ? max(top, s) : s;
+  if (k + 1 < u_gridSize.z && s < -b) sz = min(sz, max(depth_crossings(bounds.y, hEntry, b, rEntry, R).x, s));
   return vec3(t, sz - s);
 }
 

@@ -11,11 +11,13 @@
 #   the bricks all round it, and gives the uncapped image (measured: exactly; 24.0 dB without).
 # - Streaming: a flight east uploads only the bricks new to each frame (1 of 37 in the second);
 #   zooming in, the pool grows (20, 20, 40 slots) and keeps what it held.
-# - Transfer-function skipping per brick: the warm pool takes fewer samples, the same picture.
+# - Transfer-function skipping in bricks: the warm pool takes fewer samples, the same picture.
 # - The whole globe against ocast-reference, through the double shell and through the minimal
 #   proxy (Natural Earth 110m, no DEM): the shell's top above the sea at the equator, and the
 #   water the data has beyond the coast file's coast kept by a margin of 1.5 data cells.
 # - The data's edge round the pole on NOAA's 2-degree atlas, capped: the uncapped image.
+# - A ray under the shell and back up through it on the far side, capped: the band above the
+#   last layer against the reference.
 # - The limb, capped: every pixel near it asks for its bricks, not every 4th.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
@@ -219,6 +221,18 @@ ATLAS=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
 ocast-pack "$ATLAS" --var TEMP --time 0 --depth-max 1000 --out atlas.png 2>/dev/null
 ocast-depthid "$ATLAS" --var TEMP --depth-max 1000 --out atlas_depth.png 2>/dev/null
 ocast-manifest atlas.png.json atlas_depth.png.json --out atlas.json 2>/dev/null
+# A box's vertical exit at s of 1e7 render metres: the World Ocean Atlas globe capped at 32
+# (bricks of single cells) from 6,000 km under 0.5-0.8:0.3, where a ray passes under the shell
+# through the Earth and back up through the last layer's top on the far side. Its float crossing lay metres
+# behind the sample, which then counted as never leaving that layer, and a hidden box's jump
+# took the ray over the band above to the exit: one pixel the background where the reference
+# has (189, 100, 118). Measured: 61.69 dB (the uncapped volume 61.63); 52.63 before.
+under=(--width 320 --height 180 --no-legend --camera -60,10,6000,0,30 --opacity 0.5-0.8:0.3)
+ocast-reference atlas.json "${under[@]}" --out under_ref.png 2>/dev/null
+ocast-render atlas.json "${under[@]}" --proxy shell --terrain off --globe off --max-texture 32 --out under_cap.png 2>/dev/null
+d=$(ocast-compare under_cap.png under_ref.png --json-out under_cmp.json | head -1)
+echo "the World Ocean Atlas globe capped at 32 from 6,000 km under the band: $d"
+[ "$(json_get under_cmp.json 'int(d["psnr"] >= 58)')" = 1 ] || fail "a hidden box's jump past the last layer's top on the far side: $d"
 north=(--proxy shell --width 320 --height 180 --camera 30,88,3000,0,10 --no-legend)
 ocast-render atlas.json "${north[@]}" --out north_full.png 2>/dev/null
 ocast-render atlas.json "${north[@]}" --max-texture 32 --out north_cap.png 2> north_cap.err
