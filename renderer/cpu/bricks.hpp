@@ -19,7 +19,7 @@ namespace ocast::render {
 inline constexpr int kBrick = 32;  // cells a side; a brick's texels have one more on each side (the filter's border)
 // Transfer-function skipping's macrocells in a brick: kBrickMacros x kBrickMacros of
 // kBrickMacro x kBrickMacro of its cells, as fine as the whole volume's (kMacro in
-// renderer/gl/renderer.cpp).
+// renderer/gl/renderer.hpp is the same side in volume texels).
 inline constexpr int kBrickMacro = 8;
 inline constexpr int kBrickMacros = kBrick / kBrickMacro;
 

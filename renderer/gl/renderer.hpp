@@ -37,8 +37,9 @@ struct FrameStats {
   double depth_naive_float_max_error_m = 0;  // the same samples through length(vec3) - R in float
 };
 
-// Macrocell side in volume texels: the unit of transfer-function skipping (u_macro).
-inline constexpr int kMacro = 8;
+// Macrocell side in volume texels: the unit of transfer-function skipping (u_macro), as a
+// brick's macrocells are in its cells.
+inline constexpr int kMacro = kBrickMacro;
 
 // The grid the volume texture holds: the scene's cells, or f x f blocks of them where the scene
 // exceeds the largest 3D texture (then bricks draw the view's cells finer: bricks.hpp).
