@@ -164,10 +164,10 @@ PY
 # brick's cells, not the whole volume's macrocells (8 x 8 of its 12 x 12 blocks), so the warm
 # pool's hidden water is stepped over; the same pictures as a transfer function without zeros
 # (no skipping; measured: at most 1 of 255 apart; identical since the shell's top stays above
-# the sea). Measured: 24.7 and 12.8 samples per ray against 37.9 and 17.8 without skipping (one
-# range per brick and layer: 45.4 and 19.3 against 58.6 and 25.1; the macrocells alone took
-# 65.7 and 27.6 once: their ranges straddle the band's edge nearly everywhere, which shortens
-# the step).
+# the sea). Measured: 21.4 and 12.0 samples per ray against 37.1 and 17.7 without skipping (one
+# range per brick and layer: 45.4 and 19.3 against 58.6 and 25.1, before stop 48's vertical
+# exits; the macrocells alone took 65.7 and 27.6 once: their ranges straddle the band's edge
+# nearly everywhere, which shortens the step).
 for cam in 150,0,12000,0,0 140,20,3000,0,60; do
   ocast-render globe.json "${small[@]}" --camera $cam --opacity 0.85-1:1 --stats-json skip_$cam.json --out skip_$cam.png 2>/dev/null
   ocast-render globe.json "${small[@]}" --camera $cam --opacity 0-0.85:0.000000001,0.85-1:1 --stats-json noskip_$cam.json \
