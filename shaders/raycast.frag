@@ -427,7 +427,15 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 // - over a hidden macrocell (skip_scale's `macro`) to where the ray leaves it: across the cells
 //   from the rates of lon and lat along the ray (98% of the way), down or up to the layer
 //   interval's bounds exactly, since the depth along the ray is not linear (over a macrocell the
-//   Earth's curve moves it by more than the thinnest layers); never less than ds. With TFEDGE
+//   Earth's curve moves it by more than the thinnest layers); never less than ds, but never
+//   further than just past the layer's bound (a render metre, or a thousandth of ds where that
+//   is more, so that a ray grazing the bound, its depth the same to rounding a metre on, moves
+//   on): the layer beyond is another row of occupancy. (A jump to the bound exactly left the
+//   sample within rounding of it, still in the hidden layer, whose box then ended where it
+//   stood, and ds, that layer's whole step, took it over the next layer unsampled: the Levitus
+//   globe over the South Indian Ocean under 0.5-0.8:0.3, minimal proxy, 320x180 against 256
+//   sub-steps, 43.17 to 58.01 dB at sf 1 and 53.20 to 65.20 at sf 4, for 3.3% and 1.2% more
+//   samples.) With TFEDGE
 //   the last step through a side, where that comes before the layer's bound, into a macrocell
 //   not hidden too goes just past the side, not a whole ds into the next. (Past a bound, a
 //   sample a centimetre of depth from it jumped on over the next layer, unsampled: the globe
@@ -483,7 +491,8 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 
     past = bit != 4 && (uint(macro.w) >> uint(bit < 4 ? bit : bit - 1) & 1u) != 0u ? 3e38 : beyond;
   }
 #endif
-  return split_segment(min(max(jump, min(ds, past)), sEnd - s), s, split);
+  float pastBound = t.z + max(1.0, 1e-3 * ds);  // just past the layer's bound
+  return split_segment(min(max(jump, min(min(ds, past), pastBound)), sEnd - s), s, split);
 #else
   return segment;
 #endif

@@ -18,6 +18,8 @@
 # - The data's edge round the pole on NOAA's 2-degree atlas, capped: the uncapped image.
 # - A ray under the shell and back up through it on the far side, capped: the band above the
 #   last layer against the reference.
+# - A hidden sample's step ends just past its box's layer bound: the band under the South
+#   Indian Ocean against the reference at sf 1 and 4.
 # - The limb, capped: every pixel near it asks for its bricks, not every 4th.
 # - Levels: the whole globe packed and capped at 32 texels (blocks of 12 x 12) seen at 160 x 90
 #   from 40,000 km asks for blocks of 2 x 2 (a cell is less than a pixel), from 12,000 km for
@@ -164,7 +166,7 @@ PY
 # brick's cells, not the whole volume's macrocells (8 x 8 of its 12 x 12 blocks), so the warm
 # pool's hidden water is stepped over; the same pictures as a transfer function without zeros
 # (no skipping; measured: at most 1 of 255 apart; identical since the shell's top stays above
-# the sea). Measured: 21.4 and 12.0 samples per ray against 37.1 and 17.7 without skipping (one
+# the sea). Measured: 21.4 and 12.1 samples per ray against 37.1 and 17.7 without skipping (one
 # range per brick and layer: 45.4 and 19.3 against 58.6 and 25.1, before stop 48's vertical
 # exits; the macrocells alone took 65.7 and 27.6 once: their ranges straddle the band's edge
 # nearly everywhere, which shortens the step).
@@ -233,6 +235,26 @@ ocast-render atlas.json "${under[@]}" --proxy shell --terrain off --globe off --
 d=$(ocast-compare under_cap.png under_ref.png --json-out under_cmp.json | head -1)
 echo "the World Ocean Atlas globe capped at 32 from 6,000 km under the band: $d"
 [ "$(json_get under_cmp.json 'int(d["psnr"] >= 58)')" = 1 ] || fail "a hidden box's jump past the last layer's top on the far side: $d"
+# A hidden box's jump to a layer's bound: the sample there lies within rounding of the bound,
+# still in the hidden layer, whose box then ends where it stands, and its step (the hidden
+# layer's whole ds) went on over the next layer unsampled. Now a hidden sample's step ends just
+# past its box's vertical exit. The Levitus globe over the South Indian Ocean under
+# 0.5-0.8:0.3, through both proxies, at sf 1 and 4. Measured: 43.82 and 58.90 dB through the
+# minimal proxy before, 57.09 and 62.87 now; the shell 44.67 and 59.52 before, 56.34 and 62.68.
+band=(--width 160 --height 90 --no-legend --camera 70,-30,10539.94,0,30 --opacity 0.5-0.8:0.3)
+ocast-reference globe.json "${band[@]}" --out band_ref.png 2>/dev/null
+for proxy in minimal shell; do
+  scene=globe.json
+  [ "$proxy" = minimal ] && scene=globe_minimal.json
+  for sf in 1:54 4:61; do
+    IFS=: read -r f least <<< "$sf"
+    ocast-render "$scene" "${band[@]}" --proxy "$proxy" --terrain off --globe off --sf "$f" --out "band_${proxy}_$f.png" 2>/dev/null
+    d=$(ocast-compare "band_${proxy}_$f.png" band_ref.png --json-out "band_${proxy}_$f.json" | head -1)
+    echo "the Levitus globe over the South Indian Ocean under the band, $proxy proxy, sf $f: $d"
+    [ "$(json_get "band_${proxy}_$f.json" "int(d['psnr'] >= $least)")" = 1 ] ||
+      fail "a hidden sample's step past the layer below its box ($proxy proxy, sf $f): $d"
+  done
+done
 north=(--proxy shell --width 320 --height 180 --camera 30,88,3000,0,10 --no-legend)
 ocast-render atlas.json "${north[@]}" --out north_full.png 2>/dev/null
 ocast-render atlas.json "${north[@]}" --max-texture 32 --out north_cap.png 2> north_cap.err
