@@ -155,6 +155,15 @@ float past_exit(vec3 t, vec2 rate) {
 #endif
 
 #if SKIP
+// The occupancy texel of a macrocell in layer k: texel.xy in the brick pool's occupancy where
+// texel.z is 1, else in the whole volume's (with_hidden_neighbours in renderer/cpu/bricks.hpp).
+vec4 occupancy_texel(ivec3 texel, int k) {
+#if BRICKS
+  if (texel.z == 1) return texelFetch(u_brickOccupancy, ivec3(texel.xy, k), 0);
+#endif
+  return texelFetch(u_occupancy, ivec3(texel.xy, k), 0);
+}
+
 // Where the macrocells are read: the occupancy of the macrocell holding the sample in layer k
 // (where a brick is drawn, of the brick), 1 outside the cells, as a macrocell's bounds hold only
 // the samples inside it. hidden where it is 0, and then box_step steps over it after the sample;
@@ -163,10 +172,12 @@ float past_exit(vec3 t, vec2 rate) {
 // (with_hidden_neighbours in renderer/cpu/bricks.hpp; with a brick only those in its page texel,
 // brick_occupancy_texels). Returns ds, with adaptive sampling shortened by the factor of a
 // macrocell whose opacity changes.
-float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4 macro) {
+float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4 macro, out ivec2 run) {
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
   macro = vec4(vec2(mc.xy * u_macro), float(u_macro), 0.0);
+  ivec3 texel = ivec3(mc.xy, 0);
+  run = ivec2(k);
   float occupancy = 1.0;
   if (all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)))) {
 #if BRICKS
@@ -176,16 +187,13 @@ float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4
       float side = float(min(kBrickMacro << level, kBrick));
       ivec2 m = clamp(ivec2(p / float(1 << level)) % kBrick / kBrickMacro, ivec2(0), ivec2(kBrickMacros - 1));
       macro.xyz = vec3(floor(p / side) * side, side);
-      vec2 o = texelFetch(u_brickOccupancy, ivec3(ivec2(slot % u_poolColumns, slot / u_poolColumns) * kBrickMacros + m, k), 0).rg;
-      occupancy = o.r;
-      macro.w = round(o.g * 255.0);
-    } else
-#endif
-    {
-      vec2 o = texelFetch(u_occupancy, mc, 0).rg;
-      occupancy = o.r;
-      macro.w = round(o.g * 255.0);
+      texel = ivec3(ivec2(slot % u_poolColumns, slot / u_poolColumns) * kBrickMacros + m, 1);
     }
+#endif
+    vec4 o = occupancy_texel(texel, k);
+    occupancy = o.r;
+    macro.w = round(o.g * 255.0);
+    if (u_gridSize.z <= 256 && k + 1 < u_gridSize.z) run = ivec2(round(o.ba * 255.0));  // hidden_stack
   }
   hidden = occupancy == 0.0;
 #if SAMPLING == SAMPLING_ADAPTIVE
@@ -422,20 +430,47 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 #endif
 }
 
+// The run of hidden layers in a hidden macrocell's column (skip_scale's `run`, the first and
+// the last; with_hidden_neighbours), the way the ray goes: while it sinks, bounds.y becomes the
+// bottom of the last, which is returned (box_exit's k), and while it rises bounds.x the top of
+// the first. Its neighbour bits (`macro`) are those hidden in all of them. Not both ways: a ray
+// that turns in the run (its deepest point above the run's bottom) would leave through the
+// run's top at the far end of a chord that may be thousands of kilometres long, where the
+// lon/lat rates at the sample no longer tell the sides (the atlas globe from 12,000 km under the
+// warm pool: a pixel at the limb the background where the reference has (217, 181, 63), 54.09
+// to 49.66 dB). (Without it a hidden sample's step ended just past its own layer's bound: on the
+// benchmark's 40-layer scene under the warm pool, where ds at sf 1/4 spans several layers, that
+// took 12.3 to 24.1 samples per ray for the same image.) A sample at or under the last level
+// (k = nz - 1: a ray under the data, through the Earth) keeps its own bounds, skip_scale's run
+// being k alone: its box's top is where the ray comes back up through the last level on the far
+// side, in another column, of which this one's run says nothing (the run's top there took the
+// atlas globe's rays under the shell from 6,000 km past the far side's band: 61.63 to 32.38 dB).
+int hidden_stack(ivec2 run, int k, bool sinking, inout vec2 bounds) {
+  if (!sinking) {
+    if (run.x < k) bounds.x = u_depths[run.x];
+    return k;
+  }
+  int bottom = min(max(run.y, k), u_gridSize.z - 2);
+  if (bottom > k) bounds.y = u_depths[bottom + 1];
+  return max(bottom, k);
+}
+
 // The step from a hidden sample or a gap, from one box_exit, which a SIMD group runs when any of
 // its rays needs it (one call for each cost about 1% more frame time on llvmpipe, within noise):
 // - over a hidden macrocell (skip_scale's `macro`) to where the ray leaves it: across the cells
 //   from the rates of lon and lat along the ray (98% of the way), down or up to the layer
 //   interval's bounds exactly, since the depth along the ray is not linear (over a macrocell the
-//   Earth's curve moves it by more than the thinnest layers); never less than ds, but never
-//   further than just past the layer's bound (a render metre, or a thousandth of ds where that
+//   Earth's curve moves it by more than the thinnest layers), the layers above and below that
+//   are hidden in the same column included (hidden_stack); never less than ds, but never
+//   further than just past the stack's bound (a render metre, or a thousandth of ds where that
 //   is more, so that a ray grazing the bound, its depth the same to rounding a metre on, moves
-//   on): the layer beyond is another row of occupancy. (A jump to the bound exactly left the
+//   on): the layer beyond is not hidden in this column. (A jump to the bound exactly left the
 //   sample within rounding of it, still in the hidden layer, whose box then ended where it
 //   stood, and ds, that layer's whole step, took it over the next layer unsampled: the Levitus
 //   globe over the South Indian Ocean under 0.5-0.8:0.3, minimal proxy, 320x180 against 256
-//   sub-steps, 43.17 to 58.01 dB at sf 1 and 53.20 to 65.20 at sf 4, for 3.3% and 1.2% more
-//   samples.) With TFEDGE
+//   sub-steps, 43.17 to 57.98 dB at sf 1 and 53.20 to 65.21 at sf 4, for 10% and 7% fewer
+//   samples with the run; the bound's cap alone, 58.01 and 65.20, took 3.3% and 1.2% more.)
+//   With TFEDGE
 //   the last step through a side, where that comes before the layer's bound, into a macrocell
 //   not hidden too goes just past the side, not a whole ds into the next. (Past a bound, a
 //   sample a centimetre of depth from it jumped on over the next layer, unsampled: the globe
@@ -457,8 +492,8 @@ bool start_split(bool wet, bool gap, bool hidden, bool rock, inout float s, inou
 // against the reference at 64 sub-steps, sf 4: Antarctica 32.19 to 42.36 dB (the minimal proxy
 // 32.68 to 42.61), Levitus TEMP's Arctic under 0.5-0.8:0.3 59.16 to 75.79, the South Indian
 // Ocean under 0-0.3:0.5 56.81 to 65.32 (the shell 61.05 to 64.79), for 0 to 3.1% more samples.
-float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 positionEarth, float r, vec3 dir, vec2 ll,
-               uvec2 page, int k, vec2 bounds, float s, float sEnd, vec3 split, float hEntry, float b, float rEntry) {
+float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, ivec2 run, vec3 positionEarth, float r, vec3 dir,
+               vec2 ll, uvec2 page, int k, vec2 bounds, float s, float sEnd, vec3 split, float hEntry, float b, float rEntry) {
 #if SKIP || GAP_BOX
 #if !GAP_BOX
   gap = false;
@@ -478,6 +513,7 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, vec3 
     }
   }
 #endif
+  if (hidden) k = hidden_stack(run, k, s < -b, bounds);
   vec2 rate;
   vec3 t = box_exit(positionEarth, r, dir, xy, lo, lo + side, unit, k, bounds, s, hEntry, b, rEntry, rate);
   if (!hidden) return min(segment, past_exit(t, rate));
@@ -656,8 +692,9 @@ void main() {
     // In a macrocell the transfer function hides nothing is sampled: box_step goes on past it.
     bool hidden = false;
     vec4 macro = vec4(0.0);
+    ivec2 run = ivec2(0);
 #if SKIP
-    if (depth >= 0.0) ds = skip_scale(ds, ll, k, page, hidden, macro);
+    if (depth >= 0.0) ds = skip_scale(ds, ll, k, page, hidden, macro, run);
 #endif
     float segment = split_segment(min(ds, sEnd - s), s, split);
 
@@ -691,7 +728,7 @@ void main() {
       preint_sample(-1.0, 0.0, false, behind, front, color, alpha);
 #endif
     }
-    segment = box_step(segment, ds, hidden, gap, macro, positionEarth, r, dir, ll, page, k, bounds, s, sEnd, split, hEntry, bf, rEntry);
+    segment = box_step(segment, ds, hidden, gap, macro, run, positionEarth, r, dir, ll, page, k, bounds, s, sEnd, split, hEntry, bf, rEntry);
     segment = exit_probe(segment, ds, s, sEnd, gap || (rock && exitWater), wet, last, front, probeStop);
     behind = hidden ? 0.0 : 0.5 * segment;  // after a jump over a hidden macrocell: nothing behind
     s += segment;

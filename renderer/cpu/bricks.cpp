@@ -184,22 +184,38 @@ std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>&
 }
 
 std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occ, int mx, int my, int nz, int group) {
-  std::vector<std::uint8_t> texels(2 * occ.size());
+  std::vector<std::uint8_t> texels(4 * occ.size());
+  auto at = [&](int i, int j, int k) { return (static_cast<std::size_t>(k) * my + j) * mx + i; };
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < my; ++j)
       for (int i = 0; i < mx; ++i) {
-        const std::size_t at = (static_cast<std::size_t>(k) * my + j) * mx + i;
         int bits = 0, b = 0;
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             if (dx == 0 && dy == 0) continue;
             const int x = i + dx, y = j + dy;
             const bool apart = group > 0 && (x / group != i / group || y / group != j / group);
-            if (x >= 0 && x < mx && y >= 0 && y < my && !apart && occ[(static_cast<std::size_t>(k) * my + y) * mx + x] == 0) bits |= 1 << b;
+            if (x >= 0 && x < mx && y >= 0 && y < my && !apart && occ[at(x, y, k)] == 0) bits |= 1 << b;
             ++b;
           }
-        texels[2 * at] = occ[at];
-        texels[2 * at + 1] = static_cast<std::uint8_t>(bits);
+        texels[4 * at(i, j, k)] = occ[at(i, j, k)];
+        texels[4 * at(i, j, k) + 1] = static_cast<std::uint8_t>(bits);
+        texels[4 * at(i, j, k) + 2] = texels[4 * at(i, j, k) + 3] = static_cast<std::uint8_t>(std::min(k, 255));
+      }
+  // The runs of hidden layers down each column: every texel of a run holds its first and last
+  // layer and the neighbour bits all its layers share.
+  for (int j = 0; j < my; ++j)
+    for (int i = 0; i < mx; ++i)
+      for (int k = 0; k < nz;) {
+        if (occ[at(i, j, k)] != 0) { ++k; continue; }
+        int end = k, bits = 0xff;
+        for (; end < nz && occ[at(i, j, end)] == 0; ++end) bits &= texels[4 * at(i, j, end) + 1];
+        for (int l = k; l < end; ++l) {
+          texels[4 * at(i, j, l) + 1] = static_cast<std::uint8_t>(bits);
+          texels[4 * at(i, j, l) + 2] = static_cast<std::uint8_t>(std::min(k, 255));
+          texels[4 * at(i, j, l) + 3] = static_cast<std::uint8_t>(std::min(end - 1, 255));
+        }
+        k = end;
       }
   return texels;
 }

@@ -73,14 +73,17 @@ std::vector<std::uint16_t> brick_texels(const Variable& v, int nx, int ny, const
 // slot (Renderer::update_occupancy).
 std::vector<std::array<float, 2>> brick_ranges(const std::vector<std::uint16_t>& texels, int nz, bool trilinear);
 
-// The occupancy texture's texels (Renderer::update_occupancy): per macrocell of an mx x my x nz
-// grid (x fastest) its occupancy byte and a byte whose bit b is set where its neighbour b in
-// the same layer is hidden (occupancy 0), b counting (dx, dy) in -1..1 row by row from
-// (-1, -1), the macrocell itself left out; neighbours outside the grid count as not hidden.
-// Where the ray caster leaves a hidden macrocell into a hidden one it need not sample just past
-// the side (box_step in raycast.frag, which decodes the bits). group > 0: only neighbours in the
-// same group x group block of macrocells count (a brick's that lie in one page-table texel,
-// brick_occupancy_texels); the others count as not hidden.
+// The occupancy texture's RGBA texels (Renderer::update_occupancy): per macrocell of an
+// mx x my x nz grid (x fastest) its occupancy byte; a byte whose bit b is set where its
+// neighbour b in the same layer is hidden (occupancy 0), b counting (dx, dy) in -1..1 row by
+// row from (-1, -1), the macrocell itself left out; neighbours outside the grid count as not
+// hidden. Where the ray caster leaves a hidden macrocell into a hidden one it need not sample
+// just past the side (box_step in raycast.frag, which decodes the bits). group > 0: only
+// neighbours in the same group x group block of macrocells count (a brick's that lie in one
+// page-table texel, brick_occupancy_texels); the others count as not hidden. Then the first
+// and the last layer of the run of hidden layers down its column that holds it (its own layer
+// twice where it is not hidden; layers past 255 as 255): a hidden sample's box spans the run
+// (hidden_stack), so a hidden macrocell's bits are those its whole run shares.
 std::vector<std::uint8_t> with_hidden_neighbours(const std::vector<std::uint8_t>& occupancy, int mx, int my, int nz, int group = 0);
 
 // A pool slot's occupancy texels: with_hidden_neighbours over its brick's kBrickMacros x

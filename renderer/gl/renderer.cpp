@@ -263,15 +263,15 @@ void Renderer::plan_pool() {
 }
 
 // Transfer-function skipping in bricks: per pool slot, layer and macrocell of the brick
-// (kBrickMacros x kBrickMacros), the occupancy byte of its values (slot_ranges_) and its hidden
-// neighbours' bits (brick_occupancy_texels), at texel (slot % pool_columns_ x kBrickMacros + mx,
-// slot / pool_columns_ x kBrickMacros + my, layer) of an RG8 texture as large as the pool can grow.
+// (kBrickMacros x kBrickMacros), the occupancy byte of its values (slot_ranges_), its hidden
+// neighbours' bits and its column's run of hidden layers (brick_occupancy_texels), at texel (slot % pool_columns_ x kBrickMacros + mx,
+// slot / pool_columns_ x kBrickMacros + my, layer) of an RGBA8 texture as large as the pool can grow.
 // Only the slots whose ranges or transfer function changed since the last frame that skipped
 // are written.
 void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all) {
   const int nz = static_cast<int>(scene_.depths_m.size()), n = kBrickMacros;
   if (!brick_occupancy_tex_) {
-    brick_occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_RG8, pool_columns_ * n, pool_rows_max_ * n, nz, GL_NEAREST);
+    brick_occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_RGBA8, pool_columns_ * n, pool_rows_max_ * n, nz, GL_NEAREST);
     all = true;
   }
   std::vector<std::uint8_t> occ(static_cast<std::size_t>(n) * n * nz);
@@ -281,7 +281,7 @@ void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::arra
     for (std::size_t m = 0; m < occ.size(); ++m) occ[m] = occupancy(slot_ranges_[slot][m]);
     const std::vector<std::uint8_t> texels = brick_occupancy_texels(occ, nz, slot_brick_[slot]->level);
     glTextureSubImage3D(brick_occupancy_tex_, 0, static_cast<int>(slot) % pool_columns_ * n, static_cast<int>(slot) / pool_columns_ * n, 0,
-                        n, n, nz, GL_RG, GL_UNSIGNED_BYTE, texels.data());
+                        n, n, nz, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
   }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   slot_stale_.assign(slot_ranges_.size(), 0);
@@ -652,10 +652,8 @@ void Renderer::update_occupancy() {
   std::vector<std::uint8_t> occ(macro_ranges_.size());
   for (std::size_t m = 0; m < occ.size(); ++m) occ[m] = occupancy(macro_ranges_[m]);
   const std::vector<std::uint8_t> texels = with_hidden_neighbours(occ, mx, my, nz);
-  if (!occupancy_tex_) occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_RG8, mx, my, nz, GL_NEAREST);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 2 mx bytes
-  glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RG, GL_UNSIGNED_BYTE, texels.data());
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  if (!occupancy_tex_) occupancy_tex_ = new_texture(GL_TEXTURE_3D, GL_RGBA8, mx, my, nz, GL_NEAREST);
+  glTextureSubImage3D(occupancy_tex_, 0, 0, 0, 0, mx, my, nz, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
 }
 
 GLuint Renderer::new_texture(GLenum target, GLenum internal, int w, int h, int d, GLenum filter) {

@@ -166,23 +166,26 @@ PY
 # brick's cells, not the whole volume's macrocells (8 x 8 of its 12 x 12 blocks), so the warm
 # pool's hidden water is stepped over; the same pictures as a transfer function without zeros
 # (no skipping; measured: at most 1 of 255 apart; identical since the shell's top stays above
-# the sea). Measured: 21.4 and 12.1 samples per ray against 37.1 and 17.7 without skipping (one
+# the sea). Measured: 15.7 and 10.5 samples per ray against 37.1 and 17.7 without skipping (21.4
+# and 12.1 with one layer's bounds to a hidden box, before stop 49's runs of hidden layers; one
 # range per brick and layer: 45.4 and 19.3 against 58.6 and 25.1, before stop 48's vertical
 # exits; the macrocells alone took 65.7 and 27.6 once: their ranges straddle the band's edge
-# nearly everywhere, which shortens the step).
-for cam in 150,0,12000,0,0 140,20,3000,0,60; do
+# nearly everywhere, which shortens the step). The bound on the ratio holds the runs (0.42 and
+# 0.59 with them, 0.58 and 0.68 without).
+for view in 150,0,12000,0,0:0.5 140,20,3000,0,60:0.65; do
+  IFS=: read -r cam most <<< "$view"
   ocast-render globe.json "${small[@]}" --camera $cam --opacity 0.85-1:1 --stats-json skip_$cam.json --out skip_$cam.png 2>/dev/null
   ocast-render globe.json "${small[@]}" --camera $cam --opacity 0-0.85:0.000000001,0.85-1:1 --stats-json noskip_$cam.json \
     --out noskip_$cam.png 2>/dev/null
   d=$(ocast-test-imgdiff skip_$cam.png noskip_$cam.png 1)
   [ "$(echo "$d" | json_get /dev/stdin 'int(d["max"] <= 2 and d["rmse"] < 0.1)')" = 1 ] || fail "skipping in bricks changes the picture at $cam: $d"
-  python3 - skip_$cam.json noskip_$cam.json <<'PY' || fail "skipping in bricks at $cam"
+  python3 - skip_$cam.json noskip_$cam.json "$most" <<'PY' || fail "skipping in bricks at $cam"
 import json, sys
-a, b = (json.load(open(f)) for f in sys.argv[1:])
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
 assert "bricks" in a["volume_texture"], a["volume_texture"]
 sa, sb = a["samples_per_ray"]["mean"], b["samples_per_ray"]["mean"]
 print(f"{sys.argv[1]}: {sa:.1f} samples per ray skipping in bricks, {sb:.1f} without skipping")
-assert sa < 0.9 * sb, (sa, sb)
+assert sa < float(sys.argv[3]) * sb, (sa, sb)
 PY
 done
 for f in grazing tight grazing_off; do ocast-compare $f.png grazing_full.png --json-out ${f}_cmp.json > /dev/null; done
@@ -237,10 +240,11 @@ echo "the World Ocean Atlas globe capped at 32 from 6,000 km under the band: $d"
 [ "$(json_get under_cmp.json 'int(d["psnr"] >= 58)')" = 1 ] || fail "a hidden box's jump past the last layer's top on the far side: $d"
 # A hidden box's jump to a layer's bound: the sample there lies within rounding of the bound,
 # still in the hidden layer, whose box then ends where it stands, and its step (the hidden
-# layer's whole ds) went on over the next layer unsampled. Now a hidden sample's step ends just
-# past its box's vertical exit. The Levitus globe over the South Indian Ocean under
-# 0.5-0.8:0.3, through both proxies, at sf 1 and 4. Measured: 43.82 and 58.90 dB through the
-# minimal proxy before, 57.09 and 62.87 now; the shell 44.67 and 59.52 before, 56.34 and 62.68.
+# layer's whole ds) went on over the next layer unsampled. Now a hidden sample's box spans the
+# run of hidden layers in its column and its step ends just past the run's bound. The Levitus
+# globe over the South Indian Ocean under 0.5-0.8:0.3, through both proxies, at sf 1 and 4.
+# Measured: 43.82 and 58.90 dB through the minimal proxy before, 56.75 and 62.87 now; the shell
+# 44.67 and 59.52 before, 56.16 and 62.68.
 band=(--width 160 --height 90 --no-legend --camera 70,-30,10539.94,0,30 --opacity 0.5-0.8:0.3)
 ocast-reference globe.json "${band[@]}" --out band_ref.png 2>/dev/null
 for proxy in minimal shell; do

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "bricks.hpp"
 
@@ -189,7 +190,7 @@ TEST(Bricks, RangesPerMacrocellSpanTheirFilterRingBothLayersAndTheGapsOnlyWhereT
 // (0, 1) (bits 0, 1, 3), and (2, 2) at level 1 (3, 2), (2, 3) and (3, 3) (bits 4, 6, 7).
 TEST(Bricks, BrickNeighbourBitsStayInsideThePageTexel) {
   const std::vector<std::uint8_t> hidden(kBrickMacros * kBrickMacros, 0);
-  auto bits = [&](int level, int i, int j) { return brick_occupancy_texels(hidden, 1, level)[2 * (j * kBrickMacros + i) + 1]; };
+  auto bits = [&](int level, int i, int j) { return brick_occupancy_texels(hidden, 1, level)[4 * (j * kBrickMacros + i) + 1]; };
   EXPECT_EQ(bits(0, 1, 1), 0xff);
   EXPECT_EQ(bits(1, 1, 1), 0b00001011);
   EXPECT_EQ(bits(1, 2, 2), 0b11010000);
@@ -207,13 +208,35 @@ TEST(Bricks, HiddenNeighbourBitsCountRowByRowWithinTheLayer) {
   occ[9 + 5] = 0;                          // layer 1: (2, 1)
   occ[4] = 77;
   const std::vector<std::uint8_t> t = with_hidden_neighbours(occ, 3, 3, 2);
-  ASSERT_EQ(t.size(), 36u);
-  EXPECT_EQ(t[2 * 4], 77);
-  EXPECT_EQ(t[2 * 4 + 1], 0b01100101);
-  EXPECT_EQ(t[2 * (9 + 4) + 1], 0b00010000);
+  ASSERT_EQ(t.size(), 72u);
+  EXPECT_EQ(t[4 * 4], 77);
+  EXPECT_EQ(t[4 * 4 + 1], 0b01100101);
+  EXPECT_EQ(t[4 * (9 + 4) + 1], 0b00010000);
   // (0, 0): of its three neighbours inside, (1, 0) (bit 4) and (0, 1) (bit 6) are visible, (1, 1) too.
   EXPECT_EQ(t[1], 0);
   // (1, 0), itself visible: (0, 0) (bit 3) and (2, 0) (bit 4) hidden; (0..2, 1) visible.
-  EXPECT_EQ(t[2 * 1 + 1], 0b00011000);
-  EXPECT_EQ(t[2 * 0], 0);
+  EXPECT_EQ(t[4 * 1 + 1], 0b00011000);
+  EXPECT_EQ(t[4 * 0], 0);
+}
+
+// The runs of hidden layers down a column: in a 2 x 1 x 6 grid, column 0 hidden in layers
+// 1-3 and 5, column 1 in 2-3. Each texel of a run holds its first and last layer, a texel not
+// hidden its own layer twice; a hidden texel's neighbour bits are those of its whole run
+// (column 0's neighbour (1, 0), bit 4, is hidden only in layers 2 and 3, so not for the run 1-3).
+TEST(Bricks, HiddenRunsDownAColumnShareTheirNeighbourBits) {
+  std::vector<std::uint8_t> occ(12, 255);
+  auto at = [](int i, int k) { return k * 2 + i; };
+  for (int k : {1, 2, 3, 5}) occ[at(0, k)] = 0;
+  for (int k : {2, 3}) occ[at(1, k)] = 0;
+  const std::vector<std::uint8_t> t = with_hidden_neighbours(occ, 2, 1, 6);
+  auto run = [&](int i, int k) { return std::pair<int, int>(t[4 * at(i, k) + 2], t[4 * at(i, k) + 3]); };
+  for (int k : {1, 2, 3}) EXPECT_EQ(run(0, k), std::make_pair(1, 3)) << k;
+  EXPECT_EQ(run(0, 0), std::make_pair(0, 0));
+  EXPECT_EQ(run(0, 4), std::make_pair(4, 4));
+  EXPECT_EQ(run(0, 5), std::make_pair(5, 5));
+  EXPECT_EQ(run(1, 2), std::make_pair(2, 3));
+  EXPECT_EQ(run(1, 1), std::make_pair(1, 1));
+  EXPECT_EQ(t[4 * at(0, 2) + 1], 0);            // the run 1-3: (1, 0) visible in layer 1
+  EXPECT_EQ(t[4 * at(1, 2) + 1], 0b00001000);   // the run 2-3: (0, 0), bit 3, hidden in both
+  EXPECT_EQ(t[4 * at(0, 5) + 1], 0);            // alone in layer 5, (1, 0) visible there
 }
