@@ -527,7 +527,7 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, ivec2
     past = bit != 4 && (uint(macro.w) >> uint(bit < 4 ? bit : bit - 1) & 1u) != 0u ? 3e38 : beyond;
   }
 #endif
-  float pastBound = t.z + max(1.0, 1e-3 * ds);  // just past the layer's bound
+  float pastBound = t.z + max(1.0, 1e-3 * ds);  // just past the box's bound (its run's)
   return split_segment(min(max(jump, min(min(ds, past), pastBound)), sEnd - s), s, split);
 #else
   return segment;

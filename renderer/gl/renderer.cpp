@@ -264,8 +264,9 @@ void Renderer::plan_pool() {
 
 // Transfer-function skipping in bricks: per pool slot, layer and macrocell of the brick
 // (kBrickMacros x kBrickMacros), the occupancy byte of its values (slot_ranges_), its hidden
-// neighbours' bits and its column's run of hidden layers (brick_occupancy_texels), at texel (slot % pool_columns_ x kBrickMacros + mx,
-// slot / pool_columns_ x kBrickMacros + my, layer) of an RGBA8 texture as large as the pool can grow.
+// neighbours' bits and its column's run of hidden layers (brick_occupancy_texels), at texel
+// (slot % pool_columns_ x kBrickMacros + mx, slot / pool_columns_ x kBrickMacros + my, layer) of
+// an RGBA8 texture as large as the pool can grow.
 // Only the slots whose ranges or transfer function changed since the last frame that skipped
 // are written.
 void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all) {
