@@ -56,10 +56,11 @@ const float kOpaque = 0.9999;
 uniform vec2 u_cellAngle;         // the scene's |lon step|, |lat step| in radians (x block_side: what draws there)
 uniform vec3 u_background;
 
-// Transfer-function skipping: RG8 per macrocell of u_macro x u_macro cells of one layer interval,
+// Transfer-function skipping: RGBA8 per macrocell of u_macro x u_macro cells of one layer interval,
 // R 0 where the transfer function hides every value it can produce, else the factor (at most 1)
 // its step is scaled by where the opacity changes over those values (Renderer::update_occupancy),
-// G the bits of its hidden neighbours in the layer (with_hidden_neighbours).
+// G the bits of the neighbours hidden in all layers of its hidden run, B and A that run's first
+// and last layer (with_hidden_neighbours; hidden_stack reads them).
 // Where a brick draws (BRICKS), the same per pool slot, layer and macrocell (mx, my) of the
 // brick's kBrickMacros x kBrickMacros at texel ((slot % u_poolColumns) kBrickMacros + mx,
 // (slot / u_poolColumns) kBrickMacros + my, layer) of u_brickOccupancy, its box never wider than

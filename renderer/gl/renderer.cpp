@@ -276,7 +276,6 @@ void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::arra
     all = true;
   }
   std::vector<std::uint8_t> occ(static_cast<std::size_t>(n) * n * nz);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (std::size_t slot = 0; slot < slot_ranges_.size(); ++slot) {
     if (slot_ranges_[slot].empty() || (!all && !slot_stale_[slot])) continue;
     for (std::size_t m = 0; m < occ.size(); ++m) occ[m] = occupancy(slot_ranges_[slot][m]);
@@ -284,7 +283,6 @@ void Renderer::update_brick_occupancy(const std::function<std::uint8_t(std::arra
     glTextureSubImage3D(brick_occupancy_tex_, 0, static_cast<int>(slot) % pool_columns_ * n, static_cast<int>(slot) / pool_columns_ * n, 0,
                         n, n, nz, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
   }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   slot_stale_.assign(slot_ranges_.size(), 0);
 }
 
