@@ -156,13 +156,14 @@ float past_exit(vec3 t, vec2 rate) {
 #endif
 
 #if SKIP
-// The occupancy texel of a macrocell in layer k: texel.xy in the brick pool's occupancy where
-// texel.z is 1, else in the whole volume's (with_hidden_neighbours in renderer/cpu/bricks.hpp).
-vec4 occupancy_texel(ivec3 texel, int k) {
+// The occupancy texel of a macrocell in layer k: texel.xy in the brick pool's occupancy with
+// BRICKS, else in the whole volume's (with_hidden_neighbours in renderer/cpu/bricks.hpp).
+vec4 occupancy_texel(ivec2 texel, int k) {
 #if BRICKS
-  if (texel.z == 1) return texelFetch(u_brickOccupancy, ivec3(texel.xy, k), 0);
+  return texelFetch(u_brickOccupancy, ivec3(texel, k), 0);
+#else
+  return texelFetch(u_occupancy, ivec3(texel, k), 0);
 #endif
-  return texelFetch(u_occupancy, ivec3(texel.xy, k), 0);
 }
 
 // Where the macrocells are read: the occupancy of the macrocell holding the sample in layer k
@@ -177,18 +178,18 @@ float skip_scale(float ds, vec2 ll, int k, uvec2 page, out bool hidden, out vec4
   vec2 xy = (ll - u_gridAxes.xz) / u_gridAxes.yw;
   ivec3 mc = ivec3(clamp(ivec2(floor(xy)) / u_macro, ivec2(0), textureSize(u_occupancy, 0).xy - 1), k);
   macro = vec4(vec2(mc.xy * u_macro), float(u_macro), 0.0);
-  ivec3 texel = ivec3(mc.xy, 0);
+  ivec2 texel = mc.xy;
   run = ivec2(k);
   float occupancy = 1.0;
   if (all(greaterThanEqual(xy, vec2(0.0))) && all(lessThan(xy, vec2(u_gridSize.xy)))) {
 #if BRICKS
-    if (page.r > 0u) {  // the brick's macrocell, within the page texel (the texel itself from level 2 on)
+    {  // the brick's macrocell, within the page texel (the texel itself from level 2 on)
       int slot = int(page.r) - 1, level = int(page.g);
       vec2 p = scene_cell(ll);
       float side = float(min(kBrickMacro << level, kBrick));
       ivec2 m = clamp(ivec2(p / float(1 << level)) % kBrick / kBrickMacro, ivec2(0), ivec2(kBrickMacros - 1));
       macro.xyz = vec3(floor(p / side) * side, side);
-      texel = ivec3(ivec2(slot % u_poolColumns, slot / u_poolColumns) * kBrickMacros + m, 1);
+      texel = ivec2(slot % u_poolColumns, slot / u_poolColumns) * kBrickMacros + m;
     }
 #endif
     vec4 o = occupancy_texel(texel, k);
@@ -504,7 +505,7 @@ float box_step(float segment, float ds, bool hidden, bool gap, vec4 macro, ivec2
   vec2 lo = hidden ? macro.xy : floor(xy);
   float side = hidden ? macro.z : 1.0;
 #if BRICKS
-  if (page.r > 0u) {  // the brick's cells, or a gap's level l's, 2^l scene cells a side, centred where the pool holds them
+  {  // the brick's cells, or a gap's level l's, 2^l scene cells a side, centred where the pool holds them
     float f = float(1 << int(page.g));
     xy = hidden ? scene_coords(ll) + 0.5 : scene_cell(ll);
     unit = u_sceneAxes.yw;

@@ -5,8 +5,8 @@
 // neighbours, linear between layers, seabed rule; INTERP_TRILINEAR: the paper's conventional
 // baseline, plain weights, no-data cells read as the texture minimum, no seabed test); HAS_DEM 0/1;
 // TWEEN 0/1 (1: the value between two time steps, u_volume's and u_volumeNext's, at u_tween);
-// BRICKS 0/1 (1: the view's cells as bricks, u_pool through u_pages, where one is drawn; with TWEEN
-// the next step's in u_poolNext, slot for slot).
+// BRICKS 0/1 (1: the view's cells as bricks over the floor's, u_pool through u_pages, and not
+// u_volume; with TWEEN the next step's in u_poolNext, slot for slot).
 #ifndef OCAST_VOLUME_GLSL
 #define OCAST_VOLUME_GLSL
 #include "defines.glsl"
@@ -33,11 +33,15 @@ uniform vec4 u_demAxes;           // lon first, lon step, lat first, lat step
 uniform vec4 u_gridAxes;          // same for the data grid
 uniform ivec3 u_gridSize;         // lon count, lat count, layers
 // Bricks (Renderer::update_bricks, renderer/cpu/bricks.hpp): where the volume is drawn as
-// blocks, the cells the view sees at the level each place needs. u_pages has a texel per
-// kBrick x kBrick scene cells: 1 + the pool slot of the finest brick drawn over them (0: none,
-// u_volume draws there) and its level l (blocks of 2^l cells). Slot s holds, as u_volume does,
-// level l's cells from bx kBrick - 1 to bx kBrick + kBrick at texel (s % u_poolColumns,
-// s / u_poolColumns) x (kBrick + 2).
+// blocks, the cells the view sees at the level each place needs, over the floor (a coarse
+// level's bricks over the whole scene, the volume texture's blocks where those are a power of
+// two). u_pages has a texel per kBrick x kBrick scene cells: 1 + the pool slot of the finest
+// brick drawn over them (never 0 with BRICKS: the floor's is there) and its level l (blocks of
+// 2^l cells). Slot s holds, as u_volume does, level l's cells from bx kBrick - 1 to
+// bx kBrick + kBrick at texel (s % u_poolColumns, s / u_poolColumns) x (kBrick + 2). So a sample
+// takes one fetch from the pool alone: llvmpipe runs both sides of a branch, and u_volume's
+// fetch beside the brick's cost 15% of the frame on the benchmark's scene capped at 256.
+// (Before the floor, page 0 drew from u_volume.)
 const int kBrick = 32;            // render::kBrick
 const int kBrickMacro = 8, kBrickMacros = kBrick / kBrickMacro;  // render::kBrickMacro(s): skipping's macrocells in a brick
 layout(binding = 11) uniform sampler3D u_pool;
@@ -70,8 +74,14 @@ uvec2 brick_page(vec2 ll) {
 }
 
 // The side, in scene cells, of the cells that draw where `page` (brick_page) is: the brick's
-// blocks where one is drawn, else the volume texture's (the adaptive step follows it).
-float block_side(uvec2 page) { return page.r > 0u ? float(1 << int(page.g)) : u_gridBlock; }
+// blocks with BRICKS, else the volume texture's (the adaptive step follows it).
+float block_side(uvec2 page) {
+#if BRICKS
+  return float(1 << int(page.g));
+#else
+  return u_gridBlock;
+#endif
+}
 
 // Seabed depth (m, positive down) under (lon, lat).
 float seabed_depth(vec2 ll) {
@@ -173,21 +183,17 @@ bool field_sample(vec2 ll, float depth, int k, vec2 bounds, uvec2 page, out floa
   float w = 0.0;
   if (k + 1 < u_gridSize.z) w = clamp((depth - bounds.x) / (bounds.y - bounds.x), 0.0, 1.0);
 #if BRICKS
-  {  // a level-l cell spans 2^l scene cells
-    if (page.r > 0u) {
-      vec2 p = scene_cell(ll);
-      ivec2 tile = ivec2(p) / kBrick;
-      int slot = int(page.r) - 1, level = int(page.g);
-      vec2 at = vec2(ivec2(slot % u_poolColumns, slot / u_poolColumns) * (kBrick + 2) - (tile >> level) * kBrick) + p / float(1 << level) + 0.5;
+  // A level-l cell spans 2^l scene cells.
+  vec2 p = scene_cell(ll);
+  ivec2 tile = ivec2(p) / kBrick;
+  int slot = int(page.r) - 1, level = int(page.g);
+  vec2 at = vec2(ivec2(slot % u_poolColumns, slot / u_poolColumns) * (kBrick + 2) - (tile >> level) * kBrick) + p / float(1 << level) + 0.5;
 #if TWEEN
-      return tween_value(u_pool, u_poolNext, vec3(u_poolSize), at, k, w, value);
+  return tween_value(u_pool, u_poolNext, vec3(u_poolSize), at, k, w, value);
 #else
-      return step_value(u_pool, vec3(u_poolSize), u_volumeScale.xy, at, k, w, value);
+  return step_value(u_pool, vec3(u_poolSize), u_volumeScale.xy, at, k, w, value);
 #endif
-    }
-  }
-#endif
-#if TWEEN
+#elif TWEEN
   return tween_value(u_volume, u_volumeNext, vec3(u_gridSize), xy, k, w, value);
 #else
   return step_value(u_volume, vec3(u_gridSize), u_volumeScale.xy, xy, k, w, value);

@@ -75,11 +75,12 @@ json stats_json(const RenderOptions& o, const Renderer& r, const GlContext& ctx,
                           {"block", {r.volume_grid().fx, r.volume_grid().fy}},
                           {"bytes", r.volume_bytes()}}},
   });
-  if (!r.bricks().empty()) {
+  if (!r.brick_floor().empty()) {
     json levels = json::array();
     for (const auto& [block, n] : bricks_per_block(r.bricks())) levels.push_back({{"block", block}, {"bricks", n}});
     const auto pool = r.brick_pool_size();
     j["volume_texture"]["bricks"] = {{"side", kBrick}, {"count", r.bricks().size()}, {"levels", levels},
+                                     {"floor", {{"block", 1 << r.brick_floor().front().level}, {"bricks", r.brick_floor().size()}}},
                                      {"pool", {pool[0], pool[1], pool[2]}}, {"pools", r.brick_pools()},
                                      {"pool_bytes", 4.0 * pool[0] * pool[1] * pool[2]}};
   }
@@ -104,7 +105,7 @@ json frame_json(std::size_t k, const std::string& label, const Camera& cam, doub
           {"frame_ms", ms},
           {"samples_per_ray", samples_json(st)},
           {"covered_pixels", st.covered_pixels},
-          {"bricks", {{"count", r.bricks().size()}, {"uploaded", work.uploaded}, {"refilled", work.refilled}, {"ms", work.ms}}}};
+          {"bricks", {{"count", r.bricks().size()}, {"uploaded", work.uploaded}, {"floor_uploaded", work.floor_uploaded}, {"refilled", work.refilled}, {"ms", work.ms}}}};
 }
 
 // Writes the view of r's options with camera cam at a w x h image and says where.

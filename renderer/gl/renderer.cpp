@@ -214,8 +214,10 @@ VolumeGrid volume_grid(const Scene& scene, int max_side) {
 
 void Renderer::reload_volume() {
   const int nz = static_cast<int>(scene_.depths_m.size());
-  const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
-  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
+  if (!floor_only()) {
+    const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
+    glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
+  }
   volume_scale_ = volume_scale(scene_.variables[var_]);
   if (pool_next_tex_ && next_step_ == scene_.step) {
     // Tweening on to the step the next pool holds: it becomes the pool, and the next frame fills
@@ -239,24 +241,38 @@ void Renderer::forget_bricks() {
   bricks_.clear();
   stand_ins_.clear();
   bricks_key_.clear();
+  floor_drawn_ = false;
 }
 
-// The pool's shape, once: its capacity (the slots --brick-memory allows, or every brick finer
-// than grid_'s if fewer, within the GL's largest 3D texture; rounded up to whole rows of slots)
-// and its columns (about the square root of that, so that it grows by rows of a few MiB), and
-// the page table. The pool itself is allocated by grow_pool as views need slots; while tweening
-// there are two pools (the next step's too), and --brick-memory counts both.
+// The pool's shape, once: the floor (floor_, its level the volume texture's blocks' where those
+// are a power of two, else the next finer, or the first coarser whose bricks take at most half
+// the slots), its capacity (the floor and the slots
+// --brick-memory allows, or every brick finer than the floor's if fewer, within the GL's largest
+// 3D texture; rounded up to whole rows of slots) and its columns (about the square root of that,
+// so that it grows by rows of a few MiB), and the page table. The floor is not counted in
+// --brick-memory, as the volume texture it stands for is not. The pool itself is allocated by
+// grow_pool as views need slots; while tweening there are two pools (the next step's too), and
+// --brick-memory counts both.
 void Renderer::plan_pool() {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   constexpr int side = kBrick + 2;
-  long all = 0;
-  for (int l = 0; (1 << l) < grid_.lod(); ++l) all += static_cast<long>(level_bricks(nx, l)) * level_bricks(ny, l);
   GLint max = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);  // the pool's own limit; --max-texture caps the whole volume's texture
   const int per_side = std::max(1, (max > 0 ? max : 1 << 14) / side);
+  const auto bricks_at = [&](int l) { return static_cast<long>(level_bricks(nx, l)) * level_bricks(ny, l); };
+  floor_level_ = 0;
+  while ((2 << floor_level_) <= grid_.lod()) ++floor_level_;
+  while (bricks_at(floor_level_) > static_cast<long>(per_side) * per_side / 2) ++floor_level_;
+  floor_.clear();
+  for (int by = 0; by < level_bricks(ny, floor_level_); ++by)
+    for (int bx = 0; bx < level_bricks(nx, floor_level_); ++bx) floor_.push_back({floor_level_, bx, by});
+  std::sort(floor_.begin(), floor_.end());
+  const long floor = static_cast<long>(floor_.size());
+  long all = floor;
+  for (int l = 0; l < floor_level_; ++l) all += bricks_at(l);
   const double pools = tweening_bricks() ? 2.0 : 1.0;
   const long budget = std::max(1L, static_cast<long>(options_.brick_memory_mib * 1048576.0 / (pools * 4.0 * side * side * nz)));
-  const long slots = std::min({all, budget, static_cast<long>(per_side) * per_side});
+  const long slots = std::min({all, floor + budget, static_cast<long>(per_side) * per_side});
   pool_columns_ = static_cast<int>(std::min<long>(per_side, std::lround(std::ceil(std::sqrt(static_cast<double>(slots))))));
   pool_rows_max_ = static_cast<int>((slots + pool_columns_ - 1) / pool_columns_);
   pages_tex_ = new_texture(GL_TEXTURE_2D, GL_RG16UI, level_bricks(nx, 0), level_bricks(ny, 0), 1, GL_NEAREST);
@@ -348,26 +364,33 @@ void Renderer::update_bricks(int width, int height) {
   const bool same_view = key == bricks_key_;
   if (!same_view) {
     bricks_key_ = key;
-    const std::size_t capacity = static_cast<std::size_t>(pool_columns_) * pool_rows_max_;
-    bricks_want_ = on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, grid_.lod(), capacity, far_side)
+    bricks_want_ = on ? wanted_bricks(scene_, frame_, width, height, options_.exaggeration, 1 << floor_level_, view_capacity(), far_side)
                       : std::vector<BrickKey>{};
   }
   const std::vector<BrickKey>& want = bricks_want_;
-  if ((same_view || want == bricks_) && !bricks_pending_) {
+  const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
+  if ((same_view || want == bricks_) && !bricks_pending_ && (on ? floor_drawn_ && floor_missing == 0 : !floor_drawn_)) {
     for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;  // bricks_ == want here
+    for (const BrickKey& b : brick_floor()) slot_used_[resident_.at(b)] = frame_count_;
     return;
   }
   bricks_pending_ = false;
   bricks_.clear();
   stand_ins_.clear();
-  if (want.empty()) return;
+  floor_drawn_ = false;
+  if (!on) return;
   const int budget = options_.window ? options_.brick_uploads : 0;
-  // Coarse parents first where the budget leaves places missing, then want.
+  // Coarse parents first where the budget leaves places missing, then want, then the floor (all
+  // of it, whatever the budget; last, so that the view's bricks take the slots they took before
+  // the floor: a brick in another slot is read at other float coordinates).
   std::vector<BrickKey> order = budget > 0 ? parent_bricks(want, budget) : std::vector<BrickKey>{};
   order.insert(order.end(), want.begin(), want.end());
+  order.insert(order.end(), floor_.begin(), floor_.end());
   grow_pool(order.size());
-  const int uploaded = upload_bricks(order, budget);
+  const int uploaded = upload_bricks(order, budget) - floor_missing;  // the floor's all come (the budget counts the others)
+  floor_drawn_ = true;
   brick_work_.uploaded = uploaded;
+  brick_work_.floor_uploaded = floor_missing;
   for (const BrickKey& b : want)
     if (resident_.count(b)) bricks_.push_back(b);
   bricks_pending_ = bricks_.size() < want.size();
@@ -381,15 +404,19 @@ void Renderer::update_bricks(int width, int height) {
   const std::string later = !bricks_pending_ ? ""
                             : ", " + std::to_string(want.size() - bricks_.size()) + " in the next frames, " + std::to_string(stand_ins_.size()) +
                                   " resident of other levels meanwhile";
-  std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu%s; %.0f ms)\n", want.size(),
-               kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), later.c_str(), ms);
+  if (levels.empty()) levels = "none finer than the floor";
+  std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu%s; %.0f ms) over a floor of %zu of blocks %d x %d (%d uploaded)\n",
+               want.size(), kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), later.c_str(), ms, floor_.size(), 1 << floor_level_,
+               1 << floor_level_, floor_missing);
 }
 
 // Uploads the bricks of `want` not in the pool, in its order (update_bricks: parent_bricks',
-// then the view's, finest first), at most `budget` (0: all): resident bricks keep their slots;
-// new ones take free slots, then the least recently drawn, never one of this frame's (want fits
-// the pool). Returns how many it uploaded.
+// then the view's, finest first, then the floor's), at most `budget` of those finer than the
+// floor (0: all; the floor's all come): resident bricks keep their slots; new ones take free
+// slots, then the least recently drawn, never one of this frame's (want fits the pool). Returns
+// how many it uploaded, the floor's too.
 int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
+  int finer = 0;  // uploaded above the floor: what the budget counts
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   for (const BrickKey& b : want)
     if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
@@ -400,7 +427,8 @@ int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
   int uploaded = 0;
   for (const BrickKey& b : want) {
     if (resident_.count(b)) continue;
-    if (budget > 0 && uploaded >= budget) break;
+    if (budget > 0 && finer >= budget && b.level < floor_level_) continue;  // the floor's come all the same
+    finer += b.level < floor_level_;
     const int slot = order[next++];
     if (slot_brick_[slot]) resident_.erase(*slot_brick_[slot]);
     resident_[b] = slot;
@@ -436,12 +464,11 @@ std::vector<BrickKey> Renderer::parent_bricks(const std::vector<BrickKey>& want,
     if (resident_.count(b)) continue;
     ++missing;
     const BrickKey p{b.level + 1, b.bx >> 1, b.by >> 1};
-    if ((1 << p.level) < grid_.lod() && !resident_.count(p) && !std::binary_search(want.begin(), want.end(), p)) parents.push_back(p);
+    if (p.level < floor_level_ && !resident_.count(p) && !std::binary_search(want.begin(), want.end(), p)) parents.push_back(p);
   }
   std::sort(parents.begin(), parents.end());
   parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
-  const std::size_t capacity = static_cast<std::size_t>(pool_columns_) * pool_rows_max_;
-  if (missing <= budget || want.size() + parents.size() > capacity) return {};
+  if (missing <= budget || want.size() + parents.size() > view_capacity()) return {};
   return parents;
 }
 
@@ -464,7 +491,7 @@ std::vector<BrickKey> Renderer::stand_in_bricks(const std::vector<BrickKey>& wan
     if (!resident_.count(b)) for_pages(b, px, py, [&](std::size_t t) { pending_pages_[t] = 1; });
   std::vector<BrickKey> out;
   for (const auto& [b, slot] : resident_) {
-    if (std::binary_search(want.begin(), want.end(), b)) continue;  // want is sorted (wanted_bricks)
+    if (b.level >= floor_level_ || std::binary_search(want.begin(), want.end(), b)) continue;  // want is sorted (wanted_bricks)
     bool over = false;
     for_pages(b, px, py, [&](std::size_t t) { over = over || pending_pages_[t]; });
     if (!over) continue;
@@ -480,6 +507,7 @@ void Renderer::write_pages() {
   const int px = level_bricks(scene_.lon.size(), 0), py = level_bricks(scene_.lat.size(), 0);
   std::vector<std::uint16_t> pages(2 * static_cast<std::size_t>(px) * py, 0);
   std::vector<std::pair<BrickKey, bool>> coarse_first;  // brick, whether it stands in
+  for (const BrickKey& b : brick_floor()) coarse_first.emplace_back(b, false);
   for (const BrickKey& b : bricks_) coarse_first.emplace_back(b, false);
   for (const BrickKey& b : stand_ins_) coarse_first.emplace_back(b, true);
   std::stable_sort(coarse_first.begin(), coarse_first.end(), [](const auto& a, const auto& b) { return a.first.level > b.first.level; });
@@ -520,15 +548,20 @@ void Renderer::upload_volume() {
     std::fprintf(stderr, "ocast-render: the volume's %d x %d cells exceed the largest 3D texture side (%d): drawn as %d x %d blocks of %d x %d\n",
                  scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.fx, grid_.fy);
   const int nx = grid_.lon.size(), ny = grid_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
+  volume_scale_ = volume_scale(v);
+  macro_ranges_.clear();
+  occupancy_key_.clear();
+  if (floor_only()) {  // one texel for the binding: the bricks' floor draws the volume's blocks
+    volume_bytes_ = 0;
+    volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, 1, 1, 1, GL_LINEAR);
+    return;
+  }
   const std::vector<std::uint16_t> rg = volume_texels(v, grid_, scene_.lon.size(), scene_.lat.size());
   const std::string what = "the volume of '" + v.name + "'";
   volume_bytes_ = static_cast<double>(rg.size()) * sizeof(std::uint16_t);
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
   volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
-  volume_scale_ = volume_scale(v);
-  macro_ranges_.clear();
-  occupancy_key_.clear();
   check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 
@@ -831,7 +864,7 @@ void Renderer::build_programs() {
                                             define("TFEDGE", tf_edges()),
                                             // A branch never taken still costs on llvmpipe (the old view window's: a
                                             // third of the frame, hycom40 at 1280x720), so bricks are a define.
-                                            define("BRICKS", !bricks_.empty() || !stand_ins_.empty()), define("GLOBE", options_.globe)};
+                                            define("BRICKS", floor_drawn_), define("GLOBE", options_.globe)};
   std::string key;
   for (const auto& d : defines) key += d + ";";
   if (key == built_defines_) return;

@@ -82,13 +82,17 @@ class Renderer {
 
   double nonlinear_L() const;        // the L in use
   const VolumeGrid& volume_grid() const { return grid_; }
-  // The bricks the last frame drew (--bricks), sorted; the pool texture's texels; its bytes.
+  // The bricks the last frame drew (--bricks) over the floor, sorted; the pool texture's texels; its bytes.
   const std::vector<BrickKey>& bricks() const { return bricks_; }
+  // Where bricks draw, the floor under them: every brick of one coarse level over the whole
+  // scene, resident in the pool, drawn where no finer brick is (update_bricks); empty otherwise.
+  const std::vector<BrickKey>& brick_floor() const { return floor_drawn_ ? floor_ : no_bricks_; }
   // In the window (--brick-uploads): the view still lacks bricks that the next frames upload.
   bool bricks_pending() const { return bricks_pending_; }
-  // The last frame's brick work: bricks uploaded (into both pools while tweening, each counted
-  // once), the resident ones refilled with the next step after a step's swap, and the time taken.
-  struct BrickWork { int uploaded = 0, refilled = 0; double ms = 0; };
+  // The last frame's brick work: bricks uploaded over the floor and the floor's (into both pools
+  // while tweening, each counted once), the resident ones (the floor's too) refilled with the
+  // next step after a step's swap, and the time taken.
+  struct BrickWork { int uploaded = 0, floor_uploaded = 0, refilled = 0; double ms = 0; };
   BrickWork brick_work() const { return brick_work_; }
   std::array<int, 3> brick_pool_size() const { return pool_size_; }
   int brick_pools() const { return pool_next_tex_ ? 2 : 1; }  // 2 while tweening: the next step's, slot for slot
@@ -154,12 +158,26 @@ class Renderer {
   std::vector<BrickKey> stand_in_bricks(const std::vector<BrickKey>& want);
   std::vector<BrickKey> parent_bricks(const std::vector<BrickKey>& want, int budget) const;
   void plan_pool();
+  // The slots the view's bricks may take: the pool's capacity less the floor's.
+  std::size_t view_capacity() const { return static_cast<std::size_t>(pool_columns_) * pool_rows_max_ - floor_.size(); }
   void grow_pool(std::size_t slots);
   void forget_bricks();
   void write_slot(unsigned pool, int slot, const std::vector<std::uint16_t>& texels);
   bool tweening_bricks() const { return options_.tween > 0 && options_.bricks && grid_.lod() > 1; }
+  // Bricks draw every frame (not tweening, whose first frames draw before the next step is set):
+  // the floor in the pool stands for the volume texture, which is then a texel for its binding.
+  bool floor_only() const { return options_.tween == 0 && options_.bricks && grid_.lod() > 1; }
   void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
-  std::vector<BrickKey> bricks_;            // what the page table maps now
+  std::vector<BrickKey> bricks_;            // what the page table maps now over the floor
+  // The floor (plan_pool): level floor_level_'s bricks over the whole scene, the level of the
+  // volume texture's blocks (the next finer where those are no power of two, as a level the view
+  // asks for no bricks at draws there; coarser where its bricks would take more than half the
+  // slots the GL's largest 3D texture holds). Once resident
+  // (floor_drawn_) every page-table texel maps a brick, so the ray caster reads the pool alone.
+  std::vector<BrickKey> floor_;
+  const std::vector<BrickKey> no_bricks_;
+  int floor_level_ = 0;
+  bool floor_drawn_ = false;
   std::vector<BrickKey> bricks_want_;       // what the view asks for (bricks_ lacks some while bricks_pending_)
   std::vector<BrickKey> stand_ins_;         // while bricks_pending_: resident bricks of other levels over the missing ones
   std::vector<char> pending_pages_;         // per page table texel: whether a brick the view asks for is missing there

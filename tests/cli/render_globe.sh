@@ -204,8 +204,8 @@ assert pw["psnr"] >= 80 and pw["psnr"] > po["psnr"] + 20, (pw["psnr"], po["psnr"
 far, graze, tight = (json.load(open(f))["volume_texture"]["bricks"] for f in ("far.json", "grazing.json", "tight.json"))
 assert [l["block"] for l in far["levels"]] == [2], far
 assert graze["levels"] == [{"block": 1, "bricks": graze["count"]}] and graze["count"] > 16, graze
-slots = (tight["pool"][0] // 34) * (tight["pool"][1] // 34)  # 1 MiB of 34 x 34 x 14 x 4 bytes: 16
-assert slots == 16 and tight["count"] <= slots and tight["levels"][-1]["block"] > 1, tight
+slots = (tight["pool"][0] // 34) * (tight["pool"][1] // 34)  # 1 MiB of 34 x 34 x 14 x 4 bytes: 16, the floor's 2 of 8 x 8 beside: 18, rows of 5
+assert tight["floor"] == {"block": 8, "bricks": 2} and slots == 20 and tight["count"] <= slots - 2 and tight["levels"][-1]["block"] > 1, tight
 gs = (graze["pool"][0] // 34) * (graze["pool"][1] // 34)  # a pool of the slots it needs, in whole rows, not of 256 MiB
 assert graze["count"] <= gs < 2 * graze["count"] and graze["pool_bytes"] < 4 * 2**20, graze
 g, t, o = (json.load(open(f + "_cmp.json"))["psnr"] for f in ("grazing", "tight", "grazing_off"))

@@ -39,7 +39,7 @@ python3 - win_bricks.err <<'PY' || fail "the window's brick uploads: $(grep bric
 import re, sys
 err = open(sys.argv[1]).read()
 runs = [int(m) for m in re.findall(r"; (\d+) uploaded", err)]
-assert runs == [8, 8, 8, 8, 8, 8], runs  # 37 bricks and 11 parents, 8 a frame
+assert runs == [8, 8, 8, 8, 8, 8], runs  # 37 bricks and 11 parents, 8 a frame (the floor's 1 brick besides, at once)
 assert "37 in the next frames, 8 resident of other levels meanwhile" in err, err  # the first frame's 8 parents
 PY
 d=$(ocast-test-imgdiff win_bricks.png still_bricks.png 0)

@@ -144,13 +144,14 @@ echo "ok: --tween 1 middle frame $(centre tw/f_1.png) (viridis(0.5) = 33 145 140
 # close up, the view asks for a brick of single cells in both steps (two pools, slot for slot),
 # and every frame of three months, those between them too, is the uncapped animation's (measured:
 # identical; the blocks alone, --bricks off, rmse 4.2 of 255). Moving on a month reuses the
-# next pool's bricks, so the brick is chosen and uploaded once and then only the month after is.
+# next pool's bricks, so the brick is chosen and uploaded once and then only the month after is
+# (the floor's one brick of 2 x 2 blocks with it, over the 17 x 16 cells: twice as many refilled).
 near=(--proxy shell --width 160 --height 100 --camera 62,12,1500,0,20 --no-legend)
 ocast-render scene.json "${near[@]}" --time 0:2 --tween 1 --out twfull/f_%d.png 2>/dev/null
 ocast-render scene.json "${near[@]}" --time 0:2 --tween 1 --max-texture 16 --stats-json twcap.json --out twcap/f_%d.png 2> twcap.err
 ocast-render scene.json "${near[@]}" --time 0:2 --tween 1 --max-texture 16 --bricks off --out twoff/f_%d.png 2>/dev/null
 [ "$(grep -c "the view's cells as 1 bricks of 32 x 32 (1 of blocks 1 x 1; 1 uploaded" twcap.err)" -eq 1 ] || fail "bricks while tweening: $(cat twcap.err)"
-[ "$(grep -c "the next step's 1 resident bricks uploaded" twcap.err)" -eq 2 ] || fail "the next pool at each new month: $(cat twcap.err)"
+[ "$(grep -c "the next step's 2 resident bricks uploaded" twcap.err)" -eq 2 ] || fail "the next pool at each new month: $(cat twcap.err)"
 for f in 0 1 2 3 4; do
   d=$(ocast-test-imgdiff twfull/f_$f.png twcap/f_$f.png 0)
   [ "$(echo "$d" | json_get /dev/stdin 'd["max"]')" -eq 0 ] || fail "tween frame $f with bricks is not the uncapped one: $d"
@@ -160,15 +161,16 @@ python3 -c "import json, sys; sys.exit(0 if json.loads(sys.argv[1])['rmse'] > 1 
   || fail "the capped tween without bricks is as fine as with them: $off"
 ! cmp -s twcap/f_2.png twcap/f_3.png || fail "the frame after February with bricks is February's"
 echo "ok: --tween with bricks gives the uncapped frames (blocks alone: $off)"
-# An animation's --stats-json has a line per frame: the brick uploaded for frame 0 (into both
-# pools), the next pool refilled at each new month (frames 2 and 4), nothing uploaded between.
+# An animation's --stats-json has a line per frame: the brick and the floor's uploaded for frame 0
+# (into both pools), the next pool refilled at each new month (frames 2 and 4), nothing uploaded between.
 ocast-test-validate twcap.json > /dev/null || fail "the animation's stats fail their schema"
 python3 - twcap.json <<'PY' || fail "the animation's per-frame stats: $(head -c 600 twcap.json)"
 import json, sys
 d = json.load(open(sys.argv[1]))
 f = d["frames"]
 assert [x["frame"] for x in f] == [0, 1, 2, 3, 4] and len(d["frame_ms_all"]) == 5, d["frame_ms_all"]
-assert [(x["bricks"]["count"], x["bricks"]["uploaded"], x["bricks"]["refilled"]) for x in f] == [(1, 1, 0), (1, 0, 0), (1, 0, 1), (1, 0, 0), (1, 0, 1)], f
+assert [(x["bricks"]["count"], x["bricks"]["uploaded"], x["bricks"]["floor_uploaded"], x["bricks"]["refilled"]) for x in f] == [
+    (1, 1, 1, 0), (1, 0, 0, 0), (1, 0, 0, 2), (1, 0, 0, 0), (1, 0, 0, 2)], f  # the view's brick and the floor's one
 assert f[0]["label"] != f[2]["label"] and all(x["frame_ms"] > 0 and x["covered_pixels"] > 0 for x in f), f
 assert d["frame_ms"] == sorted(d["frame_ms_all"])[2] and d["camera"] == f[4]["camera"], d
 b = d["volume_texture"]["bricks"]
