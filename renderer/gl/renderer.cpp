@@ -214,10 +214,8 @@ VolumeGrid volume_grid(const Scene& scene, int max_side) {
 
 void Renderer::reload_volume() {
   const int nz = static_cast<int>(scene_.depths_m.size());
-  if (!floor_only()) {
-    const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
-    glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
-  }
+  const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
+  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   volume_scale_ = volume_scale(scene_.variables[var_]);
   if (pool_next_tex_ && next_step_ == scene_.step) {
     // Tweening on to the step the next pool holds: it becomes the pool, and the next frame fills
@@ -250,7 +248,7 @@ void Renderer::forget_bricks() {
 // --brick-memory allows, or every brick finer than the floor's if fewer, within the GL's largest
 // 3D texture; rounded up to whole rows of slots) and its columns (about the square root of that,
 // so that it grows by rows of a few MiB), and the page table. The floor is not counted in
-// --brick-memory, as the volume texture it stands for is not. The pool itself is allocated by
+// --brick-memory: it holds what the volume texture holds, again, in bricks. The pool itself is allocated by
 // grow_pool as views need slots; while tweening there are two pools (the next step's too), and
 // --brick-memory counts both.
 void Renderer::plan_pool() {
@@ -368,8 +366,11 @@ void Renderer::update_bricks(int width, int height) {
                       : std::vector<BrickKey>{};
   }
   const std::vector<BrickKey>& want = bricks_want_;
+  // The floor comes with the view's first brick: a view that asks for none draws from the volume
+  // texture alone, its one fetch a sample without the page table's.
+  const bool floor_wanted = on && !want.empty();
   const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
-  if ((same_view || want == bricks_) && !bricks_pending_ && (on ? floor_drawn_ && floor_missing == 0 : !floor_drawn_)) {
+  if ((same_view || want == bricks_) && !bricks_pending_ && floor_drawn_ == floor_wanted && (!floor_wanted || floor_missing == 0)) {
     for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;  // bricks_ == want here
     for (const BrickKey& b : brick_floor()) slot_used_[resident_.at(b)] = frame_count_;
     return;
@@ -378,7 +379,7 @@ void Renderer::update_bricks(int width, int height) {
   bricks_.clear();
   stand_ins_.clear();
   floor_drawn_ = false;
-  if (!on) return;
+  if (!floor_wanted) return;
   const int budget = options_.window ? options_.brick_uploads : 0;
   // Coarse parents first where the budget leaves places missing, then want, then the floor (all
   // of it, whatever the budget; last, so that the view's bricks take the slots they took before
@@ -404,7 +405,6 @@ void Renderer::update_bricks(int width, int height) {
   const std::string later = !bricks_pending_ ? ""
                             : ", " + std::to_string(want.size() - bricks_.size()) + " in the next frames, " + std::to_string(stand_ins_.size()) +
                                   " resident of other levels meanwhile";
-  if (levels.empty()) levels = "none finer than the floor";
   std::fprintf(stderr, "ocast-render: the view's cells as %zu bricks of %d x %d (%s; %d uploaded, pool of %zu%s; %.0f ms) over a floor of %zu of blocks %d x %d (%d uploaded)\n",
                want.size(), kBrick, kBrick, levels.c_str(), uploaded, slot_used_.size(), later.c_str(), ms, floor_.size(), 1 << floor_level_,
                1 << floor_level_, floor_missing);
@@ -551,11 +551,6 @@ void Renderer::upload_volume() {
   volume_scale_ = volume_scale(v);
   macro_ranges_.clear();
   occupancy_key_.clear();
-  if (floor_only()) {  // one texel for the binding: the bricks' floor draws the volume's blocks
-    volume_bytes_ = 0;
-    volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, 1, 1, 1, GL_LINEAR);
-    return;
-  }
   const std::vector<std::uint16_t> rg = volume_texels(v, grid_, scene_.lon.size(), scene_.lat.size());
   const std::string what = "the volume of '" + v.name + "'";
   volume_bytes_ = static_cast<double>(rg.size()) * sizeof(std::uint16_t);

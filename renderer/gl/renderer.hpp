@@ -85,7 +85,8 @@ class Renderer {
   // The bricks the last frame drew (--bricks) over the floor, sorted; the pool texture's texels; its bytes.
   const std::vector<BrickKey>& bricks() const { return bricks_; }
   // Where bricks draw, the floor under them: every brick of one coarse level over the whole
-  // scene, resident in the pool, drawn where no finer brick is (update_bricks); empty otherwise.
+  // scene, resident in the pool, drawn where no finer brick is (update_bricks); empty otherwise
+  // (no brick drawn: the volume texture draws).
   const std::vector<BrickKey>& brick_floor() const { return floor_drawn_ ? floor_ : no_bricks_; }
   // In the window (--brick-uploads): the view still lacks bricks that the next frames upload.
   bool bricks_pending() const { return bricks_pending_; }
@@ -164,16 +165,14 @@ class Renderer {
   void forget_bricks();
   void write_slot(unsigned pool, int slot, const std::vector<std::uint16_t>& texels);
   bool tweening_bricks() const { return options_.tween > 0 && options_.bricks && grid_.lod() > 1; }
-  // Bricks draw every frame (not tweening, whose first frames draw before the next step is set):
-  // the floor in the pool stands for the volume texture, which is then a texel for its binding.
-  bool floor_only() const { return options_.tween == 0 && options_.bricks && grid_.lod() > 1; }
   void update_brick_occupancy(const std::function<std::uint8_t(std::array<float, 2>)>& occupancy, bool all);
   std::vector<BrickKey> bricks_;            // what the page table maps now over the floor
   // The floor (plan_pool): level floor_level_'s bricks over the whole scene, the level of the
   // volume texture's blocks (the next finer where those are no power of two, as a level the view
   // asks for no bricks at draws there; coarser where its bricks would take more than half the
-  // slots the GL's largest 3D texture holds). Once resident
-  // (floor_drawn_) every page-table texel maps a brick, so the ray caster reads the pool alone.
+  // slots the GL's largest 3D texture holds). It comes with the view's first brick; once
+  // resident (floor_drawn_) every page-table texel maps a brick, so the ray caster reads the pool
+  // alone. A view that asks for no brick draws from the volume texture alone (BRICKS 0).
   std::vector<BrickKey> floor_;
   const std::vector<BrickKey> no_bricks_;
   int floor_level_ = 0;

@@ -75,9 +75,7 @@ assert b["levels"] == [{"block": 1, "bricks": b["count"]}] and 1 <= b["count"] <
 assert b["pool"][2] == nz and b["pool_bytes"] == 4 * b["pool"][0] * b["pool"][1] * nz, b
 assert "bricks" not in off["volume_texture"], off["volume_texture"]
 assert cw["psnr"] >= 80 and co["psnr"] <= 70, (cw["psnr"], co["psnr"])
-# The pool's floor stands for the volume texture, which is then not held (0 bytes).
-assert win["volume_texture"]["bytes"] == 0 and off["volume_texture"]["bytes"] == 51 * 50 * nz * 4, (win["volume_texture"], off["volume_texture"])
-assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] - off["volume_texture"]["bytes"] + b["pool_bytes"], (win["gpu_bytes"], off["gpu_bytes"])
+assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_bytes"], (win["gpu_bytes"], off["gpu_bytes"])
 print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
 PY
 # Skipping in bricks: per macrocell of 8 x 8 of a brick's cells, as fine as the whole volume's,
