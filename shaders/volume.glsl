@@ -40,8 +40,9 @@ uniform ivec3 u_gridSize;         // lon count, lat count, layers
 // 2^l cells). Slot s holds, as u_volume does, level l's cells from bx kBrick - 1 to
 // bx kBrick + kBrick at texel (s % u_poolColumns, s / u_poolColumns) x (kBrick + 2). So a sample
 // takes one fetch from the pool alone: llvmpipe runs both sides of a branch, and u_volume's
-// fetch beside the brick's cost 15% of the frame on the benchmark's scene capped at 256.
-// (Before the floor, page 0 drew from u_volume.)
+// fetch beside the brick's, where page 0 drew from u_volume before the floor, cost a sixth of
+// the frame on the benchmark's scene capped at 256 (README). Without BRICKS (no brick drawn)
+// u_volume alone.
 const int kBrick = 32;            // render::kBrick
 const int kBrickMacro = 8, kBrickMacros = kBrick / kBrickMacro;  // render::kBrickMacro(s): skipping's macrocells in a brick
 layout(binding = 11) uniform sampler3D u_pool;

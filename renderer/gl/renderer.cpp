@@ -548,15 +548,15 @@ void Renderer::upload_volume() {
     std::fprintf(stderr, "ocast-render: the volume's %d x %d cells exceed the largest 3D texture side (%d): drawn as %d x %d blocks of %d x %d\n",
                  scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.fx, grid_.fy);
   const int nx = grid_.lon.size(), ny = grid_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
-  volume_scale_ = volume_scale(v);
-  macro_ranges_.clear();
-  occupancy_key_.clear();
   const std::vector<std::uint16_t> rg = volume_texels(v, grid_, scene_.lon.size(), scene_.lat.size());
   const std::string what = "the volume of '" + v.name + "'";
   volume_bytes_ = static_cast<double>(rg.size()) * sizeof(std::uint16_t);
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
   volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
+  volume_scale_ = volume_scale(v);
+  macro_ranges_.clear();
+  occupancy_key_.clear();
   check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 

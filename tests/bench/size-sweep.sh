@@ -40,7 +40,7 @@ for size in $sizes; do
   # A close-up (300 km, pitch 60, over the region's middle): where the volume is drawn as blocks,
   # the view's cells come from bricks (renderer/cpu/bricks.hpp).
   "$R/ocast-render" "$d/scene.json" --camera 114.4,9.5,300,0,60 --stats-json "$d/close.json" --out "$d/close.png" 2> "$d/close.err"
-  bricks=$(stat "$d/close.json" "'; '.join(f\"{l['bricks']} of {l['block']} x {l['block']}\" for l in d['volume_texture']['bricks']['levels']) if 'bricks' in d['volume_texture'] else 'none'")
+  bricks=$(stat "$d/close.json" "'; '.join(f\"{l['bricks']} of {l['block']} x {l['block']}\" for l in d['volume_texture']['bricks']['levels'] + [d['volume_texture']['bricks']['floor']]) if 'bricks' in d['volume_texture'] else 'none'")
   read -r pack_s pack_kb < "$d/pack.t"
   read -r render_s render_kb < "$d/render.t"
   cells=$(stat "$d/temp.png.json" "d['grid']['lon']['count'] * d['grid']['lat']['count'] * len(d['grid']['depths_m'])")
@@ -59,6 +59,6 @@ table=$(cat <<MD
 $(printf '%s\n' "${rows[@]}")
 MD
 )
-about="ocast-synth --kind hycom volumes over 98.8-130E, 9S-28N, 40 levels to 5000 m, the synthetic land and DEM; ocast-render at 1280x720, default view and settings, median of 3 frames; the close-up: --camera 114.4,9.5,300,0,60, one frame (bricks: per block side, none where every cell fits one texture). \"render s\" is the whole command (loading the atlas, building the texture, 3 frames); \"GPU MiB\" is what the renderer allocated (textures, buffers, renderbuffer), not the driver's overhead."
+about="ocast-synth --kind hycom volumes over 98.8-130E, 9S-28N, 40 levels to 5000 m, the synthetic land and DEM; ocast-render at 1280x720, default view and settings, median of 3 frames; the close-up: --camera 114.4,9.5,300,0,60, one frame (bricks: per block side, the floor's last, none where every cell fits one texture; the floor, every brick of one coarse level over the whole scene, comes with a view's first brick). \"render s\" is the whole command (loading the atlas, building the texture, 3 frames); \"GPU MiB\" is what the renderer allocated (textures, buffers, renderbuffer), not the driver's overhead."
 echo "$table"
 write_doc size-sweep "Size sweep" "$gl, $(nproc) cores" "$about" "$table"
