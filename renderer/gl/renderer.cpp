@@ -244,13 +244,12 @@ void Renderer::forget_bricks() {
 
 // The pool's shape, once: the floor (floor_, its level the volume texture's blocks' where those
 // are a power of two, else the next finer, or the first coarser whose bricks take at most half
-// the slots), its capacity (the floor and the slots
-// --brick-memory allows, or every brick finer than the floor's if fewer, within the GL's largest
-// 3D texture; rounded up to whole rows of slots) and its columns (about the square root of that,
-// so that it grows by rows of a few MiB), and the page table. The floor is not counted in
-// --brick-memory: it holds what the volume texture holds, again, in bricks. The pool itself is allocated by
-// grow_pool as views need slots; while tweening there are two pools (the next step's too), and
-// --brick-memory counts both.
+// the slots), its capacity (the floor and the slots --brick-memory allows, or every brick finer
+// than the floor's if fewer, within the GL's largest 3D texture; rounded up to whole rows of
+// slots) and its columns (about the square root of that, so that it grows by rows of a few MiB),
+// and the page table. The floor is not counted in --brick-memory: it holds what the volume
+// texture holds, again, in bricks. The pool itself is allocated by grow_pool as views need
+// slots; while tweening there are two pools (the next step's too), and --brick-memory counts both.
 void Renderer::plan_pool() {
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   constexpr int side = kBrick + 2;
@@ -331,14 +330,16 @@ void Renderer::grow_pool(std::size_t slots) {
 }
 
 // Bricks (--bricks on): where the volume is drawn as blocks (grid_.lod() > 1), the bricks the
-// view needs (wanted_bricks) finer than grid_'s, in a pool that grows to what the views ask for
+// view needs (wanted_bricks) finer than the floor's, over the floor (plan_pool; uploaded whole
+// with the view's first brick, whatever the budget), in a pool that grows to what the views ask for
 // up to --brick-memory (plan_pool, grow_pool), streamed in as the view asks for them: bricks
 // still in the pool from earlier frames are not uploaded again, and the least recently drawn
 // give their slots to new ones. Once all have come the page table maps only the bricks this view
 // asks for, so a headless frame's image does not depend on the frames before it. In the window at
 // most --brick-uploads are uploaded per frame, finest first; until the rest follow
 // (bricks_pending), resident bricks of other levels stand in where there are any
-// (stand_in_bricks), else the whole volume's blocks draw. While tweening each slot holds the
+// (stand_in_bricks), else the floor draws. A view that asks for no brick has no floor either:
+// the volume texture draws it (BRICKS 0). While tweening each slot holds the
 // brick in both steps, in pool_tex_ and pool_next_tex_ (set_next_step, reload_volume).
 void Renderer::update_bricks(int width, int height) {
   const bool on = options_.bricks && grid_.lod() > 1 && (options_.tween == 0 || next_variable_);

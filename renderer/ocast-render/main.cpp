@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                  "on (default) or off: where the volume is drawn as blocks, draw the cells the view sees as bricks of 32 x 32 cells "
                  "at the coarsest level whose cells span at most a pixel, streamed into a pool as the view asks for them")
       ->check(CLI::IsMember({"on", "off"}));
-  app.add_option("--brick-memory", o.brick_memory_mib, "The most GPU memory in MiB the brick pool grows to (default 256); a view that needs more draws coarser")
+  app.add_option("--brick-memory", o.brick_memory_mib, "The most GPU memory in MiB the brick pool grows to (default 256), besides its floor (the volume's coarse cells again, as bricks); a view that needs more draws coarser")
       ->check(CLI::Range(1.0, 1048576.0));
   app.add_option("--brick-uploads", o.brick_uploads,
                  "Window: the most bricks uploaded per frame (default 64); the rest follow in the next frames, drawn coarser "
