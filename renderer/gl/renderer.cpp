@@ -261,9 +261,8 @@ void Renderer::plan_pool() {
   while ((2 << floor_level_) <= grid_.lod()) ++floor_level_;
   while (bricks_at(floor_level_) > static_cast<long>(per_side) * per_side / 2) ++floor_level_;
   floor_.clear();
-  for (int by = 0; by < level_bricks(ny, floor_level_); ++by)
-    for (int bx = 0; bx < level_bricks(nx, floor_level_); ++bx) floor_.push_back({floor_level_, bx, by});
-  std::sort(floor_.begin(), floor_.end());
+  for (int bx = 0; bx < level_bricks(nx, floor_level_); ++bx)  // in BrickKey's order
+    for (int by = 0; by < level_bricks(ny, floor_level_); ++by) floor_.push_back({floor_level_, bx, by});
   const long floor = static_cast<long>(floor_.size());
   long all = floor;
   for (int l = 0; l < floor_level_; ++l) all += bricks_at(l);
@@ -369,9 +368,10 @@ void Renderer::update_bricks(int width, int height) {
   const std::vector<BrickKey>& want = bricks_want_;
   // The floor comes with the view's first brick: a view that asks for none draws from the volume
   // texture alone, its one fetch a sample without the page table's.
+  // A drawn floor is resident: eviction spares the bricks of the frame (the floor among them),
+  // and forget_bricks, which drops them all, clears floor_drawn_.
   const bool floor_wanted = on && !want.empty();
-  const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
-  if ((same_view || want == bricks_) && !bricks_pending_ && floor_drawn_ == floor_wanted && (!floor_wanted || floor_missing == 0)) {
+  if ((same_view || want == bricks_) && !bricks_pending_ && floor_drawn_ == floor_wanted) {
     for (const BrickKey& b : bricks_) slot_used_[resident_.at(b)] = frame_count_;  // bricks_ == want here
     for (const BrickKey& b : brick_floor()) slot_used_[resident_.at(b)] = frame_count_;
     return;
@@ -389,6 +389,7 @@ void Renderer::update_bricks(int width, int height) {
   order.insert(order.end(), want.begin(), want.end());
   order.insert(order.end(), floor_.begin(), floor_.end());
   grow_pool(order.size());
+  const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
   const int uploaded = upload_bricks(order, budget) - floor_missing;  // the floor's all come (the budget counts the others)
   floor_drawn_ = true;
   brick_work_.uploaded = uploaded;

@@ -87,7 +87,10 @@ class Renderer {
   // Where bricks draw, the floor under them: every brick of one coarse level over the whole
   // scene, resident in the pool, drawn where no finer brick is (update_bricks); empty otherwise
   // (no brick drawn: the volume texture draws).
-  const std::vector<BrickKey>& brick_floor() const { return floor_drawn_ ? floor_ : no_bricks_; }
+  const std::vector<BrickKey>& brick_floor() const {
+    static const std::vector<BrickKey> none;
+    return floor_drawn_ ? floor_ : none;
+  }
   // In the window (--brick-uploads): the view still lacks bricks that the next frames upload.
   bool bricks_pending() const { return bricks_pending_; }
   // The last frame's brick work: bricks uploaded over the floor and the floor's (into both pools
@@ -174,7 +177,6 @@ class Renderer {
   // resident (floor_drawn_) every page-table texel maps a brick, so the ray caster reads the pool
   // alone. A view that asks for no brick draws from the volume texture alone (BRICKS 0).
   std::vector<BrickKey> floor_;
-  const std::vector<BrickKey> no_bricks_;
   int floor_level_ = 0;
   bool floor_drawn_ = false;
   std::vector<BrickKey> bricks_want_;       // what the view asks for (bricks_ lacks some while bricks_pending_)

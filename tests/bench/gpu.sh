@@ -76,7 +76,7 @@ sweep="(not run: OCAST_GPU_SWEEP=1 runs it)"
   echo
   echo "$peer"
   echo
-  echo "2400 x 2400 x 20 volume: level of detail $(stat "$work/big.json" "d['volume_texture']['lod']"), volume texture and brick pool $(stat "$work/big.json" "round((d['volume_texture']['bytes'] + d['volume_texture'].get('bricks', {}).get('pool_bytes', 0)) / 2**20, 1)") MiB, GPU memory held $(stat "$work/big.json" "round(d['gpu_bytes']['total'] / 2**20, 1)") MiB, $(stat "$work/big.json" "round(d['frame_ms'], 1)") ms per frame."
+  echo "2400 x 2400 x 20 volume: level of detail $(stat "$work/big.json" "d['volume_texture']['lod']"), texture $(stat "$work/big.json" "round(d['volume_texture']['bytes'] / 2**20, 1)") MiB, GPU memory held $(stat "$work/big.json" "round(d['gpu_bytes']['total'] / 2**20, 1)") MiB, $(stat "$work/big.json" "round(d['frame_ms'], 1)") ms per frame."
   echo
   echo "Size sweep (1280x720):"
   echo

@@ -9,7 +9,7 @@
 #     Atlantic (80W-0, 0-60N, 0-5000 m) through examples/levitus.mk.
 #  2. The same scene with the warm-pool transfer function (0.9-1:1): samples and frame time.
 #  3. A 2400 x 2400 x 20 volume (ocast-synth --kind hycom --size, 0-100 m) at 1280x720: the
-#     level of detail it is drawn at, its texture bytes (the volume texture and the brick pool) and frame time.
+#     level of detail it is drawn at, its texture bytes and frame time.
 # Not part of CI (about six minutes here); its last results are committed.
 #   tests/bench/renderer-peer.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/renderer-peer.md
 #   and docs/bench/peer_accuracy_synthetic.png, peer_accuracy_levitus.png)
@@ -29,7 +29,7 @@ mkdir -p "$work/big" && touch "$work/big/.dir"
 "$build/tools/ocast-synth" --kind hycom --size 2400x2400x20 --out "$work/big/hycom.nc" > /dev/null
 make -s -C "$here/examples/synthetic-hycom" OUT="$work/big" DEPTH=100 BIN="$build/tools" RBIN="$build/renderer" "$work/big/scene.json" > /dev/null
 "$build/renderer/ocast-render" "$work/big/scene.json" --frames 3 --stats-json "$work/big.json" --out "$work/big.png" 2> "$work/big.err"
-big="| 2400 x 2400 x 20 | $(stat "$work/big.json" "'x'.join(map(str, d['volume_texture']['size']))") | $(stat "$work/big.json" "d['volume_texture']['lod']") | $(stat "$work/big.json" "round((d['volume_texture']['bytes'] + d['volume_texture'].get('bricks', {}).get('pool_bytes', 0)) / 2**20, 1)") | $(stat "$work/big.json" "round(d['frame_ms'], 1)") |"
+big="| 2400 x 2400 x 20 | $(stat "$work/big.json" "'x'.join(map(str, d['volume_texture']['size']))") | $(stat "$work/big.json" "d['volume_texture']['lod']") | $(stat "$work/big.json" "round(d['volume_texture']['bytes'] / 2**20, 1)") | $(stat "$work/big.json" "round(d['frame_ms'], 1)") |"
 report=$(cat <<MD
 # Renderer against VTK, feature skipping and a large volume
 
@@ -48,7 +48,7 @@ $(printf '%s\n' "${feature[@]}")
 
 ## Beyond one 3D texture (1280x720, defaults, median of 3)
 
-| volume | texture texels | level (f x f cells) | MiB (volume texture and brick pool) | ms per frame |
+| volume | texture texels | level (f x f cells) | MiB | ms per frame |
 |---|---|---|---|---|
 $big
 
