@@ -213,9 +213,11 @@ VolumeGrid volume_grid(const Scene& scene, int max_side) {
 }
 
 void Renderer::reload_volume() {
-  const int nz = static_cast<int>(scene_.depths_m.size());
-  const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
-  glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
+  if (volume_tex_) {  // else ensure_volume_texture builds it from this step when a frame needs it
+    const int nz = static_cast<int>(scene_.depths_m.size());
+    const std::vector<std::uint16_t> rg = volume_texels(scene_.variables[var_], grid_, scene_.lon.size(), scene_.lat.size());
+    glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, grid_.lon.size(), grid_.lat.size(), nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
+  }
   volume_scale_ = volume_scale(scene_.variables[var_]);
   if (pool_next_tex_ && next_step_ == scene_.step) {
     // Tweening on to the step the next pool holds: it becomes the pool, and the next frame fills
@@ -549,6 +551,19 @@ void Renderer::upload_volume() {
   if (grid_.lod() > 1)
     std::fprintf(stderr, "ocast-render: the volume's %d x %d cells exceed the largest 3D texture side (%d): drawn as %d x %d blocks of %d x %d\n",
                  scene_.lon.size(), scene_.lat.size(), max, grid_.lon.size(), grid_.lat.size(), grid_.fx, grid_.fy);
+  volume_scale_ = volume_scale(v);
+  macro_ranges_.clear();
+  occupancy_key_.clear();
+  // Where bricks may draw, the texture waits for the first frame that draws from it (draw): a
+  // view of bricks reads the pool alone, whose floor holds the same cells again.
+  if (!(options_.bricks && grid_.lod() > 1)) ensure_volume_texture();
+}
+
+// The volume texture of the variable's present step, once: where bricks draw every frame (a
+// headless close-up of a volume larger than one texture) it is never allocated.
+void Renderer::ensure_volume_texture() {
+  if (volume_tex_) return;
+  const Variable& v = scene_.variables[var_];
   const int nx = grid_.lon.size(), ny = grid_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   const std::vector<std::uint16_t> rg = volume_texels(v, grid_, scene_.lon.size(), scene_.lat.size());
   const std::string what = "the volume of '" + v.name + "'";
@@ -556,9 +571,6 @@ void Renderer::upload_volume() {
   check_texture_fits(GL_TEXTURE_3D, nx, ny, nz, what);
   volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
-  volume_scale_ = volume_scale(v);
-  macro_ranges_.clear();
-  occupancy_key_.clear();
   check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
 }
 
@@ -946,6 +958,12 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   ensure_targets(width, height);
   frame_ = camera_frame(camera, scene_.earth_radius_m, width, height);
   update_bricks(width, height);
+  // No brick: the volume texture draws, uploaded now if no frame has drawn from it yet; that
+  // upload is the load's (before the frames where bricks cannot draw), not the frame's time.
+  const auto uploading = std::chrono::steady_clock::now();
+  const bool upload = !floor_drawn_ && !volume_tex_;
+  if (upload) ensure_volume_texture();
+  const auto uploaded = upload ? std::chrono::steady_clock::now() - uploading : std::chrono::steady_clock::duration{};
   build_programs();  // after the bricks: BRICKS
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);
   glViewport(0, 0, width, height);
@@ -953,7 +971,7 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   draw_proxy(view, proj);
   draw_volume(width, height);
   glFinish();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started - uploaded).count();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   check_gl("drawing a frame");
   return ms;

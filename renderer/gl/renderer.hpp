@@ -100,7 +100,8 @@ class Renderer {
   BrickWork brick_work() const { return brick_work_; }
   std::array<int, 3> brick_pool_size() const { return pool_size_; }
   int brick_pools() const { return pool_next_tex_ ? 2 : 1; }  // 2 while tweening: the next step's, slot for slot
-  double volume_bytes() const { return volume_bytes_; }  // the volume texture (one step)
+  // The volume texture's bytes (one step): 0 until a frame draws from it (ensure_volume_texture).
+  double volume_bytes() const { return volume_bytes_; }
   // What the renderer holds on the GPU now: its textures, and its buffers and renderbuffer
   // (bytes as allocated: texels x texel size, vertices and indices; not the driver's overhead).
   // textures: the most ever held at once (the brick pool grows by copying into a larger one).
@@ -114,6 +115,7 @@ class Renderer {
   struct MeshBuffers { unsigned vao = 0, vbo = 0, ibo = 0; int count = 0; bool clockwise = false; double bytes = 0; };
   void upload_scene();
   void upload_volume();
+  void ensure_volume_texture();
   void upload_lookup_tables();
   void build_meshes();
   MeshBuffers terrain_mesh() const;
@@ -203,7 +205,7 @@ class Renderer {
   std::vector<std::array<float, 2>> macro_ranges_;  // normalized value range per macrocell (SKIP only, lazily)
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
-  double volume_bytes_ = 0;  // its size
+  double volume_bytes_ = 0;  // volume_tex_'s size (0 while it is not allocated)
   std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;
   unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, transfer_tex_ = 0;

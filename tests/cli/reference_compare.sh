@@ -75,7 +75,11 @@ assert b["levels"] == [{"block": 1, "bricks": b["count"]}] and 1 <= b["count"] <
 assert b["pool"][2] == nz and b["pool_bytes"] == 4 * b["pool"][0] * b["pool"][1] * nz, b
 assert "bricks" not in off["volume_texture"], off["volume_texture"]
 assert cw["psnr"] >= 80 and co["psnr"] <= 70, (cw["psnr"], co["psnr"])
-assert win["gpu_bytes"]["textures"] >= off["gpu_bytes"]["textures"] + b["pool_bytes"], (win["gpu_bytes"], off["gpu_bytes"])
+# Every frame of the close-up draws bricks, so the volume texture is never allocated: the floor
+# in the pool holds its cells (0 bytes); without bricks it holds 51 x 50 blocks.
+assert win["volume_texture"]["bytes"] == 0 and off["volume_texture"]["bytes"] == 51 * 50 * nz * 4, (win["volume_texture"], off["volume_texture"])
+held = off["gpu_bytes"]["textures"] - off["volume_texture"]["bytes"] + b["pool_bytes"]
+assert held <= win["gpu_bytes"]["textures"] < off["gpu_bytes"]["textures"] + b["pool_bytes"], (win["gpu_bytes"], off["gpu_bytes"], b["pool_bytes"])
 print(f"bricks: {b['count']} of single cells, {cw['psnr']:.1f} dB from the uncapped image, without them {co['psnr']:.1f} dB")
 PY
 # Skipping in bricks: per macrocell of 8 x 8 of a brick's cells, as fine as the whole volume's,
