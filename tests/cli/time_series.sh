@@ -177,6 +177,28 @@ b = d["volume_texture"]["bricks"]
 assert b["pools"] == 2 and d["gpu_bytes"]["textures"] >= 2 * b["pool_bytes"] + 2 * d["volume_texture"]["bytes"], (b, d["gpu_bytes"])
 PY
 
+# The volume texture comes with the first frame that asks for no brick, from that frame's month:
+# a path out from a close-up (a brick over the floor, no texture) to 40,000 km (no brick) over
+# four months, capped at 16; frames 2 and 3 are the still images of their months from there.
+cat > out.json <<'JSON'
+{"kind": "ocast-camera-path", "format_version": "1.0.0", "keyframes": [
+  {"t": 0, "camera": {"lon": 62, "lat": 12, "range_km": 1500, "heading": 0, "pitch": 20}},
+  {"t": 0.5, "camera": {"lon": 62, "lat": 12, "range_km": 40000, "heading": 0, "pitch": 0}}]}
+JSON
+far=(--proxy shell --width 64 --height 40 --no-legend --max-texture 16)
+ocast-render scene.json "${far[@]}" --camera 62,12,1500,0,20 --time 0:3 --camera-path out.json --stats-json out.stats.json --out out/f_%d.png 2>/dev/null
+for m in 2 3; do
+  ocast-render scene.json "${far[@]}" --camera 62,12,40000,0,0 --time $m --out out_$m.png 2>/dev/null
+  cmp -s out/f_$m.png out_$m.png || fail "frame $m out of the close-up is not month $m's still image"
+done
+python3 - out.stats.json <<'PY' || fail "the path out of the close-up: $(head -c 600 out.stats.json)"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert [x["bricks"]["count"] for x in d["frames"]] == [1, 1, 0, 0], d["frames"]
+assert d["volume_texture"]["bytes"] == 9 * 8 * d["volume_texture"]["size"][2] * 4, d["volume_texture"]
+PY
+echo "ok: the volume texture comes with the first frame without bricks, from its month"
+
 # The window starts at the step --time names (space plays, arrows step) and draws what headless does.
 xvfb-run -a -s "-screen 0 640x480x24" ocast-render scene.json "${view[@]}" --time 6:11 --window --exit-after 2 --out win.png 2>/dev/null
 d=$(ocast-test-imgdiff win.png jul.png 0)
