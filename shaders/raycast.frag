@@ -46,6 +46,7 @@ uniform vec2 u_valueRange;        // colour-mapping min, max
 uniform float u_sf;
 uniform float u_step;             // uniform sampling step (render metres)
 uniform float u_dsRef;            // reference length of the transfer function's opacities
+uniform float u_layerRoot;        // adaptive: > 0, the step's D_n is sqrt(D_n) times it (Renderer::layer_root); 0: D_n
 uniform float u_minStep;
 uniform int u_maxSamples;
 uniform float u_rateThreshold;    // change of V between samples that halves the step
@@ -602,6 +603,33 @@ float exit_probe(float segment, float ds, float s, float sEnd, bool dry, bool we
   return segment;
 }
 
+// The step from a sample at positionEarth (|positionEarth| = r) in the layer interval `bounds`:
+// --sampling uniform's, else the paper's formula (2) with adaptive's root interval
+// (--layer-step), clamp by the cell and refinement level.
+float sample_step(vec3 dir, vec3 positionEarth, float r, vec2 bounds, uvec2 page, int level) {
+  float ds;
+#if SAMPLING == SAMPLING_UNIFORM
+  ds = u_step;
+#else
+  float cosA = abs(dot(dir, positionEarth / r));
+  float interval = bounds.y - bounds.x;
+#if SAMPLING == SAMPLING_ADAPTIVE
+  if (u_layerRoot > 0.0) interval = sqrt(interval) * u_layerRoot;  // --layer-step root
+#endif
+  ds = u_exaggeration * interval / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2): D_n / (cos a sf)
+#if SAMPLING == SAMPLING_ADAPTIVE
+  // Clamp by the horizontal cell extent along the ray's horizontal component.
+  float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
+  float cell = min(u_cellAngle.x * length(positionEarth.xy), u_cellAngle.y * r) * block_side(page);  // r cos(lat) = |xy|
+  ds = min(ds, cell / (u_sf * max(sinA, 1e-6)));
+#if REFINE
+  ds /= float(1 << level);
+#endif
+#endif
+#endif
+  return max(ds, u_minStep);
+}
+
 // Composites what the loop left: the last sample, whose step reached the ray's exit (or the
 // samples ran out), with its water ended at the data's edge where the exit lies past it
 // (data_reach), or with PREINT the segment from it.
@@ -673,23 +701,7 @@ void main() {
 
     vec2 bounds;
     int k = layer_index(clamp(depth, 0.0, u_depths[u_gridSize.z - 1]), bounds);
-    float ds;
-#if SAMPLING == SAMPLING_UNIFORM
-    ds = u_step;
-#else
-    float cosA = abs(dot(dir, positionEarth / r));
-    ds = u_exaggeration * (bounds.y - bounds.x) / (max(cosA, 1e-4) * u_sf);  // the paper's formula (2): D_n / (cos a sf)
-#if SAMPLING == SAMPLING_ADAPTIVE
-    // Clamp by the horizontal cell extent along the ray's horizontal component.
-    float sinA = sqrt(max(1.0 - cosA * cosA, 0.0));
-    float cell = min(u_cellAngle.x * length(positionEarth.xy), u_cellAngle.y * r) * block_side(page);  // r cos(lat) = |xy|
-    ds = min(ds, cell / (u_sf * max(sinA, 1e-6)));
-#if REFINE
-    ds /= float(1 << level);
-#endif
-#endif
-#endif
-    ds = max(ds, u_minStep);
+    float ds = sample_step(dir, positionEarth, r, bounds, page, level);
 
     // In a macrocell the transfer function hides nothing is sampled: box_step goes on past it.
     bool hidden = false;

@@ -43,6 +43,11 @@ void add_method_options(CLI::App& app, RenderOptions& o, CliText& t, bool all) {
   app.add_option("--proxy", t.proxy, "minimal (the manifest's coastline-clipped mesh, default) or shell (double spherical shell)")
       ->check(CLI::IsMember({"minimal", "shell"}));
   app.add_option("--refine", t.refine, "on (default) or off: halve adaptive steps where the value changes fast")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--layer-step", t.layer_step,
+                 "Adaptive sampling's layer interval D_n: root (its square root times the mean of the intervals' square roots: "
+                 "the same samples down a column, fewer in thin layers), paper (D_n itself) or auto (default: root where the "
+                 "transfer function's opacity is one constant, else paper)")
+      ->check(CLI::IsMember({"auto", "paper", "root"}));
   app.add_option("--tf-refine", o.tf_refine,
                  "Adaptive sampling: shorten the step up to F times in 8 x 8-cell macrocells where the transfer function's "
                  "opacity changes over their values (default 4; 1: off)")
@@ -62,6 +67,7 @@ void finish_method_options(RenderOptions& o, const CliText& t) {
   if (!t.proxy.empty()) o.proxy = t.proxy == "shell" ? ProxyKind::shell : ProxyKind::minimal;
   if (!t.interp.empty()) o.interp = t.interp == "trilinear" ? Interp::trilinear : Interp::seabed;
   if (!t.refine.empty()) o.refine = t.refine == "on";
+  if (!t.layer_step.empty()) o.layer_step = t.layer_step == "root" ? LayerStep::root : t.layer_step == "paper" ? LayerStep::paper : LayerStep::automatic;
   if (!t.preintegrate.empty()) o.preintegrate = t.preintegrate == "on";
   if (!t.terrain.empty()) o.terrain = t.terrain == "on";
   if (!t.globe.empty()) o.globe = t.globe == "on";

@@ -101,4 +101,8 @@ const char* sampling_name(Sampling s) {
   return s == Sampling::uniform ? "uniform" : s == Sampling::paper ? "paper" : "adaptive";
 }
 
+const char* layer_step_name(LayerStep s) {
+  return s == LayerStep::paper ? "paper" : s == LayerStep::root ? "root" : "auto";
+}
+
 }  // namespace ocast::render

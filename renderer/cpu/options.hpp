@@ -13,6 +13,12 @@ namespace ocast::render {
 enum class Sampling { uniform, paper, adaptive };
 enum class ProxyKind { minimal, shell };
 enum class Interp { seabed, trilinear };
+// The layer interval D_n in adaptive sampling's step D_n / (cos a sf): the interval itself (the
+// paper's), or its square root times the mean of the intervals' square roots (root: the same
+// samples down a whole column, fewer in thin layers and more in thick ones); automatic: root
+// where the transfer function's opacity is one constant on [0, 1] (a pixel then weighs each
+// layer by its thickness), else the paper's.
+enum class LayerStep { automatic, paper, root };
 // Where the legend goes: a corner over the image, a strip right of the data, or nowhere.
 enum class LegendPlace { bottom_left, bottom_right, top_left, top_right, outside_right, off };
 
@@ -38,6 +44,7 @@ struct RenderOptions {
   // Adaptive sampling: the most the step is shortened in a macrocell where the
   // transfer function's opacity changes over its values (1: never).
   double tf_refine = 4.0;
+  LayerStep layer_step = LayerStep::automatic;
   std::string time;  // --time selection (ocast/cf_time.hpp); empty: the first packed step
   int fps = 4;       // frames per second of an animation
   std::string camera_path;  // keyframed camera of an animation (camera_path.hpp)
@@ -68,5 +75,6 @@ ColourRange parse_range(const std::string& s);
 LegendPlace parse_legend_place(const std::string& s);
 const char* legend_place_name(LegendPlace p);
 const char* sampling_name(Sampling s);
+const char* layer_step_name(LayerStep s);  // auto, paper, root
 
 }  // namespace ocast::render

@@ -850,6 +850,31 @@ bool Renderer::skips() const {
   return least == 0.0 || (options_.sampling == Sampling::adaptive && options_.tf_refine > 1 && least != most);
 }
 
+// Adaptive sampling's layer interval (--layer-step): root where asked, or by default where the
+// transfer function's opacity is one constant on [0, 1]; the paper's elsewhere, and with fewer
+// than two layers.
+bool Renderer::layer_step_root() const {
+  if (options_.sampling != Sampling::adaptive || scene_.depths_m.size() < 2 || options_.layer_step == LayerStep::paper) return false;
+  const auto [least, most] = opacity_bounds(opacity(), 0.0, 1.0);
+  return options_.layer_step == LayerStep::root || least == most;
+}
+
+// u_layerRoot: with the root step, the mean of the layer intervals' square roots (m^0.5), so that
+// sqrt(D_n) times it gives a whole column the paper's samples; 0 for the paper's step. Under a
+// constant opacity a pixel weighs each layer by its thickness, and the layers of ocean data are
+// spaced so that each holds a like change of the field (thin where it changes fast): the
+// field's change per metre goes about as 1 / D_n, and a first-order error over the column is
+// least with samples per layer in proportion to sqrt(D_n) (the paper's: the same in each; a
+// uniform step's: D_n). Measured in docs/where-methods-fail.md, "Adaptive sampling where thin
+// layers do not matter".
+double Renderer::layer_root() const {
+  if (!layer_step_root()) return 0.0;
+  const std::vector<double>& z = scene_.depths_m;
+  double sum = 0;
+  for (std::size_t k = 0; k + 1 < z.size(); ++k) sum += std::sqrt(z[k + 1] - z[k]);
+  return sum / static_cast<double>(z.size() - 1);
+}
+
 // Whether adaptive sampling searches the transfer function's edges (TFEDGE): where its opacity
 // is about 0 (raycast.frag's kShown) on part of [0, 1] and not on all of it, an interval
 // function's hidden and shown values meet.
@@ -1090,6 +1115,7 @@ void Renderer::set_volume_uniforms(unsigned p, const RaycastUniforms& u, int wid
   const ColourRange range = colour_range(var, options_);
   set2f(p, u.valueRange, range.min, range.max);
   set1f(p, u.sf, options_.sf);
+  set1f(p, u.layerRoot, layer_root());
   set1f(p, u.step, options_.step_m.value_or(K * scene_.min_interval() / options_.sf));
   set1f(p, u.dsRef, opacity_reference_length(K, scene_.depth_max()));
   set1f(p, u.minStep, 1e-3 * K * scene_.min_interval());

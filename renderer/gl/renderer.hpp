@@ -110,6 +110,8 @@ class Renderer {
   const Variable& variable() const { return scene_.variables[var_]; }
   std::vector<Interval> opacity() const { return effective_opacity(options_); }
   std::string method_line() const;
+  // Whether adaptive sampling steps by the root of the layer interval (--layer-step, layer_root).
+  bool layer_step_root() const;
 
  private:
   struct MeshBuffers { unsigned vao = 0, vbo = 0, ibo = 0; int count = 0; bool clockwise = false; double bytes = 0; };
@@ -138,6 +140,7 @@ class Renderer {
   void update_occupancy();
   bool skips() const;
   bool tf_edges() const;
+  double layer_root() const;
 
   const Scene& scene_;
   RenderOptions options_;

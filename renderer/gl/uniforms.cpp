@@ -28,6 +28,7 @@ RaycastUniforms::RaycastUniforms(unsigned p) {
   sf = at("u_sf");
   step = at("u_step");
   dsRef = at("u_dsRef");
+  layerRoot = at("u_layerRoot");
   minStep = at("u_minStep");
   maxSamples = at("u_maxSamples");
   rateThreshold = at("u_rateThreshold");

@@ -26,7 +26,7 @@ struct RaycastUniforms {
   // raycast.frag: the camera in double, the march.
   int eyeEarth = -1, right = -1, up = -1, back = -1, tanHalfFov = -1, viewport = -1, earthRadius = -1,
       originEarthD = -1, originEarth = -1, exaggeration = -1, west = -1, valueRange = -1, sf = -1, step = -1,
-      dsRef = -1, minStep = -1, maxSamples = -1, rateThreshold = -1, cellAngle = -1, background = -1,
+      dsRef = -1, layerRoot = -1, minStep = -1, maxSamples = -1, rateThreshold = -1, cellAngle = -1, background = -1,
       lightEarth = -1, region = -1;
   // volume.glsl: the grid, depth identification and DEM.
   int depthidResolution = -1, demAxes = -1, gridAxes = -1, gridSize = -1, depths = -1, tween = -1, volumeScale = -1, macro = -1,

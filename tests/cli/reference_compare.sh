@@ -106,14 +106,17 @@ PY
 # samples (measured: -0.57 dB, 67.60 against 68.17, since the step's water ends at the seabed's
 # crossing, which gained them 4.1 and 4.5 dB; -0.14 before it; -1.48 while a step that ended its
 # water at a seabed was joined to the next sample's segment, which gave the front half its water).
+# Both with the paper's layer step: with the root step (the default function's since 2026-12-25)
+# pre-integration loses at sf 0.5 and 1 here (61.10 and 67.19 dB against 63.53 and 67.79) and
+# wins from sf 2 (70.32 and 72.81 against 67.99 and 71.86 at sf 2 and 4).
 for pre in off on; do
-  ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 1 --preintegrate $pre --out pre_$pre.png --stats-json pre_$pre.json
+  ocast-render "$S" "${view[@]}" --terrain off --globe off --sf 1 --layer-step paper --preintegrate $pre --out pre_$pre.png --stats-json pre_$pre.json
   ocast-compare pre_$pre.png ref.png --json-out precmp_$pre.json > /dev/null
 done
 slope=(--camera 112,14,2500,0,45 --width 160 --height 90 --no-legend)
 ocast-reference "$S" "${slope[@]}" --out slope_ref.png
 for pre in off on; do
-  ocast-render "$S" "${slope[@]}" --terrain off --globe off --sf 0.5 --preintegrate $pre --out slope_$pre.png
+  ocast-render "$S" "${slope[@]}" --terrain off --globe off --sf 0.5 --layer-step paper --preintegrate $pre --out slope_$pre.png
   ocast-compare slope_$pre.png slope_ref.png --json-out slopecmp_$pre.json > /dev/null
 done
 ocast-test-validate pre_on.json

@@ -104,4 +104,23 @@ for proxy in shell minimal; do
   echo "Antarctica, $proxy proxy, against 64 sub-steps: $a"
   [ "$(json_get ant64_$proxy.json 'int(d["psnr"] >= 61)')" = 1 ] || fail "water across a reach's corner between two gaps: $a"
 done
+# The default function's layer step (--layer-step auto: root under one constant opacity): its D_n
+# is sqrt(D_n) times the mean of the intervals' square roots, so Levitus's 10 m top layers take
+# fewer samples and its 500 m deep ones more. Antarctica through the shell at the default sf 4,
+# against 64 sub-steps: measured 65.01 dB with 66.0 samples per ray, the paper's D_n 63.48 with
+# 69.3. Under an interval function auto keeps the paper's.
+for step in auto paper; do
+  ocast-render ant.json "${ant[@]}" --proxy shell --terrain off --globe off --layer-step $step --out ant_step_$step.png --stats-json ant_step_$step.json 2>/dev/null
+  ocast-compare ant_step_$step.png ant_ref64.png --json-out ant_step_cmp_$step.json > /dev/null
+done
+ocast-render ant.json "${ant[@]}" --proxy shell --terrain off --globe off --opacity 0.9-1:1 --stats-json ant_step_warm.json --out ant_step_warm.png 2>/dev/null
+python3 - <<'PY' || fail "the root layer step under the default function: $(cat ant_step_cmp_auto.json ant_step_cmp_paper.json)"
+import json
+auto, paper, warm = (json.load(open(f"ant_step_{n}.json")) for n in ("auto", "paper", "warm"))
+ca, cp = (json.load(open(f"ant_step_cmp_{n}.json"))["psnr"] for n in ("auto", "paper"))
+assert (auto["layer_step"], paper["layer_step"], warm["layer_step"]) == ("root", "paper", "paper"), (auto["layer_step"], paper["layer_step"], warm["layer_step"])
+sa, sp = auto["samples_per_ray"]["mean"], paper["samples_per_ray"]["mean"]
+assert ca >= cp + 1.0 and sa < sp, (ca, cp, sa, sp)
+print(f"Antarctica, the root layer step: {ca:.2f} dB with {sa:.1f} samples per ray, the paper's D_n {cp:.2f} with {sp:.1f}")
+PY
 echo "ok: the minimal proxy draws what the shell draws on the South China Sea example; the data's own coasts converge"
