@@ -40,10 +40,7 @@ for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE -" "south-indian $L TEMP 20
   for proxy in "${proxies[@]}"; do
     for step in paper root; do
       for sf in "${sfs[@]}"; do
-        "$R/ocast-render" "$v/scene.json" "${view[@]}" --proxy "$proxy" --terrain off --globe off --sf "$sf" --layer-step "$step" \
-          --stats-json "$v/s.json" --out "$v/a.png" 2> /dev/null
-        "$T/ocast-compare" "$v/a.png" "$v/ref.png" --json-out "$v/c.json" > /dev/null
-        echo "$name $proxy $step $sf $(stat "$v/c.json" "d['psnr']") $(stat "$v/s.json" "d['samples_per_ray']['mean']")" >> "$work/all.txt"
+        psnr_point "$v" "$name $proxy $step $sf" "${view[@]}" --proxy "$proxy" --sf "$sf" --layer-step "$step"
       done
     done
   done

@@ -27,6 +27,16 @@ write_doc() {
   } > "$here/docs/bench/$1.md"
 }
 
+# psnr_point DIR LABEL ARGS...: ocast-render DIR/scene.json with ARGS, the volume alone, against
+# DIR/ref.png; appends "LABEL PSNR SAMPLES_PER_RAY" to $work/all.txt.
+psnr_point() {
+  local v=$1 label=$2
+  shift 2
+  "$R/ocast-render" "$v/scene.json" "$@" --terrain off --globe off --stats-json "$v/s.json" --out "$v/a.png" 2> /dev/null
+  "$T/ocast-compare" "$v/a.png" "$v/ref.png" --json-out "$v/c.json" > /dev/null
+  echo "$label $(stat "$v/c.json" "d['psnr']") $(stat "$v/s.json" "d['samples_per_ray']['mean']")" >> "$work/all.txt"
+}
+
 # nodem_scene DIR DATA VAR REGION DEPTH LAND: DIR/scene.json, DATA's VAR (the monthly atlas's
 # January) over REGION (west,south,east,north) from 0 to DEPTH m, the proxy from LAND, no DEM
 # (ocast-pack t.png, ocast-depthid d.png, ocast-proxy p.ply, ocast-manifest).

@@ -48,10 +48,7 @@ for scene in "${scenes[@]}"; do
     "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps "$substeps" --out "$v/ref.png" 2> /dev/null
     for refine in on off; do
       for sf in "${sfs[@]}"; do
-        "$R/ocast-render" "$v/scene.json" "${view[@]}" --terrain off --globe off --sf "$sf" --refine "$refine" \
-          --stats-json "$v/s.json" --out "$v/a.png" 2> /dev/null
-        "$T/ocast-compare" "$v/a.png" "$v/ref.png" --json-out "$v/c.json" > /dev/null
-        echo "$name $tf $refine $sf $(stat "$v/c.json" "d['psnr']") $(stat "$v/s.json" "d['samples_per_ray']['mean']")" >> "$work/all.txt"
+        psnr_point "$v" "$name $tf $refine $sf" "${view[@]}" --sf "$sf" --refine "$refine"
       done
     done
   done
