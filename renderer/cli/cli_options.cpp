@@ -67,7 +67,7 @@ void finish_method_options(RenderOptions& o, const CliText& t) {
   if (!t.proxy.empty()) o.proxy = t.proxy == "shell" ? ProxyKind::shell : ProxyKind::minimal;
   if (!t.interp.empty()) o.interp = t.interp == "trilinear" ? Interp::trilinear : Interp::seabed;
   if (!t.refine.empty()) o.refine = t.refine == "on";
-  if (!t.layer_step.empty()) o.layer_step = t.layer_step == "root" ? LayerStep::root : t.layer_step == "paper" ? LayerStep::paper : LayerStep::automatic;
+  if (!t.layer_step.empty()) o.layer_step = layer_step_from(t.layer_step);
   if (!t.preintegrate.empty()) o.preintegrate = t.preintegrate == "on";
   if (!t.terrain.empty()) o.terrain = t.terrain == "on";
   if (!t.globe.empty()) o.globe = t.globe == "on";

@@ -105,4 +105,8 @@ const char* layer_step_name(LayerStep s) {
   return s == LayerStep::paper ? "paper" : s == LayerStep::root ? "root" : "auto";
 }
 
+LayerStep layer_step_from(const std::string& name) {
+  return name == "root" ? LayerStep::root : name == "paper" ? LayerStep::paper : LayerStep::automatic;
+}
+
 }  // namespace ocast::render

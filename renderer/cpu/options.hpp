@@ -76,5 +76,6 @@ LegendPlace parse_legend_place(const std::string& s);
 const char* legend_place_name(LegendPlace p);
 const char* sampling_name(Sampling s);
 const char* layer_step_name(LayerStep s);  // auto, paper, root
+LayerStep layer_step_from(const std::string& name);  // layer_step_name's inverse (anything else: auto)
 
 }  // namespace ocast::render

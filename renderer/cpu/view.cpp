@@ -30,10 +30,7 @@ void apply_method(const json& m, RenderOptions& o, const std::function<bool(cons
   if (m.contains("sf") && !given("--sf")) o.sf = m["sf"];
   if (m.contains("step_m") && !given("--step-m")) o.step_m = m["step_m"].get<double>();
   if (m.contains("refine") && !given("--refine")) o.refine = m["refine"];
-  if (m.contains("layer_step") && !given("--layer-step")) {
-    const std::string s = m["layer_step"];
-    o.layer_step = s == "root" ? LayerStep::root : s == "paper" ? LayerStep::paper : LayerStep::automatic;
-  }
+  if (m.contains("layer_step") && !given("--layer-step")) o.layer_step = layer_step_from(m["layer_step"]);
   if (m.contains("preintegrate") && !given("--preintegrate")) o.preintegrate = m["preintegrate"];
   if (m.contains("tf_refine") && !given("--tf-refine")) o.tf_refine = m["tf_refine"];
   if (m.contains("proxy") && !given("--proxy")) o.proxy = m["proxy"] == "shell" ? ProxyKind::shell : ProxyKind::minimal;

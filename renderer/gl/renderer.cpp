@@ -969,7 +969,7 @@ std::string Renderer::method_line() const {
   if (options_.sampling == Sampling::uniform)
     std::snprintf(b, sizeof b, "uniform step %.4g m", options_.step_m.value_or(options_.exaggeration * scene_.min_interval() / options_.sf));
   else
-    std::snprintf(b, sizeof b, "%s sf %.4g", s, options_.sf);
+    std::snprintf(b, sizeof b, "%s%s sf %.4g", s, layer_step_root() ? " root" : "", options_.sf);  // root: --layer-step
   char c[300];
   std::snprintf(c, sizeof c, "%s | %s | %s | L %.3g | depth x%.4g", b,
                 options_.proxy == ProxyKind::minimal ? "minimal proxy" : "shell proxy",

@@ -62,6 +62,13 @@ cmp -s flags.png viewed.png || fail "--view saved.json differs from the flags it
 ocast-render "$H" "${view[@]}" "${fig[@]}" --legend bottom-right --out flags_br.png
 ocast-render "$H" --view saved.json --legend bottom-right --out viewed_br.png
 cmp -s flags_br.png viewed_br.png || fail "--legend on the command line did not override the view"
+# The layer step is saved too: --layer-step paper under the default function (whose own is the
+# root step) comes back from the view, and differs from the default's image.
+ocast-render "$H" "${view[@]}" --layer-step paper --out paper.png --save-view paper.view.json
+[ "$(json_get paper.view.json 'd["method"]["layer_step"]')" = paper ] || fail "saved layer step: $(json_get paper.view.json 'd["method"]')"
+ocast-render "$H" --view paper.view.json --out paper_viewed.png
+cmp -s paper.png paper_viewed.png || fail "--view with layer_step paper differs from --layer-step paper"
+! cmp -s paper.png own.png || fail "--layer-step paper draws the default's root step"
 echo "ok: saved view reproduces the figure; the command line overrides it"
 
 # 4. Placement: the outside legend keeps --width and leaves the data alone; a corner legend
