@@ -859,6 +859,10 @@ bool Renderer::layer_step_root() const {
   return options_.layer_step == LayerStep::root || least == most;
 }
 
+const char* Renderer::layer_step() const {
+  return options_.sampling == Sampling::uniform ? "none" : layer_step_root() ? "root" : "paper";
+}
+
 // u_layerRoot: with the root step, the mean of the layer intervals' square roots (m^0.5), so that
 // sqrt(D_n) times it gives a whole column the paper's samples; 0 for the paper's step. Under a
 // constant opacity a pixel weighs each layer by its thickness, and the layers of ocean data are

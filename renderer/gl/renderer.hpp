@@ -110,8 +110,9 @@ class Renderer {
   const Variable& variable() const { return scene_.variables[var_]; }
   std::vector<Interval> opacity() const { return effective_opacity(options_); }
   std::string method_line() const;
-  // Whether adaptive sampling steps by the root of the layer interval (--layer-step, layer_root).
-  bool layer_step_root() const;
+  // The layer step that draws (--layer-step): "root" (layer_root), "paper" (the paper's D_n,
+  // also for --sampling paper) or "none" (a uniform step); --stats-json's layer_step.
+  const char* layer_step() const;
 
  private:
   struct MeshBuffers { unsigned vao = 0, vbo = 0, ibo = 0; int count = 0; bool clockwise = false; double bytes = 0; };
@@ -140,6 +141,7 @@ class Renderer {
   void update_occupancy();
   bool skips() const;
   bool tf_edges() const;
+  bool layer_step_root() const;
   double layer_root() const;
 
   const Scene& scene_;
