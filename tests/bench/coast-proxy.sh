@@ -10,7 +10,6 @@
 # here); its last results are committed.
 #   tests/bench/coast-proxy.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/coast-proxy.md)
 source "$(dirname "$0")/lib.sh" "$@"
-NE=/usr/local/share/oceancast/world-atlas/land-10m.json
 psnr() { "$T/ocast-compare" "$1" "$2" --json-out "$work/cmp.json" > /dev/null && stat "$work/cmp.json" "round(d['psnr'], 2)"; }
 rows=()
 for scene in south-china-sea:98.8,-9,130,28 yellow-bohai:117.6,31.9,127.1,41 barents:10,66,60,82; do
@@ -41,14 +40,12 @@ table=$(printf '%s\n' "| scene | proxy | PSNR default (dB) | PSNR sf 20 (dB) | 1
 # layer below each column's deepest valid one: five scenes from data we did not make (Levitus and
 # NOAA's monthly atlas, January), across the antimeridian and round the pole, the minimal proxy
 # (Natural Earth, the default margin: 1.5 pack cells plus the simplification) against the shell.
-L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
-NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 nodem=()
-for scene in "fiji $L 175,-25,-175,-10 3000 $NE" "south-indian $L 20,-60,120,0 5000 $NE" "arctic $L -180,60,180,90 1000 $NE110 0,90,3000,0,0" \
-             "arabian $A 45,-5,80,28 1000 $NE110" "north-atlantic $A -80,0,0,60 5000 $NE110"; do
-  read -r name src region depth land camera <<< "$scene"
+for scene in "${real_scenes[@]:0:5}"; do  # lib.sh's first five, all TEMP without a DEM
+  read -r name src var region depth land camera <<< "$scene"
+  [ "$camera" = - ] && camera=
   v=$work/nodem-$name
-  nodem_scene "$v" "$src" TEMP "$region" "$depth" "$land"
+  nodem_scene "$v" "$src" "$var" "$region" "$depth" "$land"
   view=(--width 320 --height 180 --no-legend ${camera:+--camera "$camera"})
   "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps 64 --out "$v/ref.png" 2> /dev/null
   for proxy in minimal shell; do

@@ -10,16 +10,10 @@
 # Not part of CI (about 8 minutes here); its last results are committed.
 #   tests/bench/layer-step.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/layer-step.md)
 source "$(dirname "$0")/lib.sh" "$@"
-L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
-NE=/usr/local/share/oceancast/world-atlas/land-10m.json NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 sfs=(0.5 1 2 4)
 synthetic=114.4,9.5,6499.630578671909,20
 rows=()
-for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE -" "south-indian $L TEMP 20,-60,120,0 5000 $NE -" \
-             "arctic $L TEMP -180,60,180,90 1000 $NE110 0,90,3000,0,0" "arabian $A TEMP 45,-5,80,28 1000 $NE110 -" \
-             "north-atlantic $A TEMP -80,0,0,60 5000 $NE110 -" "north-atlantic-etopo5 etopo5 TEMP -80,0,0,60 5000 $NE -" \
-             "antarctica $L SALT -180,-90,180,-50 2000 $NE110 60,-65,1500,0,45" \
-             "synthetic-top synthetic - - 5000 - $synthetic,0" "synthetic-45 synthetic - - 5000 - $synthetic,45" \
+for scene in "${real_scenes[@]}" "synthetic-top synthetic - - 5000 - $synthetic,0" "synthetic-45 synthetic - - 5000 - $synthetic,45" \
              "synthetic-80 synthetic - - 5000 - $synthetic,80"; do
   read -r name src var region depth land camera <<< "$scene"
   v=$work/$name
@@ -28,12 +22,8 @@ for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE -" "south-indian $L TEMP 20
   if [ "$src" = synthetic ]; then
     v=$work/synthetic
     proxies=(minimal)
-    [ -f "$v/scene.json" ] || make -s -C "$here/examples/synthetic-hycom" OUT="$v" DEPTH="$depth" BIN="$T" RBIN="$R" "$v/scene.json" > /dev/null 2>&1
-  elif [ "$src" = etopo5 ]; then
-    levitus_scene "$v" "$region" "$depth"
-  else
-    nodem_scene "$v" "$src" "$var" "$region" "$depth" "$land"
   fi
+  make_scene "$v" "$src" "$var" "$region" "$depth" "$land"
   view=(--width 320 --height 180 --no-legend)
   [ "$camera" = - ] || view+=(--camera "$camera")
   "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps 64 --out "$v/ref.png" 2> /dev/null

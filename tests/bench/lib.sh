@@ -56,3 +56,26 @@ levitus_scene() {
   make -s -f "$here/examples/levitus.mk" HERE="$here/examples/south-china-sea" REGION="$2" DEPTH="$3" OUT="$1" \
     BIN="$T" RBIN="$R" "$1/scene.json" > /dev/null
 }
+
+# The seven scenes on data we did not make that the sweeps share: name, data ("etopo5": Levitus
+# with ETOPO5 by levitus_scene), variable, region, depth (m), land, camera (- for the default):
+# across the antimeridian, over the North Pole, all the way round Antarctica.
+L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
+NE=/usr/local/share/oceancast/world-atlas/land-10m.json NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
+real_scenes=("fiji $L TEMP 175,-25,-175,-10 3000 $NE -" "south-indian $L TEMP 20,-60,120,0 5000 $NE -"
+             "arctic $L TEMP -180,60,180,90 1000 $NE110 0,90,3000,0,0" "arabian $A TEMP 45,-5,80,28 1000 $NE110 -"
+             "north-atlantic $A TEMP -80,0,0,60 5000 $NE110 -" "north-atlantic-etopo5 etopo5 TEMP -80,0,0,60 5000 $NE -"
+             "antarctica $L SALT -180,-90,180,-50 2000 $NE110 60,-65,1500,0,45")
+
+# make_scene DIR DATA VAR REGION DEPTH LAND: DIR/scene.json from a scene's fields: DATA
+# "synthetic" is the benchmark's HYCOM-grid scene (examples/synthetic-hycom from 0 to DEPTH m,
+# made once), "etopo5" levitus_scene, anything else nodem_scene.
+make_scene() {
+  if [ "$2" = synthetic ]; then
+    [ -f "$1/scene.json" ] || make -s -C "$here/examples/synthetic-hycom" OUT="$1" DEPTH="$5" BIN="$T" RBIN="$R" "$1/scene.json" > /dev/null 2>&1
+  elif [ "$2" = etopo5 ]; then
+    levitus_scene "$1" "$4" "$5"
+  else
+    nodem_scene "$@"
+  fi
+}

@@ -15,29 +15,22 @@
 # last results are committed.
 #   tests/bench/real-data.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/real-data.md)
 source "$(dirname "$0")/lib.sh" "$@"
-L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
-NE=/usr/local/share/oceancast/world-atlas/land-10m.json NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 sfs=(1 2 4 8)
 substeps=256
 tfs=(default 0.9-1:1 0.5-0.8:0.3 0-0.3:0.5)
 rows=()
 # name data variable region depth land [camera]; "etopo5" as data: Levitus with ETOPO5 (levitus.mk).
-for scene in "fiji $L TEMP 175,-25,-175,-10 3000 $NE" "south-indian $L TEMP 20,-60,120,0 5000 $NE" \
-             "arctic $L TEMP -180,60,180,90 1000 $NE110 0,90,3000,0,0" "arabian $A TEMP 45,-5,80,28 1000 $NE110" \
-             "north-atlantic $A TEMP -80,0,0,60 5000 $NE110" "north-atlantic-etopo5 etopo5 TEMP -80,0,0,60 5000 $NE" \
-             "antarctica $L SALT -180,-90,180,-50 2000 $NE110 60,-65,1500,0,45"; do
+for scene in "${real_scenes[@]}"; do  # lib.sh's
   read -r name src var region depth land camera <<< "$scene"
   v=$work/$name
   echo "$name ..." >&2
-  if [ "$src" = etopo5 ]; then
-    levitus_scene "$v" "$region" "$depth"
-    data="Levitus, ETOPO5"
-  else
-    nodem_scene "$v" "$src" "$var" "$region" "$depth" "$land"
-    data=$([ "$src" = "$A" ] && echo "World Ocean Atlas, January" || echo Levitus)
-  fi
+  make_scene "$v" "$src" "$var" "$region" "$depth" "$land"
+  data=Levitus
+  [ "$src" = etopo5 ] && data="Levitus, ETOPO5"
+  [ "$src" = "$A" ] && data="World Ocean Atlas, January"
   for tf in "${tfs[@]}"; do
-    view=(--width 320 --height 180 --no-legend ${camera:+--camera "$camera"})
+    view=(--width 320 --height 180 --no-legend)
+    [ "$camera" = - ] || view+=(--camera "$camera")
     [ "$tf" = default ] || view+=(--opacity "$tf")
     "$R/ocast-reference" "$v/scene.json" "${view[@]}" --substeps "$substeps" --out "$v/ref.png" 2> /dev/null
     # The reference's own conditioning under an interval function: the same with its inner edges

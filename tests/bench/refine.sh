@@ -14,8 +14,6 @@
 # Not part of CI (about 15 minutes here alone); its last results are committed.
 #   tests/bench/refine.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/refine.md)
 source "$(dirname "$0")/lib.sh" "$@"
-L=/usr/share/ferret-vis/data/levitus_climatology.cdf A=/usr/share/ferret-vis/data/ocean_atlas_subset.nc
-NE=/usr/local/share/oceancast/world-atlas/land-10m.json NE110=/usr/local/share/oceancast/world-atlas/land-110m.json
 sfs=(0.25 0.5 1 2 4 8)
 substeps=256
 # name data variable region depth land camera(- for the default) transfer functions (the
@@ -33,14 +31,8 @@ for scene in "${scenes[@]}"; do
   read -r name src var region depth land camera tfs <<< "$scene"
   v=$work/$name
   echo "$name ..." >&2
-  if [ "$src" = synthetic ]; then
-    v=$work/synthetic
-    [ -f "$v/scene.json" ] || make -s -C "$here/examples/synthetic-hycom" OUT="$v" DEPTH="$depth" BIN="$T" RBIN="$R" "$v/scene.json" > /dev/null 2>&1
-  elif [ "$src" = etopo5 ]; then
-    levitus_scene "$v" "$region" "$depth"
-  else
-    nodem_scene "$v" "$src" "$var" "$region" "$depth" "$land"
-  fi
+  [ "$src" = synthetic ] && v=$work/synthetic
+  make_scene "$v" "$src" "$var" "$region" "$depth" "$land"
   for tf in ${tfs//,/ }; do
     view=(--width 320 --height 180 --no-legend)
     [ "$camera" = - ] || view+=(--camera "$camera")
