@@ -12,7 +12,7 @@
 #   0.5-0.8:0.3 and Antarctica under the warm pool (references at 256 sub-steps, as
 #   real-data.sh's; 64 for the default function, whose 64 and 256 differ by 79.5 dB over the
 #   North Atlantic with ETOPO5).
-# Not part of CI (about ten minutes here); its last results are committed.
+# Not part of CI (about eight minutes here); its last results are committed.
 #   tests/bench/preintegration.sh [BUILD_DIR] [--docs]   (--docs writes docs/bench/preintegration.md)
 source "$(dirname "$0")/lib.sh" "$@"
 sfs=(0.5 1 2 4 8)
