@@ -83,6 +83,22 @@ function setCamera(viewer, cam) {
   viewer.camera.frustum.fov = aspect >= 1 ? 2 * Math.atan(tanY * aspect) : 2 * Math.atan(tanY);
 }
 
+// ocast-render's light (Renderer::light_direction): from above the region's centre, turned with
+// the camera (0.8 up, 0.4 back, 0.35 left, 0.35 up the screen), set before every frame. Cesium's
+// default is the sun at the clock's time, so the seabed's shading hung on the hour the page opened.
+function setLight(viewer, region) {
+  const C = Cesium.Cartesian3, cam = viewer.camera;
+  const east = region.east < region.west ? region.east + 360 : region.east;
+  const towards = C.normalize(C.fromDegrees((region.west + east) / 2, (region.south + region.north) / 2), new C());
+  C.multiplyByScalar(towards, 0.8, towards);
+  C.add(towards, C.multiplyByScalar(cam.direction, -0.4, new C()), towards);
+  C.add(towards, C.multiplyByScalar(cam.right, -0.35, new C()), towards);
+  C.add(towards, C.multiplyByScalar(cam.up, 0.35, new C()), towards);
+  const direction = C.normalize(C.negate(towards, towards), new C());  // the way the light travels
+  if (viewer.scene.light instanceof Cesium.DirectionalLight) viewer.scene.light.direction = direction;
+  else viewer.scene.light = new Cesium.DirectionalLight({direction});
+}
+
 function drawLegend(d) {
   document.getElementById('legend').classList.remove('hidden');
   const units = d.variable.units ? ` (${d.variable.units})` : '';
@@ -152,6 +168,8 @@ async function main() {
     cam = {lon, lat, range_km, heading, pitch, fov_y_deg: d.camera.fov_y_deg};
   }
   setCamera(viewer, cam);
+  setLight(viewer, d.grid.region);
+  scene.preRender.addEventListener(() => setLight(viewer, d.grid.region));
   if (flag('legend', 'on')) drawLegend(d);
   // Cesium asks for the tiles the subtree marks unavailable (ocast-tiles writes no empty tiles)
   // and counts them as failed; the rest draw.

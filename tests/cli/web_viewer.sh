@@ -5,7 +5,8 @@
 # antimeridian, at ocast-render's default camera with globe and seabed off, and is compared with
 # ocast-render at the same camera (--terrain off --globe off): the volume's footprints must
 # overlap (intersection over union >= 0.8) and its mean colour over both agree within 6 of 255.
-# Then the page as a user opens it (globe, seabed, legend) must load without an error.
+# Then the page as a user opens it (globe, seabed, legend) must load without an error and draw
+# the same at any hour.
 source "$(dirname "$0")/lib.sh"
 EX="$(cd "$(dirname "$0")/../../examples" && pwd)"
 W="$OCAST_TESTS/web"
@@ -55,8 +56,12 @@ done
 # The page as opened by hand: globe, seabed tile and legend, on the South China Sea (at 320 x 180:
 # it is checked for loading without errors, and SwiftShader took 44 s for it at 640 x 360).
 serve www/scs
-node "$W/shot.js" "${url}?tiles=tiles/" page.png 320 180 > page.json || fail "the viewer's default page: $(cat page.json)"
+OCAST_SHOT_CLOCK=2026-06-21T00:00:00Z node "$W/shot.js" "${url}?tiles=tiles/" page.png 320 180 > page.json || fail "the viewer's default page: $(cat page.json)"
 json_get page.json "d['status'] == 'ok' and d['errors'] == []" | grep -q True || fail "the default page: $(cat page.json)"
+# The same page twelve hours later is the same picture: the seabed is lit as ocast-render lights
+# it, not by the sun at the page's hour (Cesium's default light; 29.4 dB between the two).
+OCAST_SHOT_CLOCK=2026-06-21T12:00:00Z node "$W/shot.js" "${url}?tiles=tiles/" page-noon.png 320 180 > /dev/null || fail "the default page at noon"
+cmp -s page.png page-noon.png || fail "the default page differs with the hour it opens at: $(ocast-compare page.png page-noon.png 2>&1 | head -1)"
 # A missing tileset is reported on the page, not hung on.
 node "$W/shot.js" "${url}?tiles=nothing/" missing.png 320 180 > missing.json && fail "a missing tileset loaded: $(cat missing.json)"
 grep -q '"status":"error: /nothing/ocast-tiles.json: HTTP 404' missing.json || fail "a missing tileset: $(cat missing.json)"

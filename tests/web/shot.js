@@ -3,7 +3,8 @@
 // (WebGL2 on SwiftShader) through puppeteer-core, waits for the OceanCast viewer's
 // window.ocast.ready, saves a screenshot of the page and prints one JSON line: the viewer's
 // status, the WebGL renderer, the median frame time of FRAMES frames (0: not timed) and the
-// browser console's errors. Exits 1 when the viewer reports an error.
+// browser console's errors. Exits 1 when the viewer reports an error. With OCAST_SHOT_CLOCK (an
+// ISO 8601 time) the page's clock (Date) starts at that time instead of now.
 const path = require('path');
 const dir = process.env.OCAST_WEB_TEST || '/usr/local/share/oceancast/web-test';
 const puppeteer = require(path.join(dir, 'node_modules', 'puppeteer-core'));
@@ -25,6 +26,16 @@ async function main() {
       if (process.env.OCAST_SHOT_LOG) console.error(`console.${m.type()}: ${m.text()}`);
     });
     page.on('pageerror', (e) => errors.push(String(e)));
+    if (process.env.OCAST_SHOT_CLOCK) {
+      await page.evaluateOnNewDocument((iso) => {
+        const Real = Date, shift = Real.parse(iso) - Real.now();
+        if (Number.isNaN(shift)) throw new Error(`OCAST_SHOT_CLOCK: not a time: ${iso}`);
+        window.Date = class extends Real {
+          constructor(...a) { if (a.length) super(...a); else super(Real.now() + shift); }
+          static now() { return Real.now() + shift; }
+        };
+      }, process.env.OCAST_SHOT_CLOCK);
+    }
     await page.setViewport({width: Number(width), height: Number(height), deviceScaleFactor: 1});
     await page.goto(url, {waitUntil: 'load', timeout: 120000});
     const wait = Number(process.env.OCAST_SHOT_TIMEOUT_S || 300) * 1000;
