@@ -331,13 +331,14 @@ void Renderer::grow_pool(std::size_t slots) {
 }
 
 // Bricks (--bricks on): where the volume is drawn as blocks (grid_.lod() > 1), the bricks the
-// view needs (wanted_bricks) finer than the floor's, over the floor (plan_pool; uploaded whole
-// with the view's first brick, whatever the budget), in a pool that grows to what the views ask for
+// view needs (wanted_bricks) finer than the floor's, over the floor (plan_pool; it comes with
+// the view's first brick), in a pool that grows to what the views ask for
 // up to --brick-memory (plan_pool, grow_pool), streamed in as the view asks for them: bricks
 // still in the pool from earlier frames are not uploaded again, and the least recently drawn
 // give their slots to new ones. Once all have come the page table maps only the bricks this view
 // asks for, so a headless frame's image does not depend on the frames before it. In the window at
-// most --brick-uploads are uploaded per frame, finest first; until the rest follow
+// most --brick-uploads are uploaded per frame, the floor's first (until it is whole the volume
+// texture draws), then the view's, finest first; until the rest follow
 // (bricks_pending), resident bricks of other levels stand in where there are any
 // (stand_in_bricks), else the floor draws. A view that asks for no brick has no floor either:
 // the volume texture draws it (BRICKS 0). While tweening each slot holds the
@@ -384,18 +385,47 @@ void Renderer::update_bricks(int width, int height) {
   floor_drawn_ = false;
   if (!floor_wanted) return;
   const int budget = options_.window ? options_.brick_uploads : 0;
-  // Coarse parents first where the budget leaves places missing, then want, then the floor (all
-  // of it, whatever the budget; last, so that the view's bricks take the slots they took before
-  // the floor: a brick in another slot is read at other float coordinates).
-  std::vector<BrickKey> order = budget > 0 ? parent_bricks(want, budget) : std::vector<BrickKey>{};
+  const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
+  // In the window the budget counts the floor's too, which come first: until the floor is
+  // whole no brick draws and the volume texture does, at the floor's level or coarser. Headless
+  // (no budget) the floor comes last, so that the view's bricks take the slots they took before
+  // the floor: a brick in another slot is read at other float coordinates.
+  int floor_uploaded = 0;
+  if (budget > 0 && floor_missing > 0) {
+    grow_pool(floor_.size() + want.size());
+    floor_uploaded = upload_bricks(floor_, budget);
+    if (floor_uploaded < floor_missing) {
+      bricks_pending_ = true;
+      brick_work_.floor_uploaded = floor_uploaded;
+      brick_work_.ms = elapsed_ms();
+      std::fprintf(stderr, "ocast-render: the floor of %zu bricks of blocks %d x %d first (%d uploaded, %d in the next frames; %.0f ms): the volume texture draws meanwhile\n",
+                   floor_.size(), 1 << floor_level_, 1 << floor_level_, floor_uploaded, floor_missing - floor_uploaded, brick_work_.ms);
+      return;
+    }
+  }
+  const int left = budget > 0 ? budget - floor_uploaded : 0;  // what this frame may still upload (0: all)
+  // Coarse parents first where the budget leaves places missing, then want, then the floor.
+  std::vector<BrickKey> order = left > 0 ? parent_bricks(want, left) : std::vector<BrickKey>{};
   order.insert(order.end(), want.begin(), want.end());
   order.insert(order.end(), floor_.begin(), floor_.end());
   grow_pool(order.size());
-  const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
-  const int uploaded = upload_bricks(order, budget) - floor_missing;  // the floor's all come (the budget counts the others)
+  int uploaded = 0;
+  if (budget == 0) uploaded = upload_bricks(order, 0) - floor_missing;
+  else if (left > 0) uploaded = upload_bricks(order, left);  // the floor is resident: only finer ones come
+  else  // the budget went on the floor: what is resident draws this frame
+    for (const BrickKey& b : order)
+      if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
   floor_drawn_ = true;
+  if (volume_for_floor_) {  // drawn only while the floor came: as where the floor came at once, not held beside it
+    std::fprintf(stderr, "ocast-render: the floor is whole: the volume texture that drew meanwhile is freed (%.1f MiB)\n", volume_bytes_ / 1048576.0);
+    glDeleteTextures(1, &volume_tex_);
+    texture_bytes_.erase(volume_tex_);
+    volume_tex_ = 0;
+    volume_bytes_ = 0;
+    volume_for_floor_ = false;
+  }
   brick_work_.uploaded = uploaded;
-  brick_work_.floor_uploaded = floor_missing;
+  brick_work_.floor_uploaded = budget == 0 ? floor_missing : floor_uploaded;
   for (const BrickKey& b : want)
     if (resident_.count(b)) bricks_.push_back(b);
   bricks_pending_ = bricks_.size() < want.size();
@@ -414,13 +444,11 @@ void Renderer::update_bricks(int width, int height) {
                1 << floor_level_, floor_missing);
 }
 
-// Uploads the bricks of `want` not in the pool, in its order (update_bricks: parent_bricks',
-// then the view's, finest first, then the floor's), at most `budget` of those finer than the
-// floor (0: all; the floor's all come): resident bricks keep their slots; new ones take free
-// slots, then the least recently drawn, never one of this frame's (want fits the pool). Returns
-// how many it uploaded, the floor's too.
+// Uploads the bricks of `want` not in the pool, in its order (update_bricks: the floor's, or
+// parent_bricks', then the view's, finest first, then the floor's), at most `budget` (0: all):
+// resident bricks keep their slots; new ones take free slots, then the least recently drawn,
+// never one of this frame's (want fits the pool). Returns how many it uploaded.
 int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
-  int finer = 0;  // uploaded above the floor: what the budget counts
   const int nx = scene_.lon.size(), ny = scene_.lat.size(), nz = static_cast<int>(scene_.depths_m.size());
   for (const BrickKey& b : want)
     if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
@@ -431,8 +459,7 @@ int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
   int uploaded = 0;
   for (const BrickKey& b : want) {
     if (resident_.count(b)) continue;
-    if (budget > 0 && finer >= budget && b.level < floor_level_) continue;  // the floor's come all the same
-    finer += b.level < floor_level_;
+    if (budget > 0 && uploaded >= budget) break;
     const int slot = order[next++];
     if (slot_brick_[slot]) resident_.erase(*slot_brick_[slot]);
     resident_[b] = slot;
@@ -992,6 +1019,7 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   const auto uploading = std::chrono::steady_clock::now();
   const bool upload = !floor_drawn_ && !volume_tex_;
   if (upload) ensure_volume_texture();
+  if (upload) volume_for_floor_ = bricks_pending_;  // the floor streams in (update_bricks), no view without bricks
   const auto uploaded = upload ? std::chrono::steady_clock::now() - uploading : std::chrono::steady_clock::duration{};
   build_programs();  // after the bricks: BRICKS
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);

@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--brick-memory", o.brick_memory_mib, "The most GPU memory in MiB the brick pool grows to (default 256), besides its floor (the volume's coarse cells again, as bricks); a view that needs more draws coarser")
       ->check(CLI::Range(1.0, 1048576.0));
   app.add_option("--brick-uploads", o.brick_uploads,
-                 "Window: the most bricks uploaded per frame (default 64); the rest follow in the next frames, drawn coarser "
-                 "until then. Images written headless always wait for every brick")
+                 "Window: the most bricks uploaded per frame (default 64), the floor's first; the rest follow in the next frames, drawn "
+                 "coarser until then. Images written headless always wait for every brick")
       ->check(CLI::Range(1, 1000000));
   app.add_option("--frames", o.frames, "Headless: draw this many frames and report the median time (default 1)")->check(CLI::Range(1, 1000));
   app.add_option("--exit-after", o.exit_after, "Window: close after this many frames, saving the last to --out (scripted runs)")
