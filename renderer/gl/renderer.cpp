@@ -416,7 +416,7 @@ void Renderer::update_bricks(int width, int height) {
     for (const BrickKey& b : order)
       if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
   floor_drawn_ = true;
-  if (volume_for_floor_) {  // drawn only while the floor came: as where the floor came at once, not held beside it
+  if (volume_for_floor_) {  // as where the floor came at once, not held beside it
     std::fprintf(stderr, "ocast-render: the floor is whole: the volume texture that drew meanwhile is freed (%.1f MiB)\n", volume_bytes_ / 1048576.0);
     glDeleteTextures(1, &volume_tex_);
     texture_bytes_.erase(volume_tex_);
@@ -1019,7 +1019,9 @@ double Renderer::draw(const Camera& camera, int width, int height) {
   const auto uploading = std::chrono::steady_clock::now();
   const bool upload = !floor_drawn_ && !volume_tex_;
   if (upload) ensure_volume_texture();
-  if (upload) volume_for_floor_ = bricks_pending_;  // the floor streams in (update_bricks), no view without bricks
+  // Drawn only while the floor streams in (update_bricks), no view without bricks, in a scene of
+  // one step: freed once the floor is whole. Where steps change, each reloads the texture in place.
+  if (upload) volume_for_floor_ = bricks_pending_ && options_.tween == 0 && (!scene_.time || scene_.time->steps.size() < 2);
   const auto uploaded = upload ? std::chrono::steady_clock::now() - uploading : std::chrono::steady_clock::duration{};
   build_programs();  // after the bricks: BRICKS
   const dmat4 view = view_matrix(frame_, origin_), proj = projection_matrix(frame_);

@@ -211,7 +211,7 @@ class Renderer {
   std::vector<double> occupancy_key_;               // the range and intervals occupancy_tex_ is for
   unsigned occupancy_tex_ = 0;                      // R8: 0 where the transfer function hides the macrocell
   double volume_bytes_ = 0;  // volume_tex_'s size (0 while it is not allocated)
-  bool volume_for_floor_ = false;  // volume_tex_ came for the frames while the floor streamed in (freed once it is whole)
+  bool volume_for_floor_ = false;  // volume_tex_ came for the frames while the floor streamed in (freed once it is whole; draw)
   std::array<float, 2> volume_scale_{0, 1}, volume_next_scale_{0, 1};  // min, span of each texture's values
   double tween_u_ = 0;
   unsigned volume_tex_ = 0, depthid_tex_ = 0, dem_tex_ = 0, transfer_tex_ = 0;
