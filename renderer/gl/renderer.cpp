@@ -416,14 +416,7 @@ void Renderer::update_bricks(int width, int height) {
     for (const BrickKey& b : order)
       if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
   floor_drawn_ = true;
-  if (volume_for_floor_) {  // as where the floor came at once, not held beside it
-    std::fprintf(stderr, "ocast-render: the floor is whole: the volume texture that drew meanwhile is freed (%.1f MiB)\n", volume_bytes_ / 1048576.0);
-    glDeleteTextures(1, &volume_tex_);
-    texture_bytes_.erase(volume_tex_);
-    volume_tex_ = 0;
-    volume_bytes_ = 0;
-    volume_for_floor_ = false;
-  }
+  if (volume_for_floor_) release_volume_texture();  // as where the floor came at once, not held beside it
   brick_work_.uploaded = uploaded;
   brick_work_.floor_uploaded = budget == 0 ? floor_missing : floor_uploaded;
   for (const BrickKey& b : want)
@@ -599,6 +592,17 @@ void Renderer::ensure_volume_texture() {
   volume_tex_ = new_texture(GL_TEXTURE_3D, GL_RG16, nx, ny, nz, GL_LINEAR);
   glTextureSubImage3D(volume_tex_, 0, 0, 0, 0, nx, ny, nz, GL_RG, GL_UNSIGNED_SHORT, rg.data());
   check_allocation(volume_bytes_, what + " (" + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) + " cells, RG16)");
+}
+
+// The volume texture that drew while the floor streamed in (draw's volume_for_floor_), freed once
+// the floor is whole; ensure_volume_texture builds it again if a later view asks for no brick.
+void Renderer::release_volume_texture() {
+  std::fprintf(stderr, "ocast-render: the floor is whole: the volume texture that drew meanwhile is freed (%.1f MiB)\n", volume_bytes_ / 1048576.0);
+  glDeleteTextures(1, &volume_tex_);
+  texture_bytes_.erase(volume_tex_);
+  volume_tex_ = 0;
+  volume_bytes_ = 0;
+  volume_for_floor_ = false;
 }
 
 // The depth-identification table, the DEM (or one deep texel) and the transfer table's texture.

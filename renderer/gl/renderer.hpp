@@ -119,6 +119,7 @@ class Renderer {
   void upload_scene();
   void upload_volume();
   void ensure_volume_texture();
+  void release_volume_texture();
   void upload_lookup_tables();
   void build_meshes();
   MeshBuffers terrain_mesh() const;
