@@ -17,9 +17,14 @@
 # Refuses to time a software renderer (llvmpipe) unless OCAST_GPU_ALLOW_SOFTWARE=1 (for trying the
 # script itself; then pass small FRAMES). Writes OUT/gpu.md and prints it.
 #   tests/bench/gpu.sh [BUILD_DIR] [OUT] [FRAMES]     (defaults: build, gpu-bench, 20)
+# On a machine without the preprocessing libraries, OCAST_GPU_BUNDLE=DIR takes the scenes and a
+# stripped ocast-render from DIR (tests/bench/gpu-bundle.sh makes it) and BUILD_DIR is not read
+# (pass -); steps 3 and 5 need the build and are left out.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(cd "${1:-$here/build}" && pwd)
+bundle=${OCAST_GPU_BUNDLE:-}
+[ -n "$bundle" ] && bundle=$(cd "$bundle" && pwd)
+if [ -n "$bundle" ]; then build=$bundle; else build=$(cd "${1:-$here/build}" && pwd); fi
 out=${2:-gpu-bench}
 frames=${3:-20}
 mkdir -p "$out"
@@ -27,11 +32,19 @@ out=$(cd "$out" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 T=$build/tools R=$build/renderer
+if [ -n "$bundle" ]; then
+  R=$bundle/bin
+  export LD_LIBRARY_PATH=$bundle/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+fi
 W=1920 H=1080
 stat() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
 command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > "$out/gpu.txt" || echo "no nvidia-smi" > "$out/gpu.txt"
-make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$T" RBIN="$R" "$work/hycom/scene.json" > /dev/null 2>&1
-S=$work/hycom/scene.json
+if [ -n "$bundle" ]; then
+  S=$bundle/scenes/hycom/scene.json
+else
+  make -s -C "$here/examples/synthetic-hycom" OUT="$work/hycom" DEPTH=5000 BIN="$T" RBIN="$R" "$work/hycom/scene.json" > /dev/null 2>&1
+  S=$work/hycom/scene.json
+fi
 "$R/ocast-render" "$S" --width 64 --height 36 --frames 1 --stats-json "$work/probe.json" --out "$work/probe.png" 2> /dev/null
 gl=$(stat "$work/probe.json" "d['gl']") platform=$(stat "$work/probe.json" "d['platform']")
 if [[ "$gl" == *llvmpipe* || "$gl" == *softpipe* || "$gl" == *SwiftShader* ]] && [ "${OCAST_GPU_ALLOW_SOFTWARE:-0}" != 1 ]; then
@@ -50,16 +63,21 @@ run() {  # run LABEL ARGS...: one configuration at W x H, median of $frames fram
 for sf in 1 2 4 8 10 16 20; do run "adaptive sf $sf" --sf "$sf"; done
 run "uniform, half the smallest interval" --sampling uniform --sf 2
 run "warm pool 0.9-1:1, sf 20" --sf 20 --opacity 0.9-1:1
-peer="(not run: python3-vtk9 or xvfb-run missing)"
-if /usr/bin/python3 -c "import vtk" 2> /dev/null && command -v xvfb-run > /dev/null; then
+peer="(not run: python3-vtk9 or xvfb-run missing, or OCAST_GPU_BUNDLE)"
+if [ -z "$bundle" ] && /usr/bin/python3 -c "import vtk" 2> /dev/null && command -v xvfb-run > /dev/null; then
   "$R/ocast-bench" --peer-only "$S" --peer ${W}x$H --frames "$frames" --out "$work/peer" > /dev/null 2>&1 && peer=$(cat "$work/peer/peer.md") || peer="(ocast-bench --peer-only failed)"
 fi
-mkdir -p "$work/big" && touch "$work/big/.dir"
-"$T/ocast-synth" --kind hycom --size 2400x2400x20 --out "$work/big/hycom.nc" > /dev/null
-make -s -C "$here/examples/synthetic-hycom" OUT="$work/big" DEPTH=100 BIN="$T" RBIN="$R" "$work/big/scene.json" > /dev/null 2>&1
-"$R/ocast-render" "$work/big/scene.json" --width $W --height $H --frames "$frames" --stats-json "$work/big.json" --out "$work/big.png" 2> /dev/null
-sweep="(not run: OCAST_GPU_SWEEP=1 runs it)"
-[ "${OCAST_GPU_SWEEP:-0}" = 1 ] && sweep=$(bash "$here/tests/bench/size-sweep.sh" "$build" 2> /dev/null)
+if [ -n "$bundle" ]; then
+  big=$bundle/scenes/big/scene.json
+else
+  mkdir -p "$work/big" && touch "$work/big/.dir"
+  "$T/ocast-synth" --kind hycom --size 2400x2400x20 --out "$work/big/hycom.nc" > /dev/null
+  make -s -C "$here/examples/synthetic-hycom" OUT="$work/big" DEPTH=100 BIN="$T" RBIN="$R" "$work/big/scene.json" > /dev/null 2>&1
+  big=$work/big/scene.json
+fi
+"$R/ocast-render" "$big" --width $W --height $H --frames "$frames" --stats-json "$work/big.json" --out "$work/big.png" 2> /dev/null
+sweep="(not run: OCAST_GPU_SWEEP=1 runs it, not with OCAST_GPU_BUNDLE)"
+[ "${OCAST_GPU_SWEEP:-0}" = 1 ] && [ -z "$bundle" ] && sweep=$(bash "$here/tests/bench/size-sweep.sh" "$build" 2> /dev/null)
 {
   echo "# ocast-render on a GPU at ${W}x$H: last results"
   echo
