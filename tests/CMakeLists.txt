@@ -100,3 +100,5 @@ add_test(NAME slurm.seasonal COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/run.sh
 set_tests_properties(slurm.seasonal PROPERTIES LABELS slurm ENVIRONMENT "OCAST_SLURM_LOG=${CMAKE_BINARY_DIR}/tests/work/slurm.txt" TIMEOUT 600)
 ocast_cli_test(function_length)
 ocast_cli_test(bench_quick)
+# tests/bench/gpu.sh and its bundle, on llvmpipe (the 2400 x 2400 x 20 volume's packing: plain only).
+ocast_cli_test(gpu_script LABELS plain-only)

@@ -6,7 +6,7 @@
 # its temperature alone), ocast-render stripped with the shared libraries it needs beyond the C
 # library and GL (GLFW, libepoxy, libpng and X11's client libraries), and Debian's GL loader
 # packages (libglvnd's libEGL and libGL, to unpack there over the driver's). About 50 MB.
-#   tests/bench/gpu-bundle.sh [BUILD_DIR] [OUT]     (defaults: build, .gpu)
+#   tests/bench/gpu-bundle.sh [BUILD_DIR] [OUT]     (defaults: build, .gpu; OCAST_GPU_GL=0: no GL packages)
 # Then, on the GPU machine, in a copy of this checkout with OUT in it (this workplace's device
 # tool: carry [".gpu"], the 64 MiB it allows hold the checkout and the bundle's 55 MB), one call:
 #   for f in .gpu/gl/*.deb; do dpkg -x $f /; done; ldconfig;
@@ -45,7 +45,9 @@ scene "$out/scenes/big" 100 temp
 strip -o "$out/bin/ocast-render" "$R/ocast-render"
 ldd "$R/ocast-render" | awk '$3 ~ /^\// {print $3}' | grep -Ev '/(libc|libm|libdl|libpthread|librt|libgcc_s|libstdc\+\+|ld-linux[^/]*)\.so' |
   while read -r lib; do cp -L "$lib" "$out/lib/"; done
-(cd "$out/gl" && apt-get download libegl1 libglvnd0 libopengl0 libgl1 libglx0 libgles2 > /dev/null 2>&1) ||
-  echo "gpu-bundle.sh: apt-get download of the GL loaders failed; $out/gl is empty" >&2
+if [ "${OCAST_GPU_GL:-1}" != 0 ]; then  # 0: no download (cli.gpu_script, which has no network)
+  (cd "$out/gl" && apt-get download libegl1 libglvnd0 libopengl0 libgl1 libglx0 libgles2 > /dev/null 2>&1) ||
+    echo "gpu-bundle.sh: apt-get download of the GL loaders failed; $out/gl is empty" >&2
+fi
 "$out/bin/ocast-render" --help > /dev/null  # the stripped binary runs
 echo "gpu-bundle.sh: $out, $(du -sh "$out" | cut -f1) ($(ls "$out/lib" | wc -l) libraries, $(ls "$out/gl" | wc -l) GL packages)"

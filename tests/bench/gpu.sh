@@ -19,7 +19,8 @@
 #   tests/bench/gpu.sh [BUILD_DIR] [OUT] [FRAMES]     (defaults: build, gpu-bench, 20)
 # On a machine without the preprocessing libraries, OCAST_GPU_BUNDLE=DIR takes the scenes and a
 # stripped ocast-render from DIR (tests/bench/gpu-bundle.sh makes it) and BUILD_DIR is not read
-# (pass -); steps 3 and 5 need the build and are left out.
+# (pass -); steps 3 and 5 need the build and are left out. OCAST_GPU_SIZE=WxH draws at another
+# size than 1920x1080.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 bundle=${OCAST_GPU_BUNDLE:-}
@@ -36,7 +37,8 @@ if [ -n "$bundle" ]; then
   R=$bundle/bin
   export LD_LIBRARY_PATH=$bundle/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 fi
-W=1920 H=1080
+size=${OCAST_GPU_SIZE:-1920x1080}  # WxH (cli.gpu_script checks the script at a small size)
+W=${size%x*} H=${size#*x}
 stat() { python3 -c "import json, sys; d = json.load(open(sys.argv[1])); print($2)" "$1"; }
 command -v nvidia-smi > /dev/null && nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader > "$out/gpu.txt" || echo "no nvidia-smi" > "$out/gpu.txt"
 if [ -n "$bundle" ]; then
