@@ -4,6 +4,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -384,14 +385,14 @@ void Renderer::update_bricks(int width, int height) {
   stand_ins_.clear();
   floor_drawn_ = false;
   if (!floor_wanted) return;
-  const int budget = options_.window ? options_.brick_uploads : 0;
+  const int budget = options_.window ? options_.brick_uploads : std::numeric_limits<int>::max();  // headless: all
   const int floor_missing = static_cast<int>(std::count_if(floor_.begin(), floor_.end(), [&](const BrickKey& b) { return resident_.count(b) == 0; }));
   // In the window the budget counts the floor's too, which come first: until the floor is
   // whole no brick draws and the volume texture does, at the floor's level or coarser. Headless
   // (no budget) the floor comes last, so that the view's bricks take the slots they took before
   // the floor: a brick in another slot is read at other float coordinates.
   int floor_uploaded = 0;
-  if (budget > 0 && floor_missing > 0) {
+  if (options_.window && floor_missing > 0) {
     grow_pool(floor_.size() + want.size());
     floor_uploaded = upload_bricks(floor_, budget);
     if (floor_uploaded < floor_missing) {
@@ -403,22 +404,17 @@ void Renderer::update_bricks(int width, int height) {
       return;
     }
   }
-  const int left = budget > 0 ? budget - floor_uploaded : 0;  // what this frame may still upload (0: all)
+  const int left = budget - floor_uploaded;  // what this frame may still upload
   // Coarse parents first where the budget leaves places missing, then want, then the floor.
   std::vector<BrickKey> order = left > 0 ? parent_bricks(want, left) : std::vector<BrickKey>{};
   order.insert(order.end(), want.begin(), want.end());
   order.insert(order.end(), floor_.begin(), floor_.end());
   grow_pool(order.size());
-  int uploaded = 0;
-  if (budget == 0) uploaded = upload_bricks(order, 0) - floor_missing;
-  else if (left > 0) uploaded = upload_bricks(order, left);  // the floor is resident: only finer ones come
-  else  // the budget went on the floor: what is resident draws this frame
-    for (const BrickKey& b : order)
-      if (auto it = resident_.find(b); it != resident_.end()) slot_used_[it->second] = frame_count_;
+  const int uploaded = upload_bricks(order, left) - (floor_missing - floor_uploaded);  // the floor's left come all the same
   floor_drawn_ = true;
   if (volume_for_floor_) release_volume_texture();  // as where the floor came at once, not held beside it
   brick_work_.uploaded = uploaded;
-  brick_work_.floor_uploaded = budget == 0 ? floor_missing : floor_uploaded;
+  brick_work_.floor_uploaded = floor_missing;
   for (const BrickKey& b : want)
     if (resident_.count(b)) bricks_.push_back(b);
   bricks_pending_ = bricks_.size() < want.size();
@@ -438,7 +434,7 @@ void Renderer::update_bricks(int width, int height) {
 }
 
 // Uploads the bricks of `want` not in the pool, in its order (update_bricks: the floor's, or
-// parent_bricks', then the view's, finest first, then the floor's), at most `budget` (0: all):
+// parent_bricks', then the view's, finest first, then the floor's), at most `budget`:
 // resident bricks keep their slots; new ones take free slots, then the least recently drawn,
 // never one of this frame's (want fits the pool). Returns how many it uploaded.
 int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
@@ -452,7 +448,7 @@ int Renderer::upload_bricks(const std::vector<BrickKey>& want, int budget) {
   int uploaded = 0;
   for (const BrickKey& b : want) {
     if (resident_.count(b)) continue;
-    if (budget > 0 && uploaded >= budget) break;
+    if (uploaded >= budget) break;
     const int slot = order[next++];
     if (slot_brick_[slot]) resident_.erase(*slot_brick_[slot]);
     resident_[b] = slot;
